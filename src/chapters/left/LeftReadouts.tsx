@@ -1,0 +1,44 @@
+import { formatDegrees, formatNumber } from '../../components/format';
+import { QuatReadout } from '../../components/QuatReadout';
+import { useT } from '../../components/useT';
+import { PALETTE } from '../../scene/palette';
+import { selectDerived } from '../../state/derived';
+import { useStore } from '../../state/store';
+
+/** q, p and qp, and the two distances whose equality is the cylinder invariant. */
+export function LeftReadouts() {
+  const t = useT();
+  const d = useStore(selectDerived);
+  const phi = useStore((s) => s.phi);
+  const degenerate = d.leftCylinder.radius < 1e-4;
+  return (
+    <>
+      <dl className="readouts">
+        <QuatReadout id="q" name={t('readout.q')} value={d.q} color={PALETTE.q} />
+        <QuatReadout id="p" name={t('readout.p')} value={d.p} color={PALETTE.p} />
+        <QuatReadout id="qp" name={t('readout.qp')} value={d.qp} color={PALETTE.product} />
+      </dl>
+      <p className="hint">
+        {t('readout.angles', { phi: formatDegrees(phi), twoPhi: formatDegrees(2 * phi) })}
+      </p>
+      <dl className="invariant" aria-describedby="left-invariant-note">
+        <div className="readout" data-testid="readout-radius" data-value={d.leftCylinder.radius}>
+          <dt>{t('readout.radius')}</dt>
+          <dd className="mono">{formatNumber(d.leftCylinder.radius)}</dd>
+        </div>
+        <div className="readout" data-testid="readout-distance" data-value={d.qpDistanceToN}>
+          <dt>{t('readout.distance')}</dt>
+          <dd className="mono">{formatNumber(d.qpDistanceToN)}</dd>
+        </div>
+      </dl>
+      <p id="left-invariant-note" className="hint">
+        {t('readout.invariant')}
+      </p>
+      {degenerate && (
+        <p className="degenerate" role="note">
+          {t('left.degenerateRadius')}
+        </p>
+      )}
+    </>
+  );
+}

@@ -1,0 +1,68 @@
+import { useT } from '../../components/useT';
+import { dot, leftActionTraceInto, vectorPart } from '../../quaternion';
+import { Arrow } from '../../scene/Arrow';
+import { AxisLine } from '../../scene/AxisLine';
+import { CoordinateAxes } from '../../scene/CoordinateAxes';
+import { Cylinder } from '../../scene/Cylinder';
+import { PALETTE } from '../../scene/palette';
+import { TraceLine } from '../../scene/TraceLine';
+import { useStore } from '../../state/store';
+
+/** Samples of the whole ellipse; the visited arc uses as many per full turn. */
+const PATH_SAMPLES = 256;
+
+/**
+ * The left action (DESIGN.md geometry 1): as φ runs, vec(qp) runs on the cylinder about n of
+ * radius |vec p⊥n| and its tip traces an ellipse.
+ */
+export function LeftScene() {
+  const t = useT();
+  const show = useStore((s) => s.show);
+  return (
+    <>
+      <CoordinateAxes visible={show.axes} />
+      <AxisLine
+        color={PALETTE.q}
+        label="n"
+        pick={(d) => ({
+          axis: d.n,
+          halfLength: d.leftCylinder.halfHeight + 0.25,
+          emphasis: d.leftCylinder.radius < 1e-4,
+        })}
+      />
+      <Cylinder
+        color={PALETTE.cylinder}
+        visible={show.cylinder}
+        pick={(d) => d.leftCylinder}
+        ringAt={(d) => dot(vectorPart(d.qp), d.n)}
+      />
+      <TraceLine
+        capacity={PATH_SAMPLES + 1}
+        color={PALETTE.path}
+        width={1.5}
+        opacity={0.6}
+        visible={show.path}
+        fill={(points, d) => {
+          leftActionTraceInto(points, d.n, d.p, -Math.PI, Math.PI, PATH_SAMPLES + 1);
+          return PATH_SAMPLES + 1;
+        }}
+      />
+      <TraceLine
+        capacity={PATH_SAMPLES + 1}
+        color={PALETTE.trace}
+        width={3}
+        visible={show.trace}
+        fill={(points, d, s) => {
+          const { from, to } = s.leftTrace;
+          const count = Math.max(2, Math.ceil(((to - from) / (2 * Math.PI)) * PATH_SAMPLES) + 1);
+          if (to - from < 1e-9) return 0;
+          leftActionTraceInto(points, d.n, d.p, from, to, count);
+          return count;
+        }}
+      />
+      <Arrow color={PALETTE.q} label={t('object.q')} pick={(d) => vectorPart(d.q)} />
+      <Arrow color={PALETTE.p} label={t('object.p')} pick={(d) => vectorPart(d.p)} />
+      <Arrow color={PALETTE.product} label={t('object.qp')} pick={(d) => vectorPart(d.qp)} />
+    </>
+  );
+}

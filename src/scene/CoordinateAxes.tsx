@@ -1,0 +1,38 @@
+import { useEffect, useMemo } from 'react';
+import { BufferGeometry, Float32BufferAttribute } from 'three';
+import { PALETTE } from './palette';
+import { SceneLabel } from './SceneLabel';
+
+const EXTENT = 1.35;
+
+/** The x, y and z axes (i, j, k) as thin lines with labels at their positive ends. */
+export function CoordinateAxes({ visible = true }: { readonly visible?: boolean }) {
+  const geometry = useMemo(() => {
+    const g = new BufferGeometry();
+    g.setAttribute(
+      'position',
+      new Float32BufferAttribute(
+        [-EXTENT, 0, 0, EXTENT, 0, 0, 0, -EXTENT, 0, 0, EXTENT, 0, 0, 0, -EXTENT, 0, 0, EXTENT],
+        3,
+      ),
+    );
+    return g;
+  }, []);
+  useEffect(() => () => geometry.dispose(), [geometry]);
+  return (
+    <group visible={visible}>
+      <lineSegments geometry={geometry}>
+        <lineBasicMaterial color={PALETTE.axis} transparent opacity={0.7} />
+      </lineSegments>
+      <group position={[EXTENT, 0, 0]}>
+        <SceneLabel text="x (i)" color={PALETTE.axis} offset={[0.08, 0, 0]} />
+      </group>
+      <group position={[0, EXTENT, 0]}>
+        <SceneLabel text="y (j)" color={PALETTE.axis} offset={[0, 0.08, 0]} />
+      </group>
+      <group position={[0, 0, EXTENT]}>
+        <SceneLabel text="z (k)" color={PALETTE.axis} offset={[0, 0, 0.08]} />
+      </group>
+    </group>
+  );
+}

@@ -1,0 +1,20 @@
+import { useLayoutEffect, useRef } from 'react';
+import type { Derived } from '../quaternion';
+import { selectDerived } from '../state/derived';
+import { type AppState, useStore } from '../state/store';
+
+/**
+ * Calls `update` at mount and synchronously on every store change, before the frame that
+ * shows the change is drawn (so the input-to-frame latency is at most one frame). Scenes
+ * mutate three objects in place here: a slider drag or a playing angle causes no React
+ * render of the scene (R3F pitfalls: never setState per frame).
+ */
+export function useSceneUpdate(update: (derived: Derived, state: AppState) => void): void {
+  const latest = useRef(update);
+  latest.current = update;
+  useLayoutEffect(() => {
+    const run = (state: AppState) => latest.current(selectDerived(state), state);
+    run(useStore.getState());
+    return useStore.subscribe(run);
+  }, []);
+}
