@@ -8,7 +8,8 @@
  * bench-results/<name>.json, and exits 0 when every budget is met, 1 when one is missed, and
  * anything else when it could not measure. Each runs in a fresh process so that one step's JIT
  * state, heap or browser cannot skew the next. To add a step (say, browser benchmarks), append
- * it to STEPS below.
+ * it to STEPS below. The browser steps (all but core) launch headless Chromium with software
+ * WebGL; they build the app into bench-results/app-dist/ when it is older than its sources.
  */
 import { spawnSync } from 'node:child_process';
 import { dirname, resolve } from 'node:path';
@@ -25,6 +26,26 @@ const STEPS = [
     name: 'core',
     what: 'quaternion core: throughput vs gl-matrix and three.js; one slider change ≤ 0.5 ms',
     command: typescript('scripts/bench/core.ts'),
+  },
+  {
+    name: 'bundle',
+    what: 'first-load JavaScript ≤ 350 KiB gzip, with a breakdown by chunk (builds the app)',
+    command: typescript('scripts/bench/bundle.ts'),
+  },
+  {
+    name: 'first-frame',
+    what: 'navigation start to first WebGL frame ≤ 1000 ms, median of 5, headless Chromium',
+    command: typescript('scripts/bench/first-frame.ts'),
+  },
+  {
+    name: 'fps',
+    what: 'φ playing, every chapter, software WebGL 1280×800: ≥ 55 fps with vsync',
+    command: typescript('scripts/bench/fps.ts'),
+  },
+  {
+    name: 'latency',
+    what: 'φ slider input event to the frame that shows it ≤ 1 frame',
+    command: typescript('scripts/bench/latency.ts'),
   },
 ];
 
@@ -63,10 +84,13 @@ function verdict(status, signal) {
   return `ERROR (${signal ? `signal ${signal}` : `exit ${status}`})`;
 }
 
+/** Step names are padded to the longest, so that the listing and the summary line up. */
+const NAME_WIDTH = Math.max(...STEPS.map((s) => s.name.length)) + 1;
+
 function main() {
   const options = parseArgs(process.argv.slice(2));
   if (options.list) {
-    for (const step of STEPS) console.log(`${step.name.padEnd(10)} ${step.what}`);
+    for (const step of STEPS) console.log(`${step.name.padEnd(NAME_WIDTH)} ${step.what}`);
     return 0;
   }
   const summary = [];
@@ -85,7 +109,7 @@ function main() {
   }
   console.log('\n=== bench summary');
   for (const s of summary)
-    console.log(`${s.name.padEnd(10)} ${s.status.padEnd(22)} ${s.seconds.toFixed(1)} s`);
+    console.log(`${s.name.padEnd(NAME_WIDTH)} ${s.status.padEnd(22)} ${s.seconds.toFixed(1)} s`);
   return summary.every((s) => s.status === 'PASS') ? 0 : 1;
 }
 

@@ -6,7 +6,7 @@ export function UrlNotice() {
   const t = useT();
   const issues = useStore((s) => s.urlIssues);
   if (issues.length === 0) return null;
-  const list = issues.map((i) => `${i.param} (${i.reason})`).join('; ');
+  const list = issues.map((i) => `${i.param} (${t(i.reason, i.vars)})`).join('; ');
   return (
     <div className="notice" role="status">
       <span>{t('app.urlNotice', { list })}</span>

@@ -3,7 +3,7 @@
  * the Russian dictionary is typed against this one, so a missing key fails to compile.
  * `{name}` marks a value filled in by `t()`.
  */
-export const en = {
+export const commonEn = {
   'app.title': 'Quaternion Geometry',
   'app.tagline': 'See why quaternion multiplication turns space: cylinders, planes and arcs.',
   'app.language': 'Language',
@@ -20,14 +20,30 @@ export const en = {
   'app.urlNotice': 'Ignored from the link: {list}. The rest of the link was applied.',
   'app.dismiss': 'Dismiss',
 
-  'chapter.left.title': 'Left multiplication',
-  'chapter.left.short': 'q acts on p',
-  'chapter.left.cite': '§6, (6.16)–(6.18)',
+  'url.unknownVersion': 'unknown version of the link format',
+  'url.unknownChapter': 'no such chapter',
+  'url.unknownLanguage': 'no such language',
+  'url.notDegrees': 'not a finite number of degrees',
+  'url.zeroAxis': 'the zero axis has no direction',
+  'url.notAxis': 'not three finite numbers',
+  'url.notNumber': 'not a number',
+  'url.outOfRange': 'outside {min}–{max}',
+  'url.notBoolean': 'must be 0 or 1',
+  'url.unknownObject': 'names an object that does not exist',
+  'url.unreadable': 'the link could not be read',
+  'url.tooMany': 'more than {max} parameters',
+  'url.unknownParam': 'unknown parameter',
+  'url.duplicate': 'given more than once; the first was used',
+  'url.notComplex': 'not a modulus and an angle, such as 1.2,30',
+  'url.unknownAngle': 'names an angle other than phi and theta',
+  'url.unknownFrame': 'no such frame',
+  'url.tooLong': 'value too long',
 
   'object.q': 'q',
   'object.p': 'p',
   'object.qp': 'qp',
   'object.axisN': 'axis n of q',
+  'object.axisM': 'axis m of p',
   'object.cylinder': 'cylinder about n',
   'object.trace': 'trace of qp',
   'object.path': 'whole ellipse',
@@ -50,6 +66,20 @@ export const en = {
   'control.speed': 'Speed, degrees per second',
   'control.show': 'Show',
   'control.clearTrace': 'Clear trace',
+  'control.presets': 'Presets',
+  'control.presetChoose': 'Choose a preset…',
+  'control.resetView': 'Reset view',
+  'control.frame': 'Frame',
+  'frame.world': 'World',
+  'frame.q': 'q-frame',
+  'frame.p': 'p-frame',
+  'preset.example': 'The article’s example (§7)',
+  'preset.ij': 'q along i, p along j',
+  'preset.parallel': 'Parallel axes',
+  'preset.antiparallel': 'Antiparallel axes',
+  'preset.perpendicular': 'Perpendicular axes',
+  'preset.qOne': 'q = 1',
+  'preset.pMinusOne': 'p = −1',
   'control.reset': 'Reset',
 
   'error.notNumber': '“{value}” is not a number. Type a number of degrees, such as 45.',
@@ -61,23 +91,7 @@ export const en = {
   'readout.q': 'q = cos φ + n sin φ',
   'readout.p': 'p = cos θ + m sin θ',
   'readout.qp': 'qp',
-  'readout.radius': 'cylinder radius |vec p⊥n|',
-  'readout.distance': 'distance of qp from the axis n',
-  'readout.invariant': 'equal for every φ',
   'readout.angles': 'quaternion angle φ = {phi}; rotation angle 2φ = {twoPhi}',
-
-  'left.try': 'Press play, or drag φ. Then change the axis of q or the angle θ of p.',
-  'left.notice':
-    'The red arrow qp never leaves the cylinder about the green axis: its distance from the axis stays equal to the radius, however φ moves. Its tip draws an ellipse on the cylinder, in a plane through the origin.',
-  'left.why':
-    'Multiplying by q = cos φ + n sin φ on the left turns the part of p perpendicular to n by +φ about n (counter-clockwise when n points at you). The part along n and the scalar part mix with each other, so the tip also slides along the cylinder, but its distance from the axis cannot change.',
-  'left.predict': 'Before you press play: which way round the cylinder will qp go?',
-  'left.reveal': 'Show the answer',
-  'left.answer':
-    'Counter-clockwise as seen from the tip of n, by the angle φ itself (not 2φ). Play it and watch the trace.',
-  'left.degenerateRadius':
-    'vec p lies on the axis of q, so the cylinder has shrunk to its axis line: qp moves along the line.',
 } as const;
 
-export type MessageKey = keyof typeof en;
-export type Messages = { readonly [K in MessageKey]: string };
+export type CommonKey = keyof typeof commonEn;

@@ -1,8 +1,13 @@
 /** The typed dictionaries and the `t()` lookup. */
-import { en, type MessageKey, type Messages } from './en';
-import { ru } from './ru';
+import { leftTexts } from '../chapters/left/texts';
+import { commonEn } from './en';
+import { commonRu } from './ru';
 
-export type { MessageKey, Messages };
+/** The English dictionary: the common texts and every chapter's. Its keys are the message keys. */
+const en = { ...commonEn, ...leftTexts.en };
+export type MessageKey = keyof typeof en;
+export type Messages = { readonly [K in MessageKey]: string };
+const ru: Messages = { ...commonRu, ...leftTexts.ru };
 export type Lang = 'en' | 'ru';
 export const LANGS: readonly Lang[] = ['en', 'ru'];
 

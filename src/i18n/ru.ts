@@ -1,7 +1,7 @@
-import type { Messages } from './en';
+import type { CommonKey } from './en';
 
 /** Русские тексты. Ключи те же, что в en.ts; пропущенный ключ не скомпилируется. */
-export const ru: Messages = {
+export const commonRu: { readonly [K in CommonKey]: string } = {
   'app.title': 'Геометрия кватернионов',
   'app.tagline':
     'Увидеть, почему умножение кватернионов вращает пространство: цилиндры, плоскости и дуги.',
@@ -19,14 +19,30 @@ export const ru: Messages = {
   'app.urlNotice': 'Из ссылки не применено: {list}. Остальная часть ссылки применена.',
   'app.dismiss': 'Закрыть',
 
-  'chapter.left.title': 'Умножение слева',
-  'chapter.left.short': 'q действует на p',
-  'chapter.left.cite': '§6, (6.16)–(6.18)',
+  'url.unknownVersion': 'неизвестная версия формата ссылки',
+  'url.unknownChapter': 'нет такой главы',
+  'url.unknownLanguage': 'нет такого языка',
+  'url.notDegrees': 'не конечное число градусов',
+  'url.zeroAxis': 'у нулевой оси нет направления',
+  'url.notAxis': 'не три конечных числа',
+  'url.notNumber': 'не число',
+  'url.outOfRange': 'вне диапазона {min}–{max}',
+  'url.notBoolean': 'должно быть 0 или 1',
+  'url.unknownObject': 'называет несуществующий объект',
+  'url.unreadable': 'ссылку не удалось прочитать',
+  'url.tooMany': 'больше {max} параметров',
+  'url.unknownParam': 'неизвестный параметр',
+  'url.duplicate': 'указан больше одного раза; взят первый',
+  'url.notComplex': 'не модуль и угол, например 1.2,30',
+  'url.unknownAngle': 'называет угол, отличный от phi и theta',
+  'url.unknownFrame': 'нет такой системы координат',
+  'url.tooLong': 'слишком длинное значение',
 
   'object.q': 'q',
   'object.p': 'p',
   'object.qp': 'qp',
   'object.axisN': 'ось n кватерниона q',
+  'object.axisM': 'ось m кватерниона p',
   'object.cylinder': 'цилиндр вокруг n',
   'object.trace': 'след qp',
   'object.path': 'весь эллипс',
@@ -49,6 +65,20 @@ export const ru: Messages = {
   'control.speed': 'Скорость, градусов в секунду',
   'control.show': 'Показать',
   'control.clearTrace': 'Стереть след',
+  'control.presets': 'Готовые примеры',
+  'control.presetChoose': 'Выберите пример…',
+  'control.resetView': 'Вернуть вид',
+  'control.frame': 'Система координат',
+  'frame.world': 'Исходная',
+  'frame.q': 'Система q',
+  'frame.p': 'Система p',
+  'preset.example': 'Пример из статьи (§7)',
+  'preset.ij': 'q вдоль i, p вдоль j',
+  'preset.parallel': 'Параллельные оси',
+  'preset.antiparallel': 'Противоположные оси',
+  'preset.perpendicular': 'Перпендикулярные оси',
+  'preset.qOne': 'q = 1',
+  'preset.pMinusOne': 'p = −1',
   'control.reset': 'Сбросить',
 
   'error.notNumber': '«{value}» — не число. Введите угол в градусах, например 45.',
@@ -62,20 +92,5 @@ export const ru: Messages = {
   'readout.q': 'q = cos φ + n sin φ',
   'readout.p': 'p = cos θ + m sin θ',
   'readout.qp': 'qp',
-  'readout.radius': 'радиус цилиндра |vec p⊥n|',
-  'readout.distance': 'расстояние от qp до оси n',
-  'readout.invariant': 'равны при любом φ',
   'readout.angles': 'угол кватерниона φ = {phi}; угол поворота 2φ = {twoPhi}',
-
-  'left.try': 'Нажмите «пуск» или двигайте φ. Потом поменяйте ось q или угол θ кватерниона p.',
-  'left.notice':
-    'Красная стрелка qp не сходит с цилиндра вокруг зелёной оси: её расстояние до оси всё время равно радиусу, как бы ни менялся φ. Конец стрелки рисует на цилиндре эллипс, лежащий в плоскости через начало координат.',
-  'left.why':
-    'Умножение слева на q = cos φ + n sin φ поворачивает перпендикулярную к n часть p на +φ вокруг n (против часовой стрелки, если n смотрит на вас). Часть вдоль n и скалярная часть перемешиваются друг с другом, поэтому конец стрелки ещё и скользит вдоль цилиндра, но расстояние до оси измениться не может.',
-  'left.predict': 'Прежде чем нажать «пуск»: в какую сторону qp пойдёт вокруг цилиндра?',
-  'left.reveal': 'Показать ответ',
-  'left.answer':
-    'Против часовой стрелки, если смотреть с конца n, и на сам угол φ (а не 2φ). Запустите и посмотрите на след.',
-  'left.degenerateRadius':
-    'vec p лежит на оси q, поэтому цилиндр выродился в свою ось: qp движется вдоль этой прямой.',
 };

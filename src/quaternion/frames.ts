@@ -36,10 +36,16 @@ export interface SpecialFrame {
   readonly pOnAxis: boolean;
 }
 
-function conjugateBy(r: Quat, q: Quat): Quat {
+/**
+ * R q R⁻¹ for a unit R: q seen in the frame turned by R. The scalar part is kept and the vector
+ * part turned (6.13–6.15), so products commute with it: turn(R, ab) = turn(R, a) turn(R, b).
+ */
+export function turnQuat(r: Quat, q: Quat): Quat {
   const v = rotate(r, q);
   return { w: q.w, x: v.x, y: v.y, z: v.z };
 }
+
+const conjugateBy = turnQuat;
 
 function step(about: 'y' | 'x' | 'z', angle: number): FrameStep {
   const axis = about === 'y' ? Y_AXIS : about === 'x' ? X_AXIS : Z_AXIS;

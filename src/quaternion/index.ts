@@ -3,6 +3,7 @@
  * Convention: Hamilton (ij = k), w-first, mul(a, b) = ab. See DESIGN.md, Conventions.
  */
 export * from './angles';
+export * from './arcs';
 export * from './complex';
 export * from './derive';
 export * from './frames';

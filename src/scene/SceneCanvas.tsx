@@ -2,8 +2,9 @@ import { OrbitControls } from '@react-three/drei';
 import { Canvas, useFrame, useThree } from '@react-three/fiber';
 import { type ReactNode, useEffect } from 'react';
 import { Object3D } from 'three';
-import { setPhi, useStore } from '../state/store';
+import { advancePlaying, useStore } from '../state/store';
 import { PALETTE } from './palette';
+import { registerView } from './view';
 
 // z is up in every 3D view (DESIGN.md, Conventions). Set before any object is made.
 Object3D.DEFAULT_UP.set(0, 0, 1);
@@ -18,10 +19,23 @@ function InvalidateOnStoreChange() {
 /** Advances the playing angle by speed × elapsed time, so playback is frame-rate independent. */
 function Player() {
   useFrame((_, delta) => {
-    const s = useStore.getState();
     // A long pause (a background tab) must not make the angle jump by a large step.
-    if (s.playing) setPhi(s.phi + s.speed * Math.min(delta, 0.1));
+    advancePlaying(Math.min(delta, 0.1));
   });
+  return null;
+}
+
+/** Hands the orbit controls to the view registry, for "reset view" and drag handles. */
+function RegisterView() {
+  const controls = useThree((s) => s.controls) as unknown as {
+    enabled: boolean;
+    reset(): void;
+  } | null;
+  const invalidate = useThree((s) => s.invalidate);
+  useEffect(() => {
+    registerView(controls, invalidate);
+    return () => registerView(null, null);
+  }, [controls, invalidate]);
   return null;
 }
 
@@ -52,7 +66,7 @@ interface SceneCanvasProps {
  * frame while an angle plays. MSAA is off: in software WebGL it costs 3–5× the frame rate.
  */
 export function SceneCanvas({ children, label, fallback }: SceneCanvasProps) {
-  const playing = useStore((s) => s.playing);
+  const playing = useStore((s) => s.playing.phi || s.playing.theta);
   return (
     <Canvas
       frameloop={playing ? 'always' : 'demand'}
@@ -67,6 +81,7 @@ export function SceneCanvas({ children, label, fallback }: SceneCanvasProps) {
       <ambientLight intensity={1.4} />
       <directionalLight position={[3, -2, 5]} intensity={1.6} />
       <OrbitControls makeDefault enableDamping={false} minDistance={1.5} maxDistance={12} />
+      <RegisterView />
       <InvalidateOnStoreChange />
       <Player />
       <ReadyMarker />

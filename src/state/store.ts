@@ -3,31 +3,74 @@
  * is derived from them by `derive` in src/quaternion (see derived.ts).
  */
 import { create } from 'zustand';
-import type { Lang } from '../i18n';
-import { type AngleRange, extendRange, startRange, type Vec3, wrapAngle } from '../quaternion';
+import type { Lang, MessageKey } from '../i18n';
+import {
+  type AngleRange,
+  type Complex,
+  extendRange,
+  startRange,
+  type Vec3,
+  wrapAngle,
+} from '../quaternion';
 import {
   DEFAULT_M,
   DEFAULT_N,
   DEFAULT_PHI,
   DEFAULT_SPEED,
   DEFAULT_THETA,
+  DEFAULT_Z1,
+  DEFAULT_Z2,
   MAX_SPEED,
   MIN_SPEED,
 } from './defaults';
 import { checkAxis } from './inputs';
 
-export const CHAPTER_IDS = ['left'] as const;
+/** The chapters, in the article's order. */
+export const CHAPTER_IDS = [
+  'complex',
+  'algebra',
+  'left',
+  'right',
+  'reciprocity',
+  'frames',
+  'planes',
+  'rotation',
+  'unit',
+  'matrices',
+  'example',
+] as const;
 export type ChapterId = (typeof CHAPTER_IDS)[number];
 
-/** Objects a person can show or hide. */
-export const TOGGLE_IDS = ['cylinder', 'trace', 'path', 'axes', 'labels'] as const;
+/** Objects a person can show or hide. Each chapter offers the ones it draws. */
+export const TOGGLE_IDS = [
+  'cylinder',
+  'cylinderM',
+  'trace',
+  'path',
+  'sphere',
+  'arcs',
+  'cone',
+  'compare',
+  'axes',
+  'labels',
+] as const;
 export type ToggleId = (typeof TOGGLE_IDS)[number];
 export type Toggles = { readonly [K in ToggleId]: boolean };
+
+/** The angles that can play. */
+export const ANGLE_IDS = ['phi', 'theta'] as const;
+export type AngleId = (typeof ANGLE_IDS)[number];
+
+/** Which frame the 3D scene and the tables are shown in (DESIGN.md geometry 5). */
+export const FRAME_IDS = ['world', 'q', 'p'] as const;
+export type FrameId = (typeof FRAME_IDS)[number];
 
 /** A parameter of the link that could not be used, and why. */
 export interface UrlIssue {
   readonly param: string;
-  readonly reason: string;
+  /** Why it was ignored, as a message key (both languages say it). */
+  readonly reason: MessageKey;
+  readonly vars?: Readonly<Record<string, string>>;
 }
 
 export interface Choices {
@@ -39,23 +82,42 @@ export interface Choices {
   /** p = cos θ + m sin θ; m is kept as a unit vector. */
   readonly m: Vec3;
   readonly theta: number;
-  readonly playing: boolean;
-  /** Playback speed of φ, radians per second. */
+  /** Which angles are playing. */
+  readonly playing: { readonly [A in AngleId]: boolean };
+  /** Playback speed, radians per second. */
   readonly speed: number;
   readonly show: Toggles;
+  /** The frame the scene is shown in. */
+  readonly frame: FrameId;
+  /** Special-frames chapter: how many of the three turns are made (0–3). */
+  readonly frameStep: number;
+  /** Rotation chapter: 0 shows q p q⁻¹ at once; 1 and 2 show the two steps p → pq⁻¹ → q(pq⁻¹). */
+  readonly conjStep: number;
+  /** Unit-quaternion chapter: show −q beside q. */
+  readonly negate: boolean;
+  /** Complex-numbers chapter: the two factors. */
+  readonly z1: Complex;
+  readonly z2: Complex;
 }
 
 export interface AppState extends Choices {
-  /** The angles φ has visited since the trace was last cleared (the trace of qp). */
-  readonly leftTrace: AngleRange;
+  /** The values φ has taken since its trace was last cleared (its trace depends on n, m, θ). */
+  readonly phiTrace: AngleRange;
+  /** The values θ has taken since its trace was last cleared (its trace depends on n, φ, m). */
+  readonly thetaTrace: AngleRange;
   /** What the link asked for that could not be used. */
   readonly urlIssues: readonly UrlIssue[];
 }
 
 export const DEFAULT_TOGGLES: Toggles = {
   cylinder: true,
+  cylinderM: true,
   trace: true,
   path: true,
+  sphere: true,
+  arcs: true,
+  cone: true,
+  compare: false,
   axes: true,
   labels: true,
 };
@@ -68,49 +130,141 @@ export function defaultChoices(lang: Lang): Choices {
     phi: DEFAULT_PHI,
     m: DEFAULT_M,
     theta: DEFAULT_THETA,
-    playing: false,
+    playing: { phi: false, theta: false },
     speed: DEFAULT_SPEED,
     show: DEFAULT_TOGGLES,
+    frame: 'world',
+    frameStep: 0,
+    conjStep: 0,
+    negate: false,
+    z1: DEFAULT_Z1,
+    z2: DEFAULT_Z2,
+  };
+}
+
+/** The choices alone, without traces or notices: what the URL carries. */
+export function choicesOf(s: Choices): Choices {
+  const {
+    chapter,
+    lang,
+    n,
+    phi,
+    m,
+    theta,
+    playing,
+    speed,
+    show,
+    frame,
+    frameStep,
+    conjStep,
+    negate,
+    z1,
+    z2,
+  } = s;
+  return {
+    chapter,
+    lang,
+    n,
+    phi,
+    m,
+    theta,
+    playing,
+    speed,
+    show,
+    frame,
+    frameStep,
+    conjStep,
+    negate,
+    z1,
+    z2,
   };
 }
 
 export const useStore = create<AppState>()(() => ({
   ...defaultChoices('en'),
-  leftTrace: startRange(DEFAULT_PHI),
+  phiTrace: startRange(DEFAULT_PHI),
+  thetaTrace: startRange(DEFAULT_THETA),
   urlIssues: [],
 }));
 
 const set = useStore.setState;
 const get = useStore.getState;
 
-/** Replaces all choices at once (from a link or a reset); the trace starts afresh. */
-export function applyChoices(choices: Choices, urlIssues: readonly UrlIssue[] = []): void {
-  set({ ...choices, leftTrace: startRange(choices.phi), urlIssues });
+/** Fresh traces for the current angles. */
+function freshTraces(s: Pick<Choices, 'phi' | 'theta'>) {
+  return { phiTrace: startRange(s.phi), thetaTrace: startRange(s.theta) };
 }
 
-/** Sets φ (any finite angle; it wraps into (−π, π]) and extends the trace. */
+/** Replaces all choices at once (from a link, a preset or a reset); the traces start afresh. */
+export function applyChoices(choices: Choices, urlIssues: readonly UrlIssue[] = []): void {
+  set({ ...choices, ...freshTraces(choices), urlIssues });
+}
+
+/** Applies some choices over the current ones (a preset, the worked example). */
+export function patchChoices(patch: Partial<Choices>): void {
+  const next = { ...get(), ...patch };
+  set({ ...patch, ...freshTraces(next) });
+}
+
+/** Sets φ (any finite angle; it wraps into (−π, π]); the θ trace depends on q and restarts. */
 export function setPhi(phi: number): void {
   if (!Number.isFinite(phi)) return;
   const wrapped = wrapAngle(phi);
-  set({ phi: wrapped, leftTrace: extendRange(get().leftTrace, wrapped) });
+  const s = get();
+  set({
+    phi: wrapped,
+    phiTrace: extendRange(s.phiTrace, wrapped),
+    thetaTrace: startRange(s.theta),
+  });
 }
 
-/** Sets θ; the ellipse changes with p, so the trace starts afresh. */
+/** Sets θ; the φ trace depends on p and restarts. */
 export function setTheta(theta: number): void {
   if (!Number.isFinite(theta)) return;
-  set({ theta: wrapAngle(theta), leftTrace: startRange(get().phi) });
+  const wrapped = wrapAngle(theta);
+  const s = get();
+  set({
+    theta: wrapped,
+    thetaTrace: extendRange(s.thetaTrace, wrapped),
+    phiTrace: startRange(s.phi),
+  });
+}
+
+/** Sets an angle by its id. */
+export function setAngle(id: AngleId, value: number): void {
+  if (id === 'phi') setPhi(value);
+  else setTheta(value);
+}
+
+/** Advances both playing angles by speed × dt in one store update. */
+export function advancePlaying(dt: number): void {
+  const s = get();
+  if (!(dt > 0) || !Number.isFinite(dt)) return;
+  const step = s.speed * dt;
+  if (s.playing.phi && s.playing.theta) {
+    const phi = wrapAngle(s.phi + step);
+    const theta = wrapAngle(s.theta + step);
+    // Both move: each trace is a curve of one angle only, so both restart.
+    set({ phi, theta, phiTrace: startRange(phi), thetaTrace: startRange(theta) });
+  } else if (s.playing.phi) setPhi(s.phi + step);
+  else if (s.playing.theta) setTheta(s.theta + step);
 }
 
 /** Sets an axis. A zero or non-finite vector is refused (returns false) and changes nothing. */
 export function setAxis(which: 'n' | 'm', axis: Vec3): boolean {
   const checked = checkAxis(axis);
   if (!checked.ok) return false;
-  set({ [which]: checked.value, leftTrace: startRange(get().phi) });
+  set({ [which]: checked.value, ...freshTraces(get()) });
   return true;
 }
 
-export function setPlaying(playing: boolean): void {
-  set({ playing });
+export function setPlaying(id: AngleId, on: boolean): void {
+  set({ playing: { ...get().playing, [id]: on } });
+}
+
+/** Stops every angle. */
+export function stopAll(): void {
+  set({ playing: { phi: false, theta: false } });
 }
 
 export function setSpeed(speed: number): void {
@@ -130,8 +284,34 @@ export function setChapter(chapter: ChapterId): void {
   set({ chapter });
 }
 
-export function clearTrace(): void {
-  set({ leftTrace: startRange(get().phi) });
+export function setFrame(frame: FrameId): void {
+  set({ frame });
+}
+
+/** Special-frames chapter: 0 (world) to 3 (all three turns made). */
+export function setFrameStep(step: number): void {
+  if (!Number.isInteger(step)) return;
+  set({ frameStep: Math.min(3, Math.max(0, step)) });
+}
+
+/** Rotation chapter: 0 (direct), 1 (p q⁻¹), 2 (q(p q⁻¹)). */
+export function setConjStep(step: number): void {
+  if (!Number.isInteger(step)) return;
+  set({ conjStep: Math.min(2, Math.max(0, step)) });
+}
+
+export function setNegate(negate: boolean): void {
+  set({ negate });
+}
+
+/** Complex chapter: sets a factor; non-finite parts are refused. */
+export function setComplex(which: 'z1' | 'z2', z: Complex): void {
+  if (!Number.isFinite(z.re) || !Number.isFinite(z.im)) return;
+  set({ [which]: z });
+}
+
+export function clearTraces(): void {
+  set(freshTraces(get()));
 }
 
 export function dismissUrlIssues(): void {

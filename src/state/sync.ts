@@ -4,14 +4,7 @@
  * at most a few times a second. The language is also remembered across visits.
  */
 import { browserLang, isLang, type Lang } from '../i18n';
-import {
-  type AppState,
-  applyChoices,
-  type Choices,
-  DEFAULT_TOGGLES,
-  defaultChoices,
-  useStore,
-} from './store';
+import { applyChoices, choicesOf, DEFAULT_TOGGLES, defaultChoices, useStore } from './store';
 import { parseUrl, serializeUrl } from './url';
 
 const LANG_KEY = 'quaternion-geometry.lang';
@@ -32,11 +25,6 @@ function rememberLang(lang: Lang): void {
   } catch {
     // Nothing to do: the language then simply is not remembered.
   }
-}
-
-function choicesOf(s: AppState): Choices {
-  const { chapter, lang, n, phi, m, theta, playing, speed, show } = s;
-  return { chapter, lang, n, phi, m, theta, playing, speed, show };
 }
 
 /** Applies the current link to the store and starts writing the state back. Returns a stop function. */

@@ -3,14 +3,17 @@
  * that is malformed, out of range or hostile is ignored and named in `issues`, while every
  * other parameter still applies. See README, "URL parameters".
  */
-import { isLang, type Lang } from '../i18n';
-import { degToRad, radToDeg, type Vec3, wrapAngle } from '../quaternion';
+import { isLang, type Lang, type MessageKey } from '../i18n';
+import { degToRad, fromPolarComplex, radToDeg, type Vec3, wrapAngle } from '../quaternion';
 import { MAX_SPEED, MIN_SPEED } from './defaults';
 import { parseAxis, parseNumber } from './inputs';
 import {
+  ANGLE_IDS,
+  type AngleId,
   CHAPTER_IDS,
-  type ChapterId,
   type Choices,
+  DEFAULT_TOGGLES,
+  FRAME_IDS,
   TOGGLE_IDS,
   type ToggleId,
   type UrlIssue,
@@ -21,9 +24,104 @@ export const URL_VERSION = '1';
 const MAX_VALUE_LENGTH = 200;
 /** Parameters past this many are not read. */
 const MAX_PARAMS = 40;
+/** Largest modulus of a complex factor in the complex-numbers chapter. */
+export const MAX_MODULUS = 3;
 
-const KNOWN = ['v', 'ch', 'lang', 'phi', 'n', 'theta', 'm', 'speed', 'play', 'hide'] as const;
-type Known = (typeof KNOWN)[number];
+type Values = { -readonly [K in keyof Choices]?: Choices[K] } & {
+  hide?: ToggleId[];
+  reveal?: ToggleId[];
+};
+type Reading =
+  | { readonly ok: true; readonly apply: (v: Values) => void }
+  | {
+      readonly ok: false;
+      readonly reason: MessageKey;
+      readonly vars?: Readonly<Record<string, string>>;
+    };
+
+const ok = (apply: (v: Values) => void): Reading => ({ ok: true, apply });
+const bad = (reason: MessageKey, vars?: Readonly<Record<string, string>>): Reading =>
+  vars ? { ok: false, reason, vars } : { ok: false, reason };
+
+function oneOf<T extends string>(list: readonly T[], raw: string): raw is T {
+  return (list as readonly string[]).includes(raw);
+}
+
+function readAngle(raw: string, apply: (v: Values, rad: number) => void): Reading {
+  const parsed = parseNumber(raw);
+  if (!parsed.ok) return bad('url.notDegrees');
+  const rad = wrapAngle(degToRad(parsed.value));
+  return ok((v) => apply(v, rad));
+}
+
+function readAxis(raw: string, apply: (v: Values, axis: Vec3) => void): Reading {
+  const parsed = parseAxis(raw);
+  if (!parsed.ok) return bad(parsed.error === 'error.axisZero' ? 'url.zeroAxis' : 'url.notAxis');
+  return ok((v) => apply(v, parsed.value));
+}
+
+function readInteger(raw: string, max: number, apply: (v: Values, k: number) => void): Reading {
+  if (!/^\d$/.test(raw) || Number(raw) > max)
+    return bad('url.outOfRange', { min: '0', max: String(max) });
+  return ok((v) => apply(v, Number(raw)));
+}
+
+function readComplex(raw: string, apply: (v: Values, r: number, deg: number) => void): Reading {
+  const parts = raw.split(',');
+  if (parts.length !== 2) return bad('url.notComplex');
+  const r = parseNumber(parts[0] ?? '');
+  const a = parseNumber(parts[1] ?? '');
+  if (!r.ok || !a.ok) return bad('url.notComplex');
+  if (r.value < 0 || r.value > MAX_MODULUS)
+    return bad('url.outOfRange', { min: '0', max: String(MAX_MODULUS) });
+  return ok((v) => apply(v, r.value, a.value));
+}
+
+function readToggles(raw: string, apply: (v: Values, ids: ToggleId[]) => void): Reading {
+  const ids = raw.split(',').filter((s) => s.length > 0);
+  if (!ids.every((id) => oneOf(TOGGLE_IDS, id))) return bad('url.unknownObject');
+  return ok((v) => apply(v, ids));
+}
+
+/** How each parameter is read. The order here is the order in which links are written. */
+const READERS = {
+  v: (raw: string) => (raw === URL_VERSION ? ok(() => {}) : bad('url.unknownVersion')),
+  ch: (raw: string) =>
+    oneOf(CHAPTER_IDS, raw) ? ok((v) => (v.chapter = raw)) : bad('url.unknownChapter'),
+  lang: (raw: string) => (isLang(raw) ? ok((v) => (v.lang = raw)) : bad('url.unknownLanguage')),
+  phi: (raw: string) => readAngle(raw, (v, rad) => (v.phi = rad)),
+  n: (raw: string) => readAxis(raw, (v, axis) => (v.n = axis)),
+  theta: (raw: string) => readAngle(raw, (v, rad) => (v.theta = rad)),
+  m: (raw: string) => readAxis(raw, (v, axis) => (v.m = axis)),
+  speed: (raw: string) => {
+    const parsed = parseNumber(raw);
+    if (!parsed.ok) return bad('url.notNumber');
+    const rad = degToRad(parsed.value);
+    const [min, max] = [radToDeg(MIN_SPEED), radToDeg(MAX_SPEED)].map((x) => String(Math.round(x)));
+    if (rad < MIN_SPEED || rad > MAX_SPEED)
+      return bad('url.outOfRange', { min: min ?? '', max: max ?? '' });
+    return ok((v) => (v.speed = rad));
+  },
+  play: (raw: string) => {
+    // "1" is kept as a short form for "phi", the angle most chapters play.
+    const ids = raw === '1' ? ['phi'] : raw === '0' ? [] : raw.split(',');
+    if (!ids.every((id) => oneOf(ANGLE_IDS, id))) return bad('url.unknownAngle');
+    return ok((v) => (v.playing = { phi: ids.includes('phi'), theta: ids.includes('theta') }));
+  },
+  frame: (raw: string) =>
+    oneOf(FRAME_IDS, raw) ? ok((v) => (v.frame = raw)) : bad('url.unknownFrame'),
+  step: (raw: string) => readInteger(raw, 3, (v, k) => (v.frameStep = k)),
+  cstep: (raw: string) => readInteger(raw, 2, (v, k) => (v.conjStep = k)),
+  neg: (raw: string) =>
+    raw === '1' || raw === '0' ? ok((v) => (v.negate = raw === '1')) : bad('url.notBoolean'),
+  z1: (raw: string) => readComplex(raw, (v, r, deg) => (v.z1 = fromPolarComplex(r, degToRad(deg)))),
+  z2: (raw: string) => readComplex(raw, (v, r, deg) => (v.z2 = fromPolarComplex(r, degToRad(deg)))),
+  hide: (raw: string) => readToggles(raw, (v, ids) => (v.hide = ids)),
+  show: (raw: string) => readToggles(raw, (v, ids) => (v.reveal = ids)),
+} satisfies Record<string, (raw: string) => Reading>;
+
+type Known = keyof typeof READERS;
+const KNOWN = Object.keys(READERS) as Known[];
 
 export interface ParsedUrl {
   /** The choices the link sets; parameters it lacks or that were ignored are absent. */
@@ -33,117 +131,55 @@ export interface ParsedUrl {
   readonly lang?: Lang;
 }
 
-function isKnown(name: string): name is Known {
-  return (KNOWN as readonly string[]).includes(name);
-}
-
-function isChapter(value: string): value is ChapterId {
-  return (CHAPTER_IDS as readonly string[]).includes(value);
-}
-
-function isToggle(value: string): value is ToggleId {
-  return (TOGGLE_IDS as readonly string[]).includes(value);
-}
-
-type Reading =
-  | { ok: true; apply: (v: Record<string, unknown>) => void }
-  | { ok: false; reason: string };
-
-function readParam(name: Known, raw: string): Reading {
-  const bad = (reason: string): Reading => ({ ok: false, reason });
-  switch (name) {
-    case 'v':
-      return raw === URL_VERSION ? { ok: true, apply: () => {} } : bad(`unknown version “${raw}”`);
-    case 'ch':
-      return isChapter(raw)
-        ? { ok: true, apply: (v) => (v.chapter = raw) }
-        : bad('unknown chapter');
-    case 'lang':
-      return isLang(raw) ? { ok: true, apply: (v) => (v.lang = raw) } : bad('unknown language');
-    case 'phi':
-    case 'theta': {
-      const parsed = parseNumber(raw);
-      if (!parsed.ok) return bad('not a finite number of degrees');
-      const rad = wrapAngle(degToRad(parsed.value));
-      return { ok: true, apply: (v) => (v[name] = rad) };
-    }
-    case 'n':
-    case 'm': {
-      const parsed = parseAxis(raw);
-      if (!parsed.ok)
-        return bad(
-          parsed.error === 'error.axisZero'
-            ? 'the zero axis has no direction'
-            : 'not three finite numbers',
-        );
-      return { ok: true, apply: (v) => (v[name] = parsed.value) };
-    }
-    case 'speed': {
-      const parsed = parseNumber(raw);
-      if (!parsed.ok) return bad('not a number');
-      const rad = degToRad(parsed.value);
-      if (rad < MIN_SPEED || rad > MAX_SPEED)
-        return bad(`out of range (${radToDeg(MIN_SPEED)}–${radToDeg(MAX_SPEED)})`);
-      return { ok: true, apply: (v) => (v.speed = rad) };
-    }
-    case 'play':
-      return raw === '1' || raw === '0'
-        ? { ok: true, apply: (v) => (v.playing = raw === '1') }
-        : bad('must be 0 or 1');
-    case 'hide': {
-      const ids = raw.split(',').filter((s) => s.length > 0);
-      if (!ids.every(isToggle)) return bad('unknown object');
-      return { ok: true, apply: (v) => (v.hide = ids) };
-    }
-  }
-}
-
 /**
- * Reads a query string (with or without the leading "?"). Never throws. The hidden objects
- * come back as `values.show` merged over `baseShow`.
+ * Reads a query string (with or without the leading "?"). Never throws. `hide` and `show`
+ * come back as `values.show`, applied over `baseShow`.
  */
 export function parseUrl(search: string, baseShow: Choices['show']): ParsedUrl {
   const issues: UrlIssue[] = [];
-  const values: Record<string, unknown> = {};
-  let params: URLSearchParams;
-  try {
-    params = new URLSearchParams(search.startsWith('?') ? search.slice(1) : search);
-  } catch {
-    return { values: {}, issues: [{ param: '?', reason: 'unreadable' }] };
-  }
+  const values: Values = {};
+  const params = new URLSearchParams(search.startsWith('?') ? search.slice(1) : search);
   const seen = new Set<string>();
   let count = 0;
   for (const [name, raw] of params) {
     count += 1;
     if (count > MAX_PARAMS) {
-      issues.push({ param: '…', reason: `more than ${MAX_PARAMS} parameters` });
+      issues.push({ param: '…', reason: 'url.tooMany', vars: { max: String(MAX_PARAMS) } });
       break;
     }
     const label = name.length > 24 ? `${name.slice(0, 24)}…` : name;
-    if (!isKnown(name)) {
-      issues.push({ param: label, reason: 'unknown parameter' });
-      continue;
+    if (!oneOf(KNOWN, name)) {
+      issues.push({ param: label, reason: 'url.unknownParam' });
+    } else if (seen.has(name)) {
+      issues.push({ param: name, reason: 'url.duplicate' });
+    } else if (raw.length > MAX_VALUE_LENGTH) {
+      seen.add(name);
+      issues.push({ param: name, reason: 'url.tooLong' });
+    } else {
+      seen.add(name);
+      const reading = READERS[name](raw);
+      if (reading.ok) reading.apply(values);
+      else
+        issues.push({
+          param: name,
+          reason: reading.reason,
+          ...(reading.vars ? { vars: reading.vars } : {}),
+        });
     }
-    if (seen.has(name)) {
-      issues.push({ param: name, reason: 'given more than once; the first was used' });
-      continue;
-    }
-    seen.add(name);
-    if (raw.length > MAX_VALUE_LENGTH) {
-      issues.push({ param: name, reason: 'value too long' });
-      continue;
-    }
-    const reading = readParam(name, raw);
-    if (reading.ok) reading.apply(values);
-    else issues.push({ param: name, reason: reading.reason });
   }
-  const { hide, ...rest } = values as Record<string, unknown> & { hide?: ToggleId[] };
-  if (hide) {
-    const show = { ...baseShow };
-    for (const id of TOGGLE_IDS) show[id] = !hide.includes(id);
-    (rest as Record<string, unknown>).show = show;
-  }
-  const result = rest as Partial<Choices>;
+  const { hide, reveal, ...rest } = values;
+  const result: Partial<Choices> =
+    hide || reveal
+      ? {
+          ...rest,
+          show: Object.fromEntries(
+            TOGGLE_IDS.map((id) => [
+              id,
+              reveal?.includes(id) ? true : hide?.includes(id) ? false : baseShow[id],
+            ]),
+          ) as Choices['show'],
+        }
+      : rest;
   return result.lang ? { values: result, issues, lang: result.lang } : { values: result, issues };
 }
 
@@ -156,7 +192,11 @@ function formatAxis(v: Vec3): string {
   return [v.x, v.y, v.z].map((c) => formatNumber(c, 6)).join(',');
 }
 
-/** Writes the choices as a query string (without "?"), every value explicit but the defaults of toggles. */
+function formatComplex(z: Choices['z1']): string {
+  return `${formatNumber(Math.hypot(z.re, z.im), 6)},${formatNumber(radToDeg(Math.atan2(z.im, z.re)), 4)}`;
+}
+
+/** Writes the choices as a query string (without "?"). Values equal to a neutral default are left out. */
 export function serializeUrl(c: Choices): string {
   const params = new URLSearchParams();
   params.set('v', URL_VERSION);
@@ -167,9 +207,22 @@ export function serializeUrl(c: Choices): string {
   params.set('theta', formatNumber(radToDeg(c.theta), 4));
   params.set('m', formatAxis(c.m));
   params.set('speed', formatNumber(radToDeg(c.speed), 3));
-  if (c.playing) params.set('play', '1');
-  const hidden = TOGGLE_IDS.filter((id) => !c.show[id]);
+  const playing = ANGLE_IDS.filter((id: AngleId) => c.playing[id]);
+  if (playing.length > 0) params.set('play', playing.join(','));
+  if (c.frame !== 'world') params.set('frame', c.frame);
+  if (c.frameStep !== 0) params.set('step', String(c.frameStep));
+  if (c.conjStep !== 0) params.set('cstep', String(c.conjStep));
+  if (c.negate) params.set('neg', '1');
+  if (c.chapter === 'complex') {
+    params.set('z1', formatComplex(c.z1));
+    params.set('z2', formatComplex(c.z2));
+  }
+  // Objects are written relative to the defaults: hidden ones that are shown by default, and
+  // shown ones that are hidden by default.
+  const hidden = TOGGLE_IDS.filter((id) => !c.show[id] && DEFAULT_TOGGLES[id]);
+  const shown = TOGGLE_IDS.filter((id) => c.show[id] && !DEFAULT_TOGGLES[id]);
   if (hidden.length > 0) params.set('hide', hidden.join(','));
+  if (shown.length > 0) params.set('show', shown.join(','));
   // Commas are safe in a query and keep links readable.
   return params.toString().replace(/%2C/g, ',');
 }

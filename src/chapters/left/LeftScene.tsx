@@ -1,9 +1,12 @@
 import { useT } from '../../components/useT';
 import { dot, leftActionTraceInto, vectorPart } from '../../quaternion';
 import { Arrow } from '../../scene/Arrow';
+import { AxisHandle } from '../../scene/AxisHandle';
 import { AxisLine } from '../../scene/AxisLine';
 import { CoordinateAxes } from '../../scene/CoordinateAxes';
 import { Cylinder } from '../../scene/Cylinder';
+import { FrameGroup } from '../../scene/FrameGroup';
+import { chosenFrame } from '../../scene/framePick';
 import { PALETTE } from '../../scene/palette';
 import { TraceLine } from '../../scene/TraceLine';
 import { useStore } from '../../state/store';
@@ -19,7 +22,7 @@ export function LeftScene() {
   const t = useT();
   const show = useStore((s) => s.show);
   return (
-    <>
+    <FrameGroup pick={chosenFrame}>
       <CoordinateAxes visible={show.axes} />
       <AxisLine
         color={PALETTE.q}
@@ -53,7 +56,7 @@ export function LeftScene() {
         width={3}
         visible={show.trace}
         fill={(points, d, s) => {
-          const { from, to } = s.leftTrace;
+          const { from, to } = s.phiTrace;
           const count = Math.max(2, Math.ceil(((to - from) / (2 * Math.PI)) * PATH_SAMPLES) + 1);
           if (to - from < 1e-9) return 0;
           leftActionTraceInto(points, d.n, d.p, from, to, count);
@@ -63,6 +66,8 @@ export function LeftScene() {
       <Arrow color={PALETTE.q} label={t('object.q')} pick={(d) => vectorPart(d.q)} />
       <Arrow color={PALETTE.p} label={t('object.p')} pick={(d) => vectorPart(d.p)} />
       <Arrow color={PALETTE.product} label={t('object.qp')} pick={(d) => vectorPart(d.qp)} />
-    </>
+      <AxisHandle which="n" color={PALETTE.q} label={t('object.axisN')} pick={(d) => d.n} />
+      <AxisHandle which="m" color={PALETTE.p} label={t('object.axisM')} pick={(d) => d.m} />
+    </FrameGroup>
   );
 }

@@ -1,0 +1,133 @@
+/**
+ * `npm run bench -- --only first-frame`: time from navigation start to the first WebGL frame.
+ * DESIGN.md, Budgets: first frame drawn within 1 s of the page loading, served locally, in
+ * headless Chromium. Median of 5 loads, each in a fresh browser context (empty cache, no
+ * storage, no service worker), so every load is a first visit.
+ *
+ * The app sets <html data-ready="true"> right after its first WebGL frame. A MutationObserver,
+ * installed by an init script before any page script runs, stamps performance.now() the moment
+ * that attribute flips; performance.now() counts from the navigation's time origin, so the stamp
+ * is the time from navigation start. Navigation Timing figures are printed beside it to show
+ * where the time goes (network, parsing, scripts, first paint).
+ * Exits 1 when the budget is missed, 2 when it could not measure.
+ */
+import { loadavg } from 'node:os';
+import {
+  buildApp,
+  CannotMeasure,
+  launchChromium,
+  newContext,
+  openReady,
+  runStep,
+  serve,
+  VIEWPORT,
+} from './browser';
+import { median, printTable, writeResults } from './harness';
+
+const BUDGET_MS = 1000;
+const RUNS = 5;
+
+interface Load {
+  /** Navigation start → data-ready="true", ms. */
+  readonly readyMs: number;
+  readonly responseEndMs: number;
+  readonly domContentLoadedMs: number;
+  readonly loadEventEndMs: number;
+  readonly firstContentfulPaintMs: number | null;
+}
+
+/** Runs in the page before its own scripts: stamps the moment data-ready becomes "true". */
+function stampReady(): void {
+  const observer = new MutationObserver(() => {
+    if (document.documentElement?.dataset.ready !== 'true') return;
+    (window as unknown as { __benchReadyAt: number }).__benchReadyAt = performance.now();
+    observer.disconnect();
+  });
+  // Init scripts run before <html> exists, so the document is watched (subtree) instead.
+  observer.observe(document, { attributes: true, attributeFilter: ['data-ready'], subtree: true });
+}
+
+/** Reads the stamp and the Navigation Timing entry once the page is ready. */
+function readTimings() {
+  const nav = performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming;
+  const fcp = performance.getEntriesByName('first-contentful-paint')[0];
+  return {
+    readyMs: (window as unknown as { __benchReadyAt?: number }).__benchReadyAt ?? Number.NaN,
+    responseEndMs: nav.responseEnd,
+    domContentLoadedMs: nav.domContentLoadedEventEnd,
+    loadEventEndMs: nav.loadEventEnd,
+    firstContentfulPaintMs: fcp ? fcp.startTime : null,
+  };
+}
+
+async function main(): Promise<boolean> {
+  const site = await serve(buildApp());
+  const browser = await launchChromium();
+  const loads: Load[] = [];
+  try {
+    for (let run = 0; run < RUNS; run++) {
+      const context = await newContext(browser);
+      await context.addInitScript(stampReady);
+      const page = await context.newPage();
+      await openReady(page, site.url);
+      // `load` may come after the first frame; wait for it so that loadEventEnd is filled in.
+      await page.waitForFunction(() => performance.getEntriesByType('navigation')[0]?.duration);
+      const load = await page.evaluate(readTimings);
+      if (!Number.isFinite(load.readyMs)) throw new CannotMeasure('data-ready was never stamped');
+      loads.push(load);
+      await context.close();
+    }
+  } finally {
+    await browser.close();
+    await site.close();
+  }
+
+  const readies = loads.map((l) => l.readyMs);
+  const medianMs = median(readies);
+  const met = medianMs <= BUDGET_MS;
+  const ms = (v: number | null) => (v === null ? '–' : v.toFixed(0));
+  console.log(`${site.url} at ${VIEWPORT.width}×${VIEWPORT.height}, ${RUNS} fresh contexts (ms)`);
+  printTable(
+    ['run', 'response end', 'DOMContentLoaded', 'first paint', 'load end', 'first frame'],
+    loads.map((l, i) => [
+      `#${i + 1}`,
+      ms(l.responseEndMs),
+      ms(l.domContentLoadedMs),
+      ms(l.firstContentfulPaintMs),
+      ms(l.loadEventEndMs),
+      ms(l.readyMs),
+    ]),
+  );
+  console.log('');
+  printTable(
+    ['figure', 'median ms', 'min ms', 'max ms', 'budget', 'result'],
+    [
+      [
+        'first frame',
+        ms(medianMs),
+        ms(Math.min(...readies)),
+        ms(Math.max(...readies)),
+        `≤ ${BUDGET_MS} ms (median)`,
+        met ? 'PASS' : 'FAIL',
+      ],
+    ],
+  );
+  const file = writeResults('first-frame', {
+    bench: 'first-frame',
+    date: new Date().toISOString(),
+    viewport: VIEWPORT,
+    loadAverage: loadavg(),
+    runs: loads,
+    medianMs,
+    budgetMs: BUDGET_MS,
+    pass: met,
+  });
+  console.log(
+    `\nWrote ${file} (load average ${loadavg()
+      .map((l) => l.toFixed(2))
+      .join(' ')})`,
+  );
+  return met;
+}
+
+runStep('first-frame', main);

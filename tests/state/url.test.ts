@@ -1,0 +1,139 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { degToRad, normalizeVec3, vec3 } from '../../src/quaternion';
+import { type Choices, DEFAULT_TOGGLES, defaultChoices } from '../../src/state/store';
+import { parseUrl, serializeUrl } from '../../src/state/url';
+
+const base = defaultChoices('en');
+
+describe('parseUrl', () => {
+  it('reads a complete version-1 link', () => {
+    const { values, issues, lang } = parseUrl(
+      '?v=1&ch=left&lang=ru&phi=70&n=-1,1,1&theta=90&m=1,2,3&speed=45&play=1&hide=path,axes&show=compare',
+      DEFAULT_TOGGLES,
+    );
+    expect(issues).toEqual([]);
+    expect(lang).toBe('ru');
+    expect(values.phi).toBeCloseTo(degToRad(70), 12);
+    expect(values.theta).toBeCloseTo(degToRad(90), 12);
+    expect(values.n?.x).toBeCloseTo(-1 / Math.sqrt(3), 12);
+    expect(values.m?.z).toBeCloseTo(3 / Math.sqrt(14), 12);
+    expect(values.speed).toBeCloseTo(degToRad(45), 12);
+    expect(values.playing).toEqual({ phi: true, theta: false });
+    expect(values.show).toEqual({ ...DEFAULT_TOGGLES, path: false, axes: false, compare: true });
+  });
+
+  it('wraps angles outside (−180°, 180°]', () => {
+    expect(parseUrl('phi=540', DEFAULT_TOGGLES).values.phi).toBeCloseTo(Math.PI, 12);
+    expect(parseUrl('phi=-190', DEFAULT_TOGGLES).values.phi).toBeCloseTo(degToRad(170), 12);
+  });
+
+  it('ignores each malformed value, names it, and keeps the rest', () => {
+    const { values, issues } = parseUrl(
+      'phi=abc&theta=30&n=0,0,0&m=1,x,2&lang=de&ch=nope&speed=1e999&play=yes&hide=sun',
+      DEFAULT_TOGGLES,
+    );
+    expect(values).toEqual({ theta: degToRad(30) });
+    expect(issues.map((i) => i.param).sort()).toEqual([
+      'ch',
+      'hide',
+      'lang',
+      'm',
+      'n',
+      'phi',
+      'play',
+      'speed',
+    ]);
+    expect(issues.find((i) => i.param === 'n')?.reason).toBe('url.zeroAxis');
+  });
+
+  it('reads the frame, the steps and the complex factors, and refuses them out of range', () => {
+    const good = parseUrl('frame=p&step=3&cstep=2&neg=1&z1=2,90&play=theta', DEFAULT_TOGGLES);
+    expect(good.issues).toEqual([]);
+    expect(good.values).toMatchObject({ frame: 'p', frameStep: 3, conjStep: 2, negate: true });
+    expect(good.values.playing).toEqual({ phi: false, theta: true });
+    expect(good.values.z1?.im).toBeCloseTo(2, 12);
+    const badOnes = parseUrl('frame=x&step=4&cstep=-1&neg=2&z1=9,0&z2=1&play=psi', DEFAULT_TOGGLES);
+    expect(badOnes.values).toEqual({});
+    expect(badOnes.issues.map((i) => i.param)).toEqual([
+      'frame',
+      'step',
+      'cstep',
+      'neg',
+      'z1',
+      'z2',
+      'play',
+    ]);
+  });
+
+  it('uses the first of duplicated parameters and says so', () => {
+    const { values, issues } = parseUrl('phi=10&phi=20', DEFAULT_TOGGLES);
+    expect(values.phi).toBeCloseTo(degToRad(10), 12);
+    expect(issues).toEqual([{ param: 'phi', reason: 'url.duplicate' }]);
+  });
+
+  it('names unknown parameters, such as one mangled by a mail client', () => {
+    const { issues } = parseUrl('phi%3D70&theta=10', DEFAULT_TOGGLES);
+    expect(issues).toEqual([{ param: 'phi=70', reason: 'url.unknownParam' }]);
+  });
+
+  it('survives a 100 KB link without reading its huge values', () => {
+    const huge = `theta=20&phi=${'9'.repeat(100_000)}`;
+    const { values, issues } = parseUrl(huge, DEFAULT_TOGGLES);
+    expect(values.theta).toBeCloseTo(degToRad(20), 12);
+    expect(issues).toEqual([{ param: 'phi', reason: 'url.tooLong' }]);
+  });
+
+  it('never throws and never yields a non-finite number, whatever the input', () => {
+    fc.assert(
+      fc.property(fc.string({ maxLength: 300 }), (text) => {
+        const { values } = parseUrl(text, DEFAULT_TOGGLES);
+        for (const value of [values.phi, values.theta, values.speed, values.n?.x, values.m?.y]) {
+          if (value !== undefined) expect(Number.isFinite(value)).toBe(true);
+        }
+      }),
+      { numRuns: 1000 },
+    );
+  });
+});
+
+describe('serializeUrl', () => {
+  it('round-trips the choices through parseUrl', () => {
+    const choices: Choices = {
+      ...base,
+      lang: 'ru',
+      phi: degToRad(-123.25),
+      theta: degToRad(12.5),
+      n: normalizeVec3(vec3(-1, 1, 1)),
+      m: normalizeVec3(vec3(1, 2, 3)),
+      playing: { phi: true, theta: true },
+      frame: 'q',
+      frameStep: 2,
+      conjStep: 1,
+      negate: true,
+      chapter: 'complex',
+      z1: { re: 0, im: 2 },
+      show: { ...DEFAULT_TOGGLES, trace: false },
+    };
+    const { values, issues } = parseUrl(serializeUrl(choices), DEFAULT_TOGGLES);
+    expect(issues).toEqual([]);
+    expect(values.lang).toBe('ru');
+    expect(values.phi).toBeCloseTo(choices.phi, 6);
+    expect(values.theta).toBeCloseTo(choices.theta, 6);
+    expect(values.n?.y).toBeCloseTo(choices.n.y, 6);
+    expect(values.m?.z).toBeCloseTo(choices.m.z, 6);
+    expect(values.playing).toEqual({ phi: true, theta: true });
+    expect(values.show).toEqual(choices.show);
+    expect(values.frame).toBe('q');
+    expect(values.frameStep).toBe(2);
+    expect(values.conjStep).toBe(1);
+    expect(values.negate).toBe(true);
+    expect(values.z1?.re).toBeCloseTo(0, 6);
+    expect(values.z1?.im).toBeCloseTo(2, 6);
+  });
+
+  it('writes a versioned, readable link', () => {
+    const text = serializeUrl({ ...base, phi: degToRad(70), n: vec3(0, 0, 1) });
+    expect(text).toMatch(/^v=1&ch=left&lang=en&phi=70&n=0,0,1&/);
+  });
+});
