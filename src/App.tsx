@@ -1,3 +1,4 @@
+import { useEffect } from 'react';
 import { chapterById } from './chapters/registry';
 import { ChapterNav } from './components/ChapterNav';
 import { ErrorBoundary } from './components/ErrorBoundary';
@@ -5,13 +6,17 @@ import { LanguageSwitch } from './components/LanguageSwitch';
 import { UrlNotice } from './components/UrlNotice';
 import { useT } from './components/useT';
 import { SceneCanvas } from './scene/SceneCanvas';
-import { resetChoices, useStore } from './state/store';
+import { useStore } from './state/store';
 
-/** The page: header with chapters and language, the figure, and the chapter's panel. */
+/**
+ * The page: header with chapters and language, the figure, and the chapter's panel. The one
+ * WebGL canvas stays mounted across chapters (a new context per chapter would leak); a 2D
+ * chapter only hides it.
+ */
 export function App() {
   const t = useT();
   const chapter = chapterById(useStore((s) => s.chapter));
-  const { Scene, Controls, Readouts, Text } = chapter;
+  const { Scene, Figure, Controls, Readouts, Text } = chapter;
   const chapterFailed = (error: Error, retry: () => void) => (
     <div className="chapter-error" role="alert">
       <p>{t('app.chapterError', { message: error.message })}</p>
@@ -20,6 +25,16 @@ export function App() {
       </button>
     </div>
   );
+
+  // A chapter without a 3D scene is ready as soon as it has painted.
+  useEffect(() => {
+    if (Scene) return;
+    const id = requestAnimationFrame(() => {
+      document.documentElement.dataset.ready = 'true';
+    });
+    return () => cancelAnimationFrame(id);
+  }, [Scene]);
+
   return (
     <div className="app">
       <header className="app-header">
@@ -27,38 +42,49 @@ export function App() {
           <h1>{t('app.title')}</h1>
           <p className="tagline">{t('app.tagline')}</p>
         </div>
-        <ChapterNav />
         <LanguageSwitch />
+        <ChapterNav />
       </header>
       <UrlNotice />
-      <main className="chapter" key={chapter.id}>
-        <ErrorBoundary fallback={chapterFailed}>
-          <section className="figure" aria-labelledby="chapter-title">
+      <main className="chapter" data-chapter={chapter.id}>
+        <section
+          className={Figure && Scene ? 'figure split' : 'figure'}
+          aria-labelledby="chapter-title"
+        >
+          <div className="scene-slot" hidden={!Scene}>
             <SceneCanvas
               label={t(chapter.sceneAlt)}
               fallback={<p className="no-webgl">{t('app.noWebgl')}</p>}
             >
-              <Scene />
+              <ErrorBoundary key={chapter.id} fallback={() => null}>
+                {Scene && <Scene />}
+              </ErrorBoundary>
             </SceneCanvas>
-          </section>
-          <aside className="panel">
+          </div>
+          {Figure && (
+            <div className="figure-slot">
+              <ErrorBoundary key={chapter.id} fallback={chapterFailed}>
+                <Figure />
+              </ErrorBoundary>
+            </div>
+          )}
+        </section>
+        <aside className="panel">
+          <ErrorBoundary key={chapter.id} fallback={chapterFailed}>
             <h2 id="chapter-title">
               {t(chapter.title)} <span className="cite">{t(chapter.cite)}</span>
             </h2>
             <section aria-label={t('app.controls')} className="controls">
               <Controls />
-              <button type="button" onClick={resetChoices}>
-                {t('control.reset')}
-              </button>
             </section>
-            <section aria-label={t('app.readouts')}>
+            <section aria-label={t('app.readouts')} className="readout-section">
               <Readouts />
             </section>
             <section aria-label={t('app.explanation')}>
               <Text />
             </section>
-          </aside>
-        </ErrorBoundary>
+          </ErrorBoundary>
+        </aside>
       </main>
     </div>
   );

@@ -1,0 +1,33 @@
+/** Building TeX for live formulas: numbers substituted and coloured by the object they belong to. */
+import type { Quat, Vec3 } from '../quaternion';
+import { formatNumber } from './format';
+
+/** A number in TeX, 4 decimals by default, with a proper minus. */
+export function texNumber(value: number, digits = 4): string {
+  return formatNumber(value, digits).replace('\u2212', '-');
+}
+
+/** \textcolor{color}{body}. */
+export function texColor(color: string, body: string): string {
+  return `\\textcolor{${color}}{${body}}`;
+}
+
+/** A quaternion w-first as TeX: 0.7660 - 0.1234i + … . */
+export function texQuat(q: Quat, digits = 4): string {
+  const term = (value: number, unit: string) => {
+    const text = texNumber(Math.abs(value), digits);
+    const sign = value < 0 && Number(text) !== 0 ? '-' : '+';
+    return ` ${sign} ${text}\\,${unit}`;
+  };
+  return `${texNumber(q.w, digits)}${term(q.x, 'i')}${term(q.y, 'j')}${term(q.z, 'k')}`;
+}
+
+/** A vector as a TeX column-free triple (x, y, z). */
+export function texVec(v: Vec3, digits = 3): string {
+  return `(${texNumber(v.x, digits)},\\ ${texNumber(v.y, digits)},\\ ${texNumber(v.z, digits)})`;
+}
+
+/** An angle in degrees as TeX. */
+export function texDegrees(rad: number, digits = 1): string {
+  return `${texNumber((rad * 180) / Math.PI, digits)}^\\circ`;
+}
