@@ -1,6 +1,6 @@
 import type { ComponentType } from 'react';
 import type { MessageKey } from '../i18n';
-import type { ChapterId } from '../state/store';
+import type { AngleId, ChapterId } from '../state/store';
 
 /** A chapter names its figure, its controls, its readouts and its texts (STYLE.md). */
 export interface Chapter {
@@ -12,6 +12,8 @@ export interface Chapter {
   readonly cite: MessageKey;
   /** The text alternative of the figure: what it shows. */
   readonly sceneAlt: MessageKey;
+  /** The angle that Space plays and the arrow keys step (φ unless the chapter says otherwise). */
+  readonly mainAngle?: AngleId;
   /** The 3D scene, drawn inside the page's one canvas (absent for 2D chapters). */
   readonly Scene?: ComponentType;
   /** A DOM or SVG figure: beside the 3D scene, or alone when there is no Scene. */

@@ -1,8 +1,10 @@
 import { OrbitControls } from '@react-three/drei';
 import { Canvas, useFrame, useThree } from '@react-three/fiber';
 import { type ReactNode, useEffect } from 'react';
-import { Object3D } from 'three';
-import { advancePlaying, useStore } from '../state/store';
+import { type EventDispatcher, Object3D, Vector3 } from 'three';
+import type { Vec3 } from '../quaternion';
+import { advancePlaying, setCamera, useStore } from '../state/store';
+import { MAX_CAMERA_DISTANCE, MIN_CAMERA_DISTANCE } from '../state/url';
 import { PALETTE } from './palette';
 import { registerView } from './view';
 
@@ -16,6 +18,24 @@ function InvalidateOnStoreChange() {
   return null;
 }
 
+/** The narrowest horizontal field of view, degrees: a tall phone screen still shows the figure. */
+const MIN_HORIZONTAL_FOV = 44;
+const BASE_FOV = 38;
+
+/** Widens the vertical field of view on narrow canvases, so nothing is cut at the sides. */
+function ResponsiveFov() {
+  const camera = useThree((s) => s.camera);
+  const aspect = useThree((s) => s.size.width / Math.max(s.size.height, 1));
+  useEffect(() => {
+    if (!('fov' in camera)) return;
+    const half = (MIN_HORIZONTAL_FOV * Math.PI) / 360;
+    const needed = (2 * Math.atan(Math.tan(half) / aspect) * 180) / Math.PI;
+    camera.fov = Math.min(Math.max(BASE_FOV, needed), 100);
+    camera.updateProjectionMatrix();
+  }, [camera, aspect]);
+  return null;
+}
+
 /** Advances the playing angle by speed × elapsed time, so playback is frame-rate independent. */
 function Player() {
   useFrame((_, delta) => {
@@ -25,17 +45,42 @@ function Player() {
   return null;
 }
 
-/** Hands the orbit controls to the view registry, for "reset view" and drag handles. */
+type Controls = { enabled: boolean; reset(): void; update(): void } & EventDispatcher<{
+  end: object;
+}>;
+
+/**
+ * Hands the controls and renderer to the view registry (reset view, export, drag handles), and
+ * keeps the camera and the store in step: a finished orbit is written to the store (and so to the
+ * link), and a camera from the link or a lecture step is applied.
+ */
 function RegisterView() {
-  const controls = useThree((s) => s.controls) as unknown as {
-    enabled: boolean;
-    reset(): void;
-  } | null;
-  const invalidate = useThree((s) => s.invalidate);
+  const controls = useThree((s) => s.controls) as unknown as Controls | null;
+  const { gl, scene, camera, invalidate } = useThree();
   useEffect(() => {
-    registerView(controls, invalidate);
-    return () => registerView(null, null);
-  }, [controls, invalidate]);
+    registerView({ controls, gl, scene, camera, invalidate });
+    if (!controls) return () => registerView(null);
+    const apply = (c: Vec3 | null) => {
+      if (!c || camera.position.distanceToSquared(new Vector3(c.x, c.y, c.z)) < 1e-10) return;
+      camera.position.set(c.x, c.y, c.z);
+      controls.update();
+      invalidate();
+    };
+    apply(useStore.getState().camera);
+    const unsubscribe = useStore.subscribe((s, prev) => {
+      if (s.camera !== prev.camera) apply(s.camera);
+    });
+    const onEnd = () => {
+      const { x, y, z } = camera.position;
+      setCamera({ x, y, z });
+    };
+    controls.addEventListener('end', onEnd);
+    return () => {
+      unsubscribe();
+      controls.removeEventListener('end', onEnd);
+      registerView(null);
+    };
+  }, [controls, gl, scene, camera, invalidate]);
   return null;
 }
 
@@ -67,6 +112,8 @@ interface SceneCanvasProps {
  */
 export function SceneCanvas({ children, label, fallback }: SceneCanvasProps) {
   const playing = useStore((s) => s.playing.phi || s.playing.theta);
+  // Embedded in a slide, the wheel must scroll the host page, so the figure does not zoom.
+  const embed = useStore((s) => s.embed);
   return (
     <Canvas
       frameloop={playing ? 'always' : 'demand'}
@@ -80,7 +127,14 @@ export function SceneCanvas({ children, label, fallback }: SceneCanvasProps) {
       <color attach="background" args={[PALETTE.background]} />
       <ambientLight intensity={1.4} />
       <directionalLight position={[3, -2, 5]} intensity={1.6} />
-      <OrbitControls makeDefault enableDamping={false} minDistance={1.5} maxDistance={12} />
+      <OrbitControls
+        makeDefault
+        enableDamping={false}
+        enableZoom={!embed}
+        minDistance={MIN_CAMERA_DISTANCE}
+        maxDistance={MAX_CAMERA_DISTANCE}
+      />
+      <ResponsiveFov />
       <RegisterView />
       <InvalidateOnStoreChange />
       <Player />

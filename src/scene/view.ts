@@ -1,28 +1,71 @@
 /**
- * The camera controls of the one canvas, so that DOM buttons ("reset view") and drag handles
- * can reach them. Only the canvas registers; everything else calls the functions here.
+ * The one canvas's camera controls and renderer, so that DOM buttons (reset view, export) and
+ * drag handles can reach them. Only the canvas registers; everything else calls these functions.
  */
+import type { Camera, Scene, WebGLRenderer } from 'three';
+import { setCamera } from '../state/store';
+
 interface SceneControls {
   enabled: boolean;
   reset(): void;
 }
 
-let controls: SceneControls | null = null;
-let redraw: (() => void) | null = null;
+interface View {
+  readonly controls: SceneControls | null;
+  readonly gl: WebGLRenderer;
+  readonly scene: Scene;
+  readonly camera: Camera;
+  readonly invalidate: () => void;
+}
 
-/** Called by the canvas when its controls are made and removed. */
-export function registerView(next: SceneControls | null, invalidate: (() => void) | null): void {
-  controls = next;
-  redraw = invalidate;
+let view: View | null = null;
+
+/** Called by the canvas when it is made and removed. */
+export function registerView(next: View | null): void {
+  view = next;
 }
 
 /** Puts the camera back where it started. */
 export function resetView(): void {
-  controls?.reset();
-  redraw?.();
+  view?.controls?.reset();
+  setCamera(null);
+  view?.invalidate();
 }
 
 /** While a handle is dragged, the camera must not orbit. */
 export function setOrbitEnabled(enabled: boolean): void {
-  if (controls) controls.enabled = enabled;
+  if (view?.controls) view.controls.enabled = enabled;
+}
+
+/**
+ * The current figure as a PNG data URL at `scale` × the canvas's CSS size, with its labels drawn
+ * in (they are DOM text over the canvas). Null when there is no 3D figure to export.
+ */
+export function exportPng(scale: number): string | null {
+  if (!view) return null;
+  const { gl, scene, camera } = view;
+  const canvas = gl.domElement;
+  const ratio = gl.getPixelRatio();
+  gl.setPixelRatio(scale);
+  gl.render(scene, camera);
+  const out = document.createElement('canvas');
+  out.width = canvas.width;
+  out.height = canvas.height;
+  const ctx = out.getContext('2d');
+  if (!ctx) return null;
+  ctx.drawImage(canvas, 0, 0);
+  gl.setPixelRatio(ratio);
+  view.invalidate();
+  const box = canvas.getBoundingClientRect();
+  for (const label of canvas.parentElement?.querySelectorAll<HTMLElement>('.scene-label') ?? []) {
+    if (label.style.display === 'none') continue;
+    const r = label.getBoundingClientRect();
+    ctx.font = `600 ${14 * scale}px system-ui, sans-serif`;
+    ctx.fillStyle = label.style.color || '#fff';
+    ctx.textBaseline = 'top';
+    ctx.shadowColor = '#000';
+    ctx.shadowBlur = 4 * scale;
+    ctx.fillText(label.textContent ?? '', (r.left - box.left) * scale, (r.top - box.top) * scale);
+  }
+  return out.toDataURL('image/png');
 }

@@ -98,6 +98,15 @@ export interface Choices {
   /** Complex-numbers chapter: the two factors. */
   readonly z1: Complex;
   readonly z2: Complex;
+  /** The camera position (it always looks at the origin); null for the starting view. */
+  readonly camera: Vec3 | null;
+  /** Embedded in another page: the figure and, if `embedControls`, its controls only. */
+  readonly embed: boolean;
+  readonly embedControls: boolean;
+  /** The parameters cannot be changed (for a figure on a slide). */
+  readonly locked: boolean;
+  /** A lecture sequence: states as query strings, stepped through in presenter mode. */
+  readonly sequence: readonly string[];
 }
 
 export interface AppState extends Choices {
@@ -139,45 +148,20 @@ export function defaultChoices(lang: Lang): Choices {
     negate: false,
     z1: DEFAULT_Z1,
     z2: DEFAULT_Z2,
+    camera: null,
+    embed: false,
+    embedControls: true,
+    locked: false,
+    sequence: [],
   };
 }
 
+/** The names of the choices: what the URL carries. */
+const CHOICE_KEYS = Object.keys(defaultChoices('en')) as (keyof Choices)[];
+
 /** The choices alone, without traces or notices: what the URL carries. */
 export function choicesOf(s: Choices): Choices {
-  const {
-    chapter,
-    lang,
-    n,
-    phi,
-    m,
-    theta,
-    playing,
-    speed,
-    show,
-    frame,
-    frameStep,
-    conjStep,
-    negate,
-    z1,
-    z2,
-  } = s;
-  return {
-    chapter,
-    lang,
-    n,
-    phi,
-    m,
-    theta,
-    playing,
-    speed,
-    show,
-    frame,
-    frameStep,
-    conjStep,
-    negate,
-    z1,
-    z2,
-  };
+  return Object.fromEntries(CHOICE_KEYS.map((key) => [key, s[key]])) as unknown as Choices;
 }
 
 export const useStore = create<AppState>()(() => ({
@@ -308,6 +292,16 @@ export function setNegate(negate: boolean): void {
 export function setComplex(which: 'z1' | 'z2', z: Complex): void {
   if (!Number.isFinite(z.re) || !Number.isFinite(z.im)) return;
   set({ [which]: z });
+}
+
+/** Remembers where the camera is (written to the link); null for the starting view. */
+export function setCamera(camera: Vec3 | null): void {
+  if (camera && ![camera.x, camera.y, camera.z].every(Number.isFinite)) return;
+  set({ camera });
+}
+
+export function setSequence(sequence: readonly string[]): void {
+  set({ sequence });
 }
 
 export function clearTraces(): void {

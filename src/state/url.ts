@@ -26,6 +26,12 @@ const MAX_VALUE_LENGTH = 200;
 const MAX_PARAMS = 40;
 /** Largest modulus of a complex factor in the complex-numbers chapter. */
 export const MAX_MODULUS = 3;
+/** The camera's distance from the origin, as the orbit controls allow it. */
+export const MIN_CAMERA_DISTANCE = 1.5;
+export const MAX_CAMERA_DISTANCE = 12;
+/** Most states in a lecture sequence, and the longest sequence value read. */
+const MAX_SEQUENCE = 20;
+const MAX_SEQUENCE_LENGTH = 8000;
 
 type Values = { -readonly [K in keyof Choices]?: Choices[K] } & {
   hide?: ToggleId[];
@@ -77,6 +83,10 @@ function readComplex(raw: string, apply: (v: Values, r: number, deg: number) => 
   return ok((v) => apply(v, r.value, a.value));
 }
 
+function readFlag(raw: string, apply: (v: Values, on: boolean) => void): Reading {
+  return raw === '1' || raw === '0' ? ok((v) => apply(v, raw === '1')) : bad('url.notBoolean');
+}
+
 function readToggles(raw: string, apply: (v: Values, ids: ToggleId[]) => void): Reading {
   const ids = raw.split(',').filter((s) => s.length > 0);
   if (!ids.every((id) => oneOf(TOGGLE_IDS, id))) return bad('url.unknownObject');
@@ -116,6 +126,30 @@ const READERS = {
     raw === '1' || raw === '0' ? ok((v) => (v.negate = raw === '1')) : bad('url.notBoolean'),
   z1: (raw: string) => readComplex(raw, (v, r, deg) => (v.z1 = fromPolarComplex(r, degToRad(deg)))),
   z2: (raw: string) => readComplex(raw, (v, r, deg) => (v.z2 = fromPolarComplex(r, degToRad(deg)))),
+  cam: (raw: string) => {
+    const parts = raw.split(',').map((part) => parseNumber(part));
+    if (parts.length !== 3 || !parts.every((part) => part.ok)) return bad('url.notAxis');
+    const [x = 0, y = 0, z = 0] = parts.map((part) => (part.ok ? part.value : 0));
+    const distance = Math.hypot(x, y, z);
+    if (distance < MIN_CAMERA_DISTANCE || distance > MAX_CAMERA_DISTANCE) {
+      return bad('url.outOfRange', {
+        min: String(MIN_CAMERA_DISTANCE),
+        max: String(MAX_CAMERA_DISTANCE),
+      });
+    }
+    return ok((v) => (v.camera = { x, y, z }));
+  },
+  embed: (raw: string) => readFlag(raw, (v, on) => (v.embed = on)),
+  controls: (raw: string) => readFlag(raw, (v, on) => (v.embedControls = on)),
+  lock: (raw: string) => readFlag(raw, (v, on) => (v.locked = on)),
+  seq: (raw: string) => {
+    const states = raw.split('|').filter((state) => state.length > 0);
+    if (states.length > MAX_SEQUENCE) return bad('url.tooMany', { max: String(MAX_SEQUENCE) });
+    // Each state must itself be a clean link; one that is not is refused whole, not guessed at.
+    if (states.some((state) => parseUrl(state, DEFAULT_TOGGLES).issues.length > 0))
+      return bad('url.badSequence');
+    return ok((v) => (v.sequence = states));
+  },
   hide: (raw: string) => readToggles(raw, (v, ids) => (v.hide = ids)),
   show: (raw: string) => readToggles(raw, (v, ids) => (v.reveal = ids)),
 } satisfies Record<string, (raw: string) => Reading>;
@@ -152,7 +186,7 @@ export function parseUrl(search: string, baseShow: Choices['show']): ParsedUrl {
       issues.push({ param: label, reason: 'url.unknownParam' });
     } else if (seen.has(name)) {
       issues.push({ param: name, reason: 'url.duplicate' });
-    } else if (raw.length > MAX_VALUE_LENGTH) {
+    } else if (raw.length > (name === 'seq' ? MAX_SEQUENCE_LENGTH : MAX_VALUE_LENGTH)) {
       seen.add(name);
       issues.push({ param: name, reason: 'url.tooLong' });
     } else {
@@ -219,6 +253,11 @@ export function serializeUrl(c: Choices): string {
   }
   // Objects are written relative to the defaults: hidden ones that are shown by default, and
   // shown ones that are hidden by default.
+  if (c.camera) params.set('cam', formatAxis(c.camera));
+  if (c.embed) params.set('embed', '1');
+  if (c.embed && !c.embedControls) params.set('controls', '0');
+  if (c.locked) params.set('lock', '1');
+  if (c.sequence.length > 0) params.set('seq', c.sequence.join('|'));
   const hidden = TOGGLE_IDS.filter((id) => !c.show[id] && DEFAULT_TOGGLES[id]);
   const shown = TOGGLE_IDS.filter((id) => c.show[id] && !DEFAULT_TOGGLES[id]);
   if (hidden.length > 0) params.set('hide', hidden.join(','));

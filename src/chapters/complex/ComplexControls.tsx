@@ -1,0 +1,122 @@
+import { useEffect } from 'react';
+import { useT } from '../../components/useT';
+import {
+  absComplex,
+  argComplex,
+  complex,
+  degToRad,
+  fromPolarComplex,
+  radToDeg,
+} from '../../quaternion';
+import { PALETTE } from '../../scene/palette';
+import { resetChoices, setComplex, useStore } from '../../state/store';
+import { MAX_MODULUS } from '../../state/url';
+import { useComplexView } from './complexView';
+import { NumberSlider } from './NumberSlider';
+
+type Which = 'z1' | 'z2';
+
+function keepAngle(which: Which, angle: number) {
+  const kept = useComplexView.getState().keptAngle;
+  if (kept[which] !== angle) useComplexView.setState({ keptAngle: { ...kept, [which]: angle } });
+}
+
+/** r and φ of one factor. At r = 0 the factor has no angle; the slider keeps the last one. */
+function FactorControls({ which, name, color }: { which: Which; name: string; color: string }) {
+  const t = useT();
+  const z = useStore((s) => s[which]);
+  const kept = useComplexView((s) => s.keptAngle[which]);
+  const r = absComplex(z);
+  const phi = argComplex(z);
+  const angle = r > 0 ? phi : kept;
+  useEffect(() => {
+    if (r > 0) keepAngle(which, phi);
+  }, [which, r, phi]);
+  return (
+    <fieldset className="complex-factor">
+      <legend className="control-label">
+        <span className="swatch" style={{ background: color }} aria-hidden="true" />
+        {t('complex.factor', { name })}
+      </legend>
+      <NumberSlider
+        label={t('complex.modulus', { name })}
+        inputLabel={t('complex.modulusInput', { name })}
+        value={r}
+        min={0}
+        max={MAX_MODULUS}
+        step={0.01}
+        digits={2}
+        onChange={(r) => setComplex(which, fromPolarComplex(r, angle))}
+      />
+      <NumberSlider
+        label={t('complex.angle', { name })}
+        inputLabel={t('complex.angleInput', { name })}
+        value={radToDeg(angle)}
+        min={-180}
+        max={180}
+        step={1}
+        digits={1}
+        unit="°"
+        onChange={(deg) => {
+          keepAngle(which, degToRad(deg));
+          if (r > 0) setComplex(which, fromPolarComplex(r, degToRad(deg)));
+        }}
+      />
+    </fieldset>
+  );
+}
+
+/** The two factors, a few telling choices of z₂, and what the plane shows. */
+export function ComplexControls() {
+  const t = useT();
+  const showConjugates = useComplexView((s) => s.showConjugates);
+  const showEuler = useComplexView((s) => s.showEuler);
+  return (
+    <>
+      <FactorControls which="z1" name="z₁" color={PALETTE.q} />
+      <FactorControls which="z2" name="z₂" color={PALETTE.p} />
+      <fieldset>
+        <legend className="control-label">{t('complex.presets')}</legend>
+        <div className="button-row wrap">
+          <button type="button" onClick={() => setComplex('z2', complex(0, 1))}>
+            {t('complex.presetI')}
+          </button>
+          <button type="button" onClick={() => setComplex('z2', complex(-1, 0))}>
+            {t('complex.presetMinusOne')}
+          </button>
+          <button
+            type="button"
+            onClick={() => {
+              const z1 = useStore.getState().z1;
+              setComplex('z2', complex(z1.re, -z1.im));
+            }}
+          >
+            {t('complex.presetConjugate')}
+          </button>
+          <button type="button" onClick={resetChoices}>
+            {t('control.reset')}
+          </button>
+        </div>
+      </fieldset>
+      <fieldset className="toggles">
+        <legend className="control-label">{t('control.show')}</legend>
+        <label className="toggle">
+          <input
+            type="checkbox"
+            checked={showConjugates}
+            onChange={(e) => useComplexView.setState({ showConjugates: e.currentTarget.checked })}
+          />
+          {t('complex.showConjugates')}
+        </label>
+        <label className="toggle">
+          <input
+            type="checkbox"
+            checked={showEuler}
+            onChange={(e) => useComplexView.setState({ showEuler: e.currentTarget.checked })}
+          />
+          {t('complex.showEuler')}
+        </label>
+      </fieldset>
+    </>
+  );
+}

@@ -1,0 +1,97 @@
+/**
+ * What the complex-numbers chapter shows, beyond the two factors in the main store: how far
+ * the plane reaches, which helpers are drawn, and the angle each factor keeps while its
+ * modulus is 0 (z = 0 has no angle, but its slider should not jump).
+ */
+import { create } from 'zustand';
+import {
+  absComplex,
+  argComplex,
+  type Complex,
+  conjComplex,
+  fromPolarComplex,
+  mulComplex,
+} from '../../quaternion';
+import { MAX_MODULUS } from '../../state/url';
+
+/** Half-widths of the view, in units of the plane; the product can reach 3 × 3 = 9. */
+export const EXTENTS = [2, 3.5, 6, 10] as const;
+
+export interface ComplexView {
+  /** Index into EXTENTS. */
+  readonly zoom: number;
+  readonly showConjugates: boolean;
+  readonly showEuler: boolean;
+  /** The last angle of each factor while its modulus was positive, radians. */
+  readonly keptAngle: { readonly z1: number; readonly z2: number };
+}
+
+export const useComplexView = create<ComplexView>()(() => ({
+  zoom: 1,
+  showConjugates: true,
+  showEuler: false,
+  keptAngle: { z1: 0, z2: 0 },
+}));
+
+export function setZoom(zoom: number): void {
+  useComplexView.setState({ zoom: Math.min(EXTENTS.length - 1, Math.max(0, zoom)) });
+}
+
+/** z with its modulus clamped into [0, MAX_MODULUS], direction kept. */
+export function clampModulus(z: Complex): Complex {
+  const r = absComplex(z);
+  if (r <= MAX_MODULUS) return z;
+  return fromPolarComplex(MAX_MODULUS, argComplex(z));
+}
+
+/** The numbers the chapter shows, all from the core: moduli, angles, product, conjugates. */
+export interface ComplexPicture {
+  readonly z1: Complex;
+  readonly z2: Complex;
+  readonly r1: number;
+  readonly r2: number;
+  /** Principal angles in (−π, π]. */
+  readonly phi1: number;
+  readonly phi2: number;
+  readonly product: Complex;
+  readonly rProduct: number;
+  /** φ₁ + φ₂ as added, in (−2π, 2π]: the product's angle before wrapping. */
+  readonly phiSum: number;
+  /** The product's principal angle. */
+  readonly phiProduct: number;
+  readonly conj1: Complex;
+  readonly conj2: Complex;
+  /** z₁ z̄₁ and z₂ z̄₂: real, |z|². */
+  readonly norm1: Complex;
+  readonly norm2: Complex;
+}
+
+let last: { z1: Complex; z2: Complex; picture: ComplexPicture } | undefined;
+
+/** The picture of z₁ and z₂; the same object while they are unchanged. */
+export function complexPicture(z1: Complex, z2: Complex): ComplexPicture {
+  if (last && last.z1 === z1 && last.z2 === z2) return last.picture;
+  const product = mulComplex(z1, z2);
+  const phi1 = argComplex(z1);
+  const phi2 = argComplex(z2);
+  const conj1 = conjComplex(z1);
+  const conj2 = conjComplex(z2);
+  const picture: ComplexPicture = {
+    z1,
+    z2,
+    r1: absComplex(z1),
+    r2: absComplex(z2),
+    phi1,
+    phi2,
+    product,
+    rProduct: absComplex(product),
+    phiSum: phi1 + phi2,
+    phiProduct: argComplex(product),
+    conj1,
+    conj2,
+    norm1: mulComplex(z1, conj1),
+    norm2: mulComplex(z2, conj2),
+  };
+  last = { z1, z2, picture };
+  return picture;
+}

@@ -1,0 +1,53 @@
+import { formatDegrees, formatNumber } from '../../components/format';
+import { QuatReadout } from '../../components/QuatReadout';
+import { useT } from '../../components/useT';
+import { PALETTE } from '../../scene/palette';
+import { selectDerived } from '../../state/derived';
+import { useStore } from '../../state/store';
+import { rightDegeneracy, rightFrameForm } from './rightAction';
+
+/** q, p and qp; the two distances whose equality is the cylinder invariant; the turn, −θ. */
+export function RightReadouts() {
+  const t = useT();
+  const d = useStore(selectDerived);
+  const theta = useStore((s) => s.theta);
+  const { turn } = rightFrameForm(d);
+  const degenerate = rightDegeneracy(d);
+  return (
+    <>
+      <dl className="readouts">
+        <QuatReadout id="q" name={t('readout.q')} value={d.q} color={PALETTE.q} />
+        <QuatReadout id="p" name={t('readout.p')} value={d.p} color={PALETTE.p} />
+        <QuatReadout id="qp" name={t('readout.qp')} value={d.qp} color={PALETTE.product} />
+      </dl>
+      <p className="hint">
+        {t('right.angles', { theta: formatDegrees(theta), twoTheta: formatDegrees(2 * theta) })}
+      </p>
+      <dl className="invariant" aria-describedby="right-invariant-note">
+        <div className="readout" data-testid="readout-radius" data-value={d.rightCylinder.radius}>
+          <dt>{t('right.radius')}</dt>
+          <dd className="mono">{formatNumber(d.rightCylinder.radius)}</dd>
+        </div>
+        <div className="readout" data-testid="readout-distance" data-value={d.qpDistanceToM}>
+          <dt>{t('right.distance')}</dt>
+          <dd className="mono">{formatNumber(d.qpDistanceToM)}</dd>
+        </div>
+      </dl>
+      <p id="right-invariant-note" className="hint">
+        {t('right.invariant')}
+      </p>
+      <dl className="readouts">
+        <div className="readout" data-testid="readout-turn" data-value={turn ?? ''}>
+          <dt>{t('right.turn')}</dt>
+          <dd className="mono">{turn === null ? t('right.turnNone') : formatDegrees(turn)}</dd>
+        </div>
+      </dl>
+      <p className="hint">{t('right.turnNote', { minusTheta: formatDegrees(-theta) })}</p>
+      {degenerate !== 'none' && (
+        <p className="degenerate" role="note">
+          {t(degenerate === 'qIsScalar' ? 'right.degenerateQ' : 'right.degenerateRadius')}
+        </p>
+      )}
+    </>
+  );
+}

@@ -1,0 +1,74 @@
+import { useT } from '../../components/useT';
+import { dot, rightActionTraceInto, vectorPart } from '../../quaternion';
+import { Arrow } from '../../scene/Arrow';
+import { AxisHandle } from '../../scene/AxisHandle';
+import { AxisLine } from '../../scene/AxisLine';
+import { CoordinateAxes } from '../../scene/CoordinateAxes';
+import { Cylinder } from '../../scene/Cylinder';
+import { FrameGroup } from '../../scene/FrameGroup';
+import { chosenFrame } from '../../scene/framePick';
+import { PALETTE } from '../../scene/palette';
+import { TraceLine } from '../../scene/TraceLine';
+import { useStore } from '../../state/store';
+import { ZERO_RADIUS } from './rightAction';
+
+/** Samples of the whole ellipse; the visited arc uses as many per full turn. */
+const PATH_SAMPLES = 256;
+
+/**
+ * The right action (DESIGN.md geometry 2): as θ runs, vec(qp) runs on the cylinder about m of
+ * radius |vec q⊥m|, turning by −θ, and its tip traces an ellipse.
+ */
+export function RightScene() {
+  const t = useT();
+  const show = useStore((s) => s.show);
+  return (
+    <FrameGroup pick={chosenFrame}>
+      <CoordinateAxes visible={show.axes} />
+      <AxisLine
+        color={PALETTE.p}
+        label="m"
+        pick={(d) => ({
+          axis: d.m,
+          halfLength: d.rightCylinder.halfHeight + 0.25,
+          emphasis: d.rightCylinder.radius < ZERO_RADIUS,
+        })}
+      />
+      <Cylinder
+        color={PALETTE.p}
+        visible={show.cylinderM}
+        pick={(d) => d.rightCylinder}
+        ringAt={(d) => dot(vectorPart(d.qp), d.m)}
+      />
+      <TraceLine
+        capacity={PATH_SAMPLES + 1}
+        color={PALETTE.path}
+        width={1.5}
+        opacity={0.6}
+        visible={show.path}
+        fill={(points, d) => {
+          rightActionTraceInto(points, d.q, d.m, -Math.PI, Math.PI, PATH_SAMPLES + 1);
+          return PATH_SAMPLES + 1;
+        }}
+      />
+      <TraceLine
+        capacity={PATH_SAMPLES + 1}
+        color={PALETTE.trace}
+        width={3}
+        visible={show.trace}
+        fill={(points, d, s) => {
+          const { from, to } = s.thetaTrace;
+          if (to - from < 1e-9) return 0;
+          const count = Math.max(2, Math.ceil(((to - from) / (2 * Math.PI)) * PATH_SAMPLES) + 1);
+          rightActionTraceInto(points, d.q, d.m, from, to, count);
+          return count;
+        }}
+      />
+      <Arrow color={PALETTE.q} label={t('object.q')} pick={(d) => vectorPart(d.q)} />
+      <Arrow color={PALETTE.p} label={t('object.p')} pick={(d) => vectorPart(d.p)} />
+      <Arrow color={PALETTE.product} label={t('object.qp')} pick={(d) => vectorPart(d.qp)} />
+      <AxisHandle which="n" color={PALETTE.q} label={t('object.axisN')} pick={(d) => d.n} />
+      <AxisHandle which="m" color={PALETTE.p} label={t('object.axisM')} pick={(d) => d.m} />
+    </FrameGroup>
+  );
+}

@@ -1,0 +1,49 @@
+import { useState } from 'react';
+import { Formula } from '../../components/Formula';
+import { useT } from '../../components/useT';
+import { rightActionTerms, rightFrameForm } from './rightAction';
+import {
+  pInPFrameTex,
+  qInPFrameTex,
+  qpInPFrameTex,
+  rightActionTex,
+  rightInvariantTex,
+  rightTurnTex,
+} from './rightTex';
+import { useCalmDerived } from './useCalmDerived';
+
+/** What to try, a predict-then-reveal prompt, what to notice, why, and the live formulas. */
+export function RightText() {
+  const t = useT();
+  const [revealed, setRevealed] = useState(false);
+  const d = useCalmDerived();
+  const form = rightFrameForm(d);
+  return (
+    <div className="explanation">
+      <p>{t('right.try')}</p>
+      <div className="predict">
+        <p>{t('right.predict')}</p>
+        {revealed ? (
+          <p className="answer">{t('right.answer')}</p>
+        ) : (
+          <button type="button" onClick={() => setRevealed(true)}>
+            {t('right.reveal')}
+          </button>
+        )}
+      </div>
+      <p>{t('right.notice')}</p>
+      <p>{t('right.why')}</p>
+      <div className="right-formulas" data-testid="right-formulas">
+        <h3>{t('right.formulas')}</h3>
+        <Formula tex={rightActionTex(rightActionTerms(d))} display cite="6.20" />
+        <Formula tex={rightInvariantTex(d)} display />
+        <Formula tex={rightTurnTex(form)} display />
+        <p>{t('right.frameIntro')}</p>
+        <Formula tex={qInPFrameTex(form)} display cite="6.21" />
+        <Formula tex={pInPFrameTex(form)} display cite="6.22" />
+        <Formula tex={qpInPFrameTex(form)} display cite="6.23" />
+        <p className="hint">{t('right.signNote')}</p>
+      </div>
+    </div>
+  );
+}

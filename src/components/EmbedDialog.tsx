@@ -1,0 +1,102 @@
+import { useId, useRef, useState } from 'react';
+import { LANGS, type Lang } from '../i18n';
+import { stateLink } from '../state/presenter';
+import { choicesOf, useStore } from '../state/store';
+import { copyText } from './clipboard';
+import { useT } from './useT';
+
+/** The page's address without its query: where an embedded copy is loaded from. */
+function pageAddress(): string {
+  return `${window.location.origin}${window.location.pathname}`;
+}
+
+/**
+ * Builds an <iframe> snippet for the current chapter and state, with options: controls shown or
+ * hidden, parameters locked, language, autoplay. A native <dialog>: focus is trapped and
+ * Escape closes it.
+ */
+export function EmbedDialog({
+  dialog,
+}: {
+  readonly dialog: React.RefObject<HTMLDialogElement | null>;
+}) {
+  const t = useT();
+  const id = useId();
+  const state = useStore();
+  const [controls, setControls] = useState(true);
+  const [lock, setLock] = useState(false);
+  const [autoplay, setAutoplay] = useState(false);
+  const [lang, setLang] = useState<Lang>(state.lang);
+  const [copied, setCopied] = useState(false);
+  const area = useRef<HTMLTextAreaElement>(null);
+
+  const c = choicesOf(state);
+  const query = stateLink({
+    ...c,
+    lang,
+    playing: { phi: autoplay || c.playing.phi, theta: c.playing.theta },
+  });
+  const extra = `&embed=1${controls ? '' : '&controls=0'}${lock ? '&lock=1' : ''}${c.sequence.length ? `&seq=${encodeURIComponent(c.sequence.join('|'))}` : ''}`;
+  const src = `${pageAddress()}?${query}${extra}`;
+  const snippet = `<iframe src="${src.replace(/&/g, '&amp;')}" width="800" height="500" style="border:0" title="${t('app.title')}" loading="lazy" allow="fullscreen"></iframe>`;
+
+  return (
+    <dialog ref={dialog} className="embed-dialog" aria-labelledby={`${id}-title`}>
+      <h2 id={`${id}-title`}>{t('share.embedTitle')}</h2>
+      <label className="toggle">
+        <input
+          type="checkbox"
+          checked={controls}
+          onChange={(e) => setControls(e.currentTarget.checked)}
+        />
+        {t('share.embedControls')}
+      </label>
+      <label className="toggle">
+        <input type="checkbox" checked={lock} onChange={(e) => setLock(e.currentTarget.checked)} />
+        {t('share.embedLock')}
+      </label>
+      <label className="toggle">
+        <input
+          type="checkbox"
+          checked={autoplay}
+          onChange={(e) => setAutoplay(e.currentTarget.checked)}
+        />
+        {t('share.embedAutoplay')}
+      </label>
+      <label className="toggle">
+        {t('app.language')}
+        <select value={lang} onChange={(e) => setLang(e.currentTarget.value as Lang)}>
+          {LANGS.map((code) => (
+            <option key={code} value={code}>
+              {code === 'en' ? 'English' : 'Русский'}
+            </option>
+          ))}
+        </select>
+      </label>
+      <label htmlFor={`${id}-snippet`} className="control-label">
+        {t('share.embedSnippet')}
+      </label>
+      <textarea
+        id={`${id}-snippet`}
+        ref={area}
+        readOnly
+        rows={5}
+        value={snippet}
+        className="snippet"
+      />
+      <div className="button-row">
+        <button
+          type="button"
+          onClick={async () => {
+            setCopied(await copyText(snippet, area.current));
+          }}
+        >
+          {copied ? t('share.copied') : t('share.copySnippet')}
+        </button>
+        <button type="button" onClick={() => dialog.current?.close()}>
+          {t('share.close')}
+        </button>
+      </div>
+    </dialog>
+  );
+}

@@ -1,0 +1,99 @@
+import { useRef, useState } from 'react';
+import { exportPng } from '../scene/view';
+import { addCurrentToSequence, clearSequence, setPresenting } from '../state/presenter';
+import { useStore } from '../state/store';
+import { copyText } from './clipboard';
+import { EmbedDialog } from './EmbedDialog';
+import { useT } from './useT';
+
+/** Every TeX source typeset on the page (KaTeX keeps it in a MathML annotation). */
+function pageLatex(): string {
+  const sources = [...document.querySelectorAll('.panel annotation[encoding="application/x-tex"]')];
+  return sources
+    .map((a) => a.textContent?.trim() ?? '')
+    .filter(Boolean)
+    .join('\n\n');
+}
+
+function download(url: string, name: string): void {
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  a.click();
+}
+
+/** Copy link, embed, export (PNG 1× and 2×, LaTeX), and the lecture sequence with presenter mode. */
+export function ShareMenu() {
+  const t = useT();
+  const dialog = useRef<HTMLDialogElement>(null);
+  const chapter = useStore((s) => s.chapter);
+  const steps = useStore((s) => s.sequence.length);
+  const [status, setStatus] = useState('');
+
+  const say = (text: string) => {
+    setStatus(text);
+    window.setTimeout(() => setStatus(''), 2500);
+  };
+
+  return (
+    <div className="share-menu">
+      <details>
+        <summary>{t('share.menu')}</summary>
+        <div className="share-items">
+          <button
+            type="button"
+            onClick={async () =>
+              say(
+                (await copyText(window.location.href))
+                  ? t('share.linkCopied')
+                  : t('share.copyFailed'),
+              )
+            }
+          >
+            {t('share.copyLink')}
+          </button>
+          <button type="button" onClick={() => dialog.current?.showModal()}>
+            {t('share.embed')}
+          </button>
+          {[1, 2].map((scale) => (
+            <button
+              key={scale}
+              type="button"
+              onClick={() => {
+                const png = exportPng(scale);
+                if (png) download(png, `quaternion-${chapter}@${scale}x.png`);
+                else say(t('share.noFigure'));
+              }}
+            >
+              {t('share.png', { scale })}
+            </button>
+          ))}
+          <button
+            type="button"
+            onClick={async () => {
+              const tex = pageLatex();
+              say(tex && (await copyText(tex)) ? t('share.latexCopied') : t('share.copyFailed'));
+            }}
+          >
+            {t('share.latex')}
+          </button>
+          <button type="button" onClick={addCurrentToSequence}>
+            {t('share.addStep', { count: steps })}
+          </button>
+          {steps > 0 && (
+            <button type="button" onClick={clearSequence}>
+              {t('share.clearSteps')}
+            </button>
+          )}
+          <button type="button" onClick={() => setPresenting(true)}>
+            {t('share.present')}
+          </button>
+        </div>
+      </details>
+      <span className="share-status" role="status">
+        {status}
+      </span>
+      <EmbedDialog dialog={dialog} />
+    </div>
+  );
+}

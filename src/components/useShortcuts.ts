@@ -1,0 +1,115 @@
+import { useEffect } from 'react';
+import { degToRad } from '../quaternion';
+import { resetView } from '../scene/view';
+import { nextStep, previousStep, setPresenting, usePresenter } from '../state/presenter';
+import {
+  CHAPTER_IDS,
+  clearTraces,
+  resetChoices,
+  setAngle,
+  setChapter,
+  setLang,
+  setPlaying,
+  useStore,
+} from '../state/store';
+
+/** Is the key meant for the focused element (typing, a slider, a button, a list)? */
+function ownedByTarget(event: KeyboardEvent): boolean {
+  const el = event.target as HTMLElement | null;
+  if (!el || el === document.body) return false;
+  const tag = el.tagName;
+  if (tag === 'TEXTAREA' || tag === 'SELECT' || el.isContentEditable) return true;
+  if (tag === 'INPUT') {
+    const type = (el as HTMLInputElement).type;
+    // A checkbox only takes Space; everything else typed or slid belongs to the field.
+    return type !== 'checkbox' || event.key === ' ';
+  }
+  if (el.getAttribute('role') === 'slider')
+    return event.key.startsWith('Arrow') || event.key.startsWith('Page');
+  if (tag === 'BUTTON' || tag === 'SUMMARY' || tag === 'A')
+    return event.key === ' ' || event.key === 'Enter';
+  return false;
+}
+
+/**
+ * The page's keyboard shortcuts (listed in `shortcuts.ts` and in the overlay opened with `?`).
+ * Keys meant for the focused control are left to it; modifiers are left to the browser.
+ */
+export function useShortcuts(openHelp: () => void, mainAngle: 'phi' | 'theta'): void {
+  useEffect(() => {
+    const onKey = (event: KeyboardEvent) => {
+      if (event.ctrlKey || event.metaKey || event.altKey || event.defaultPrevented) return;
+      if (ownedByTarget(event)) return;
+      const s = useStore.getState();
+      const presenting = usePresenter.getState().active;
+      const locked = s.locked;
+      const handled = (() => {
+        switch (event.key) {
+          case ' ':
+            if (locked) return false;
+            setPlaying(mainAngle, !s.playing[mainAngle]);
+            return true;
+          case 'ArrowRight':
+          case 'ArrowLeft': {
+            const forward = event.key === 'ArrowRight';
+            if (presenting && s.sequence.length > 0) {
+              if (forward) nextStep();
+              else previousStep();
+              return true;
+            }
+            if (locked) return false;
+            setAngle(mainAngle, s[mainAngle] + degToRad(forward ? 1 : -1));
+            return true;
+          }
+          case 'PageDown':
+            nextStep();
+            return s.sequence.length > 0;
+          case 'PageUp':
+            previousStep();
+            return s.sequence.length > 0;
+          case ']':
+          case '[': {
+            if (s.embed) return false;
+            const i = CHAPTER_IDS.indexOf(s.chapter) + (event.key === ']' ? 1 : -1);
+            const next = CHAPTER_IDS[(i + CHAPTER_IDS.length) % CHAPTER_IDS.length];
+            if (next) setChapter(next);
+            return true;
+          }
+          case 'r':
+          case 'R':
+            if (locked) return false;
+            resetChoices();
+            return true;
+          case 'v':
+          case 'V':
+            resetView();
+            return true;
+          case 'c':
+          case 'C':
+            clearTraces();
+            return true;
+          case 'l':
+          case 'L':
+            setLang(s.lang === 'en' ? 'ru' : 'en');
+            return true;
+          case 'p':
+          case 'P':
+            setPresenting(!presenting);
+            return true;
+          case '?':
+            openHelp();
+            return true;
+          case 'Escape':
+            if (!presenting) return false;
+            setPresenting(false);
+            return true;
+          default:
+            return false;
+        }
+      })();
+      if (handled) event.preventDefault();
+    };
+    window.addEventListener('keydown', onKey);
+    return () => window.removeEventListener('keydown', onKey);
+  }, [openHelp, mainAngle]);
+}

@@ -1,0 +1,75 @@
+/**
+ * Presenter mode: large type, a projector theme, fullscreen, and stepping through the lecture
+ * sequence carried in the link. Its own small store: it is how the page is shown, not a choice
+ * about q and p, so it is not written to the link.
+ */
+import { create } from 'zustand';
+import {
+  type Choices,
+  choicesOf,
+  DEFAULT_TOGGLES,
+  defaultChoices,
+  setSequence,
+  useStore,
+} from './store';
+import { animateTo } from './tween';
+import { parseUrl, serializeUrl } from './url';
+
+interface PresenterState {
+  readonly active: boolean;
+  /** The step of the sequence shown last; −1 before the first. */
+  readonly index: number;
+}
+
+export const usePresenter = create<PresenterState>()(() => ({ active: false, index: -1 }));
+
+/** The link of one state, without what belongs to the whole lecture (sequence, embedding). */
+export function stateLink(c: Choices): string {
+  return serializeUrl({ ...c, sequence: [], embed: false, embedControls: true, locked: false });
+}
+
+/** Adds the current state to the end of the sequence. */
+export function addCurrentToSequence(): void {
+  const s = useStore.getState();
+  setSequence([...s.sequence, stateLink(choicesOf(s))]);
+}
+
+export function clearSequence(): void {
+  setSequence([]);
+  usePresenter.setState({ index: -1 });
+}
+
+/** Shows step `index` of the sequence, animating to it. Out-of-range steps do nothing. */
+export function goToStep(index: number): void {
+  const s = useStore.getState();
+  const link = s.sequence[index];
+  if (link === undefined) return;
+  const { values } = parseUrl(link, DEFAULT_TOGGLES);
+  const base = choicesOf(s);
+  animateTo({
+    ...defaultChoices(s.lang),
+    ...values,
+    lang: s.lang,
+    sequence: s.sequence,
+    embed: base.embed,
+    embedControls: base.embedControls,
+    locked: base.locked,
+  });
+  usePresenter.setState({ index });
+}
+
+export function nextStep(): void {
+  goToStep(usePresenter.getState().index + 1);
+}
+
+export function previousStep(): void {
+  goToStep(Math.max(0, usePresenter.getState().index - 1));
+}
+
+/** Turns presenter mode on or off, with fullscreen when the browser allows it. */
+export function setPresenting(active: boolean): void {
+  usePresenter.setState({ active });
+  const doc = document;
+  if (active && !doc.fullscreenElement) doc.documentElement.requestFullscreen?.().catch(() => {});
+  if (!active && doc.fullscreenElement) doc.exitFullscreen?.().catch(() => {});
+}
