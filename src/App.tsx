@@ -1,17 +1,21 @@
-import { useCallback, useEffect, useRef, useState } from 'react';
-import { chapterById } from './chapters/registry';
+import { lazy, Suspense, useCallback, useEffect, useRef, useState } from 'react';
+import { useChapter } from './chapters/registry';
 import { ChapterNav } from './components/ChapterNav';
 import { ErrorBoundary } from './components/ErrorBoundary';
 import { LanguageSwitch } from './components/LanguageSwitch';
 import { PresenterBar } from './components/PresenterBar';
 import { ShareMenu } from './components/ShareMenu';
 import { ShortcutOverlay } from './components/ShortcutOverlay';
+import { StatusNotice } from './components/StatusNotice';
 import { UrlNotice } from './components/UrlNotice';
 import { useShortcuts } from './components/useShortcuts';
 import { useT } from './components/useT';
-import { SceneCanvas } from './scene/SceneCanvas';
+import type { MessageKey } from './i18n';
 import { usePresenter } from './state/presenter';
 import { useStore } from './state/store';
+
+/** three.js and react-three-fiber are most of the code: they load beside the page, not before it. */
+const SceneCanvas = lazy(() => import('./scene/SceneCanvas').then((m) => ({ default: m.SceneCanvas })));
 
 /**
  * The page: header with chapters and language, the figure, and the chapter's panel. The one
@@ -20,7 +24,8 @@ import { useStore } from './state/store';
  */
 export function App() {
   const t = useT();
-  const chapter = chapterById(useStore((s) => s.chapter));
+  const chapterId = useStore((s) => s.chapter);
+  const { chapter, error: loadError } = useChapter(chapterId);
   const embed = useStore((s) => s.embed);
   const embedControls = useStore((s) => s.embedControls);
   const locked = useStore((s) => s.locked);
@@ -28,8 +33,7 @@ export function App() {
   const [sheetOpen, setSheetOpen] = useState(false);
   const help = useRef<HTMLDialogElement>(null);
   const openHelp = useCallback(() => help.current?.showModal(), []);
-  useShortcuts(openHelp, chapter.mainAngle ?? 'phi');
-  const { Scene, Figure, Controls, Readouts, Text } = chapter;
+  useShortcuts(openHelp, chapter?.mainAngle ?? 'phi');
 
   const chapterFailed = (error: Error, retry: () => void) => (
     <div className="chapter-error" role="alert">
@@ -40,14 +44,15 @@ export function App() {
     </div>
   );
 
+  const Scene = chapter?.Scene;
   // A chapter without a 3D scene is ready as soon as it has painted.
   useEffect(() => {
-    if (Scene) return;
+    if (!chapter || Scene) return;
     const id = requestAnimationFrame(() => {
       document.documentElement.dataset.ready = 'true';
     });
     return () => cancelAnimationFrame(id);
-  }, [Scene]);
+  }, [chapter, Scene]);
 
   const showPanel = !embed || embedControls;
   const classes = ['app', embed && 'embed', presenting && 'presenter', sheetOpen && 'sheet-open'];
@@ -71,28 +76,33 @@ export function App() {
           <ChapterNav />
         </header>
       )}
-      {embed && <h1 className="visually-hidden">{t(chapter.title)}</h1>}
+      {embed && (
+        <h1 className="visually-hidden">{t(`chapter.${chapterId}.title` as MessageKey)}</h1>
+      )}
       <UrlNotice />
+      <StatusNotice />
       <PresenterBar />
-      <main className={showPanel ? 'chapter' : 'chapter figure-only'} data-chapter={chapter.id}>
+      <main className={showPanel ? 'chapter' : 'chapter figure-only'} data-chapter={chapterId}>
         <section
-          className={Figure && Scene ? 'figure split' : 'figure'}
+          className={chapter?.Figure && Scene ? 'figure split' : 'figure'}
           aria-labelledby="chapter-title"
         >
           <div className="scene-slot" hidden={!Scene}>
-            <SceneCanvas
-              label={t(chapter.sceneAlt)}
-              fallback={<p className="no-webgl">{t('app.noWebgl')}</p>}
-            >
-              <ErrorBoundary key={chapter.id} fallback={() => null}>
-                {Scene && <Scene />}
-              </ErrorBoundary>
-            </SceneCanvas>
+            <Suspense fallback={<p className="hint scene-loading">{t('app.loading')}</p>}>
+              <SceneCanvas
+                label={chapter ? t(chapter.sceneAlt) : t('app.loading')}
+                fallback={<p className="no-webgl">{t('app.noWebgl')}</p>}
+              >
+                <ErrorBoundary key={chapter?.id} fallback={() => null}>
+                  {Scene && <Scene />}
+                </ErrorBoundary>
+              </SceneCanvas>
+            </Suspense>
           </div>
-          {Figure && (
+          {chapter?.Figure && (
             <div className="figure-slot">
               <ErrorBoundary key={chapter.id} fallback={chapterFailed}>
-                <Figure />
+                <chapter.Figure />
               </ErrorBoundary>
             </div>
           )}
@@ -107,23 +117,31 @@ export function App() {
             >
               {sheetOpen ? t('app.hideControls') : t('app.showControls')}
             </button>
-            <ErrorBoundary key={chapter.id} fallback={chapterFailed}>
-              <h2 id="chapter-title">
-                {t(chapter.title)} <span className="cite">{t(chapter.cite)}</span>
-              </h2>
-              <fieldset className="controls" disabled={locked} aria-label={t('app.controls')}>
-                {locked && <p className="hint">{t('app.locked')}</p>}
-                <Controls />
-              </fieldset>
-              <section aria-label={t('app.readouts')} className="readout-section">
-                <Readouts />
-              </section>
-              {!embed && (
-                <section aria-label={t('app.explanation')}>
-                  <Text />
+            {loadError && (
+              <div className="chapter-error" role="alert">
+                <p>{t('app.loadError', { message: loadError.message })}</p>
+              </div>
+            )}
+            {!chapter && !loadError && <p className="hint">{t('app.loading')}</p>}
+            {chapter && (
+              <ErrorBoundary key={chapter.id} fallback={chapterFailed}>
+                <h2 id="chapter-title">
+                  {t(chapter.title)} <span className="cite">{t(chapter.cite)}</span>
+                </h2>
+                <fieldset className="controls" disabled={locked} aria-label={t('app.controls')}>
+                  {locked && <p className="hint">{t('app.locked')}</p>}
+                  <chapter.Controls />
+                </fieldset>
+                <section aria-label={t('app.readouts')} className="readout-section">
+                  <chapter.Readouts />
                 </section>
-              )}
-            </ErrorBoundary>
+                {!embed && (
+                  <section aria-label={t('app.explanation')}>
+                    <chapter.Text />
+                  </section>
+                )}
+              </ErrorBoundary>
+            )}
           </aside>
         )}
       </main>

@@ -1,4 +1,4 @@
-import { CHAPTERS } from '../chapters/registry';
+import { CHAPTER_LIST, loadChapter } from '../chapters/registry';
 import { setChapter, useStore } from '../state/store';
 import { useT } from './useT';
 
@@ -9,12 +9,13 @@ export function ChapterNav() {
   return (
     <nav aria-label={t('app.chapters')} className="chapter-nav">
       <ol>
-        {CHAPTERS.map((c) => (
+        {CHAPTER_LIST.map((c) => (
           <li key={c.id}>
             <button
               type="button"
               aria-current={c.id === current ? 'page' : undefined}
               onClick={() => setChapter(c.id)}
+              onPointerEnter={() => void loadChapter(c.id).catch(() => {})}
             >
               {t(c.title)}
             </button>

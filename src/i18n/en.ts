@@ -59,6 +59,12 @@ export const commonEn = {
   'keys.present': 'Presenter mode on or off',
   'keys.help': 'This list',
   'keys.escape': 'Close a dialog, or leave presenter mode',
+  'app.updateReady': 'A new version of the explorer is ready.',
+  'app.reload': 'Reload',
+  'app.contextLost': 'The 3D picture was interrupted by the graphics driver; it is being restored.',
+  'app.loading': 'Loading the chapter…',
+  'app.loadError':
+    'This chapter could not be loaded ({message}). Check the connection and choose it again.',
   'app.dismiss': 'Dismiss',
 
   'url.unknownVersion': 'unknown version of the link format',

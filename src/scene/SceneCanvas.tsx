@@ -3,6 +3,7 @@ import { Canvas, useFrame, useThree } from '@react-three/fiber';
 import { type ReactNode, useEffect } from 'react';
 import { type EventDispatcher, Object3D, Vector3 } from 'three';
 import type { Vec3 } from '../quaternion';
+import { usePageStatus } from '../state/status';
 import { advancePlaying, setCamera, useStore } from '../state/store';
 import { MAX_CAMERA_DISTANCE, MIN_CAMERA_DISTANCE } from '../state/url';
 import { PALETTE } from './palette';
@@ -84,6 +85,30 @@ function RegisterView() {
   return null;
 }
 
+/**
+ * A lost WebGL context (a driver reset, too many contexts) is said in words, and when the browser
+ * restores it, three rebuilds its GPU state and the scene is drawn again by itself.
+ */
+function ContextLossWatch() {
+  const gl = useThree((s) => s.gl);
+  const invalidate = useThree((s) => s.invalidate);
+  useEffect(() => {
+    const canvas = gl.domElement;
+    const lost = () => usePageStatus.setState({ contextLost: true });
+    const restored = () => {
+      usePageStatus.setState({ contextLost: false });
+      invalidate();
+    };
+    canvas.addEventListener('webglcontextlost', lost);
+    canvas.addEventListener('webglcontextrestored', restored);
+    return () => {
+      canvas.removeEventListener('webglcontextlost', lost);
+      canvas.removeEventListener('webglcontextrestored', restored);
+    };
+  }, [gl, invalidate]);
+  return null;
+}
+
 /** Marks <html data-ready="true"> once the first frame has been drawn, for tests and embeds. */
 function ReadyMarker() {
   const gl = useThree((s) => s.gl);
@@ -136,6 +161,7 @@ export function SceneCanvas({ children, label, fallback }: SceneCanvasProps) {
       />
       <ResponsiveFov />
       <RegisterView />
+      <ContextLossWatch />
       <InvalidateOnStoreChange />
       <Player />
       <ReadyMarker />

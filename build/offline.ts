@@ -1,0 +1,95 @@
+/**
+ * Build-time plugins for a self-contained site: a Content-Security-Policy in index.html, and a
+ * service worker that precaches every file of the build so the explorer works offline once it
+ * has loaded. Both apply to `vite build` only: the dev server injects inline scripts of its own.
+ */
+import { createHash } from 'node:crypto';
+import type { Plugin } from 'vite';
+
+/** Same-origin only; inline styles are needed by React style props and KaTeX. */
+export const CSP = [
+  "default-src 'self'",
+  "script-src 'self'",
+  "style-src 'self' 'unsafe-inline'",
+  "img-src 'self' data: blob:",
+  "font-src 'self' data:",
+  "connect-src 'self'",
+  "worker-src 'self'",
+  "object-src 'none'",
+  "base-uri 'self'",
+  "form-action 'none'",
+].join('; ');
+
+export function contentSecurityPolicy(): Plugin {
+  return {
+    name: 'qg-csp',
+    apply: 'build',
+    transformIndexHtml(html) {
+      return html.replace(
+        '<head>',
+        `<head>\n    <meta http-equiv="Content-Security-Policy" content="${CSP}" />`,
+      );
+    },
+  };
+}
+
+/** The worker's code; ASSETS and VERSION are filled in at build time. */
+const WORKER = `/* Quaternion Geometry service worker: precache the build, then serve it offline. */
+const VERSION = __VERSION__;
+const ASSETS = __ASSETS__;
+const CACHE = 'qg-' + VERSION;
+
+self.addEventListener('install', (event) => {
+  event.waitUntil(caches.open(CACHE).then((cache) => cache.addAll(['./', ...ASSETS])).then(() => self.skipWaiting()));
+});
+
+self.addEventListener('activate', (event) => {
+  event.waitUntil(
+    caches.keys()
+      .then((keys) => Promise.all(keys.filter((key) => key.startsWith('qg-') && key !== CACHE).map((key) => caches.delete(key))))
+      .then(() => self.clients.claim()),
+  );
+});
+
+self.addEventListener('fetch', (event) => {
+  const request = event.request;
+  if (request.method !== 'GET' || new URL(request.url).origin !== self.location.origin) return;
+  if (request.mode === 'navigate') {
+    // The page itself: the network first, so a new deploy is seen at once; the cache offline.
+    event.respondWith(
+      fetch(request)
+        .then((response) => {
+          const copy = response.clone();
+          if (response.ok) caches.open(CACHE).then((cache) => cache.put('./', copy));
+          return response;
+        })
+        .catch(() => caches.match('./', { ignoreSearch: true }).then((hit) => hit || Response.error())),
+    );
+    return;
+  }
+  // Hashed assets never change: the cache first.
+  event.respondWith(caches.match(request).then((hit) => hit || fetch(request)));
+});
+`;
+
+export function serviceWorker(): Plugin {
+  return {
+    name: 'qg-service-worker',
+    apply: 'build',
+    generateBundle(_options, bundle) {
+      const assets = Object.keys(bundle)
+        .filter((name) => name !== 'sw.js' && !name.endsWith('.map'))
+        .sort()
+        .map((name) => `./${name}`);
+      const version = createHash('sha256').update(assets.join('\n')).digest('hex').slice(0, 12);
+      this.emitFile({
+        type: 'asset',
+        fileName: 'sw.js',
+        source: WORKER.replace('__VERSION__', JSON.stringify(version)).replace(
+          '__ASSETS__',
+          JSON.stringify(assets),
+        ),
+      });
+    },
+  };
+}

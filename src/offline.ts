@@ -1,0 +1,17 @@
+/**
+ * Registers the service worker of the build (see build/offline.ts), so the page works offline
+ * once loaded. Relative URL: the worker's scope is the folder the site is served from.
+ * When a new version takes over, `onUpdate` is told, so the page can offer a reload.
+ */
+export function registerOffline(onUpdate: () => void): void {
+  if (!import.meta.env.PROD || !('serviceWorker' in navigator)) return;
+  const hadController = navigator.serviceWorker.controller !== null;
+  navigator.serviceWorker.addEventListener('controllerchange', () => {
+    if (hadController) onUpdate();
+  });
+  window.addEventListener('load', () => {
+    navigator.serviceWorker.register('./sw.js').catch(() => {
+      // Offline use is a bonus: without it (private mode, file://) the page still works.
+    });
+  });
+}
