@@ -76,9 +76,16 @@ export function serviceWorker(): Plugin {
   return {
     name: 'qg-service-worker',
     apply: 'build',
+    // After Vite's own plugins, which drop the empty JS chunks of CSS-only imports: a precache
+    // list naming a file that is not written would make the worker's install fail.
+    enforce: 'post',
     generateBundle(_options, bundle) {
       const assets = Object.keys(bundle)
         .filter((name) => name !== 'sw.js' && !name.endsWith('.map'))
+        .filter((name) => {
+          const item = bundle[name];
+          return item?.type === 'asset' || (item?.type === 'chunk' && item.code.trim().length > 0);
+        })
         .sort()
         .map((name) => `./${name}`);
       const version = createHash('sha256').update(assets.join('\n')).digest('hex').slice(0, 12);

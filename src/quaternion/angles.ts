@@ -2,12 +2,13 @@
 
 /** Degrees to radians. */
 export function degToRad(deg: number): number {
-  return (deg * Math.PI) / 180;
+  // Divide first: deg·π overflows to Infinity for |deg| above about 5.7e307.
+  return (deg / 180) * Math.PI;
 }
 
 /** Radians to degrees. */
 export function radToDeg(rad: number): number {
-  return (rad * 180) / Math.PI;
+  return (rad / Math.PI) * 180;
 }
 
 /**

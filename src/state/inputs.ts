@@ -3,7 +3,7 @@
  * that says what is wrong; nothing here throws, and bad input changes nothing.
  */
 import type { MessageKey } from '../i18n';
-import { degToRad, length, type Vec3, vec3, wrapAngle } from '../quaternion';
+import { degToRad, type Vec3, vec3, wrapAngle } from '../quaternion';
 
 export type Parsed<T> =
   | { readonly ok: true; readonly value: T }
@@ -68,7 +68,13 @@ export function parseAxis(text: string): Parsed<Vec3> {
 /** Accepts a vector as an axis when it is finite and not zero (also not lost to underflow). */
 export function checkAxis(v: Vec3): Parsed<Vec3> {
   if (![v.x, v.y, v.z].every(Number.isFinite)) return { ok: false, error: 'error.axisNotFinite' };
-  const len = length(v);
-  if (!(len > 0) || !Number.isFinite(len)) return { ok: false, error: 'error.axisZero' };
-  return { ok: true, value: vec3(v.x / len, v.y / len, v.z / len) };
+  // Scale by the largest component first: subnormal components (1e−320) would otherwise keep
+  // too few digits to normalise to a unit vector, and huge ones would overflow.
+  const biggest = Math.max(Math.abs(v.x), Math.abs(v.y), Math.abs(v.z));
+  if (!(biggest > 0)) return { ok: false, error: 'error.axisZero' };
+  const x = v.x / biggest;
+  const y = v.y / biggest;
+  const z = v.z / biggest;
+  const len = Math.hypot(x, y, z);
+  return { ok: true, value: vec3(x / len, y / len, z / len) };
 }

@@ -223,7 +223,8 @@ export function setAngle(id: AngleId, value: number): void {
 /** Advances both playing angles by speed × dt in one store update. */
 export function advancePlaying(dt: number): void {
   const s = get();
-  if (!(dt > 0) || !Number.isFinite(dt)) return;
+  // The canvas passes at most 0.1 s; anything else (a bad clock) is no step at all.
+  if (!(dt > 0) || dt > 1) return;
   const step = s.speed * dt;
   if (s.playing.phi && s.playing.theta) {
     const phi = wrapAngle(s.phi + step);

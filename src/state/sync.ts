@@ -31,7 +31,10 @@ function rememberLang(lang: Lang): void {
 export function startUrlSync(): () => void {
   const parsed = parseUrl(window.location.search, DEFAULT_TOGGLES);
   const lang = parsed.lang ?? rememberedLang() ?? browserLang(navigator.languages);
-  applyChoices({ ...defaultChoices(lang), ...parsed.values, lang }, parsed.issues);
+  const choices = { ...defaultChoices(lang), ...parsed.values, lang };
+  // Autoplay from a link waits for a person to press play when they asked for less motion.
+  const calm = typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
+  applyChoices(calm ? { ...choices, playing: { phi: false, theta: false } } : choices, parsed.issues);
   document.documentElement.lang = lang;
 
   let timer: ReturnType<typeof setTimeout> | undefined;

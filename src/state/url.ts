@@ -55,7 +55,7 @@ function oneOf<T extends string>(list: readonly T[], raw: string): raw is T {
 
 function readAngle(raw: string, apply: (v: Values, rad: number) => void): Reading {
   const parsed = parseNumber(raw);
-  if (!parsed.ok) return bad('url.notDegrees');
+  if (!parsed.ok || !Number.isFinite(degToRad(parsed.value))) return bad('url.notDegrees');
   const rad = wrapAngle(degToRad(parsed.value));
   return ok((v) => apply(v, rad));
 }

@@ -1,0 +1,120 @@
+import { degToRad, fromPolar, mul, vec3 } from '../src/quaternion';
+import { expect, gotoApp, test } from './fixtures';
+
+const STATE = 'v=1&ch=left&lang=en&phi=40&n=0,0,1&theta=90&m=1,0,0';
+
+function quatOf(text: string | null) {
+  const [w = Number.NaN, x = Number.NaN, y = Number.NaN, z = Number.NaN] = (text ?? '')
+    .split(',')
+    .map(Number);
+  return { w, x, y, z };
+}
+
+test('the state is written to the link without flooding the history, and a reload restores it', async ({
+  page,
+}) => {
+  await gotoApp(page, `?${STATE}`);
+  const before = await page.evaluate(() => history.length);
+  const slider = page.getByRole('slider', { name: 'Quaternion angle φ of q' });
+  await slider.focus();
+  for (let i = 0; i < 20; i++) await slider.press('ArrowRight');
+  await expect(page).toHaveURL(/phi=60(&|$)/);
+  expect(await page.evaluate(() => history.length)).toBe(before);
+  const shown = await page.getByTestId('readout-qp').getAttribute('data-quat');
+  await page.reload();
+  await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+  await expect(page.getByTestId('readout-qp')).toHaveAttribute('data-quat', shown ?? '');
+});
+
+test('a mangled link names what it ignored and keeps the rest', async ({ page }) => {
+  await gotoApp(page, '?v=1&ch=left&phi=abc&theta=30&n=0,0,0&m=1,0,0&bogus=1');
+  const notice = page.getByRole('status').filter({ hasText: 'Ignored from the link' });
+  await expect(notice).toContainText('phi');
+  await expect(notice).toContainText('n (the zero axis has no direction)');
+  await expect(notice).toContainText('bogus');
+  await expect(page.getByRole('slider', { name: 'Quaternion angle θ of p' })).toHaveValue('30');
+});
+
+test('Space plays and pauses, and ? opens the list of shortcuts', async ({ page }) => {
+  await gotoApp(page, `?${STATE}`);
+  await page.locator('body').press('Space');
+  const play = page.getByRole('button', { name: /φ$/ }).filter({ hasText: /Pause φ/ });
+  await expect(play).toHaveAttribute('aria-pressed', 'true');
+  await page.locator('body').press('Space');
+  await expect(page.getByRole('button', { name: 'Play φ' }).first()).toHaveAttribute(
+    'aria-pressed',
+    'false',
+  );
+  await page.locator('body').press('?');
+  const dialog = page.getByRole('dialog', { name: 'Keyboard shortcuts' });
+  await expect(dialog).toBeVisible();
+  await page.keyboard.press('Escape');
+  await expect(dialog).toBeHidden();
+});
+
+test('the arrow keys step φ when no control has focus', async ({ page }) => {
+  await gotoApp(page, `?${STATE}`);
+  await page.locator('body').press('ArrowRight');
+  await expect(page.getByRole('slider', { name: 'Quaternion angle φ of q' })).toHaveValue('41');
+});
+
+test('presenter mode steps through the lecture with a clicker, animating to each state', async ({
+  page,
+}) => {
+  const steps = [
+    'v=1&ch=left&phi=10&n=0,0,1&theta=90&m=1,0,0',
+    'v=1&ch=left&phi=80&n=0,0,1&theta=90&m=1,0,0',
+  ];
+  await gotoApp(page, `?${STATE}&seq=${encodeURIComponent(steps.join('|'))}`);
+  await page.locator('body').press('p');
+  const bar = page.getByRole('toolbar', { name: 'Lecture' });
+  await expect(bar).toBeVisible();
+  for (const [key, step, phi] of [
+    ['PageDown', 1, 10],
+    ['PageDown', 2, 80],
+    ['PageUp', 1, 10],
+  ] as const) {
+    await page.keyboard.press(key);
+    await expect(bar.getByRole('status')).toHaveText(`Step ${step} of 2`);
+    const expected = mul(
+      fromPolar(vec3(0, 0, 1), degToRad(phi)),
+      fromPolar(vec3(1, 0, 0), degToRad(90)),
+    );
+    await expect
+      .poll(async () => quatOf(await page.getByTestId('readout-qp').getAttribute('data-quat')).w)
+      .toBeCloseTo(expected.w, 6);
+  }
+  await page.keyboard.press('Escape');
+  await expect(bar).toBeHidden();
+});
+
+test('PNG export downloads the figure at 2×', async ({ page }) => {
+  await gotoApp(page, `?${STATE}`);
+  await page.getByText('Share').click();
+  const download = page.waitForEvent('download');
+  await page.getByRole('button', { name: 'PNG 2×' }).click();
+  const file = await download;
+  expect(file.suggestedFilename()).toBe('quaternion-left@2x.png');
+  const stream = await file.createReadStream();
+  const chunks: Buffer[] = [];
+  for await (const chunk of stream) chunks.push(chunk as Buffer);
+  const png = Buffer.concat(chunks);
+  expect(png.subarray(1, 4).toString()).toBe('PNG');
+  const canvas = await page.locator('canvas').boundingBox();
+  expect(png.readUInt32BE(16)).toBe(Math.round((canvas?.width ?? 0) * 2));
+});
+
+test('autoplay from a link waits when the reader prefers less motion', async ({
+  browser,
+  baseURL,
+}) => {
+  const context = await browser.newContext({ reducedMotion: 'reduce' });
+  const page = await context.newPage();
+  await page.goto(`${baseURL}?${STATE}&play=phi`);
+  await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+  await expect(page.getByRole('button', { name: 'Play φ' }).first()).toHaveAttribute(
+    'aria-pressed',
+    'false',
+  );
+  await context.close();
+});
