@@ -15,7 +15,9 @@ import { usePresenter } from './state/presenter';
 import { useStore } from './state/store';
 
 /** three.js and react-three-fiber are most of the code: they load beside the page, not before it. */
-const SceneCanvas = lazy(() => import('./scene/SceneCanvas').then((m) => ({ default: m.SceneCanvas })));
+const SceneCanvas = lazy(() =>
+  import('./scene/SceneCanvas').then((m) => ({ default: m.SceneCanvas })),
+);
 
 /**
  * The page: header with chapters and language, the figure, and the chapter's panel. The one

@@ -42,9 +42,11 @@ export function Formula({ tex, display = false, cite }: FormulaProps) {
   });
   const Tag = display ? 'div' : 'span';
   return (
-    <Tag className={display ? 'formula display' : 'formula'}>
-      {/* biome-ignore lint/security/noDangerouslySetInnerHtml: KaTeX output of our own TeX, with trust off */}
+    // A display formula may scroll sideways on a narrow screen: it takes focus so that the
+    // keyboard can scroll it too.
+    <Tag className={display ? 'formula display' : 'formula'} tabIndex={display ? 0 : undefined}>
       {html ? (
+        // biome-ignore lint/security/noDangerouslySetInnerHtml: KaTeX output of our own TeX, with trust off
         <span dangerouslySetInnerHTML={{ __html: html }} />
       ) : (
         <code className="tex-source">{tex}</code>

@@ -33,8 +33,12 @@ export function startUrlSync(): () => void {
   const lang = parsed.lang ?? rememberedLang() ?? browserLang(navigator.languages);
   const choices = { ...defaultChoices(lang), ...parsed.values, lang };
   // Autoplay from a link waits for a person to press play when they asked for less motion.
-  const calm = typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
-  applyChoices(calm ? { ...choices, playing: { phi: false, theta: false } } : choices, parsed.issues);
+  const calm =
+    typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
+  applyChoices(
+    calm ? { ...choices, playing: { phi: false, theta: false } } : choices,
+    parsed.issues,
+  );
   document.documentElement.lang = lang;
 
   let timer: ReturnType<typeof setTimeout> | undefined;
