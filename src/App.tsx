@@ -14,6 +14,19 @@ import type { MessageKey } from './i18n';
 import { usePresenter } from './state/presenter';
 import { useStore } from './state/store';
 
+/** Said in place of the 3D picture when WebGL cannot start; the panel still teaches. */
+function NoWebGL() {
+  const t = useT();
+  useEffect(() => {
+    document.documentElement.dataset.ready = 'true';
+  }, []);
+  return (
+    <p className="no-webgl" role="alert">
+      {t('app.noWebgl')}
+    </p>
+  );
+}
+
 /** three.js and react-three-fiber are most of the code: they load beside the page, not before it. */
 const SceneCanvas = lazy(() =>
   import('./scene/SceneCanvas').then((m) => ({ default: m.SceneCanvas })),
@@ -90,16 +103,19 @@ export function App() {
           aria-labelledby="chapter-title"
         >
           <div className="scene-slot" hidden={!Scene}>
-            <Suspense fallback={<p className="hint scene-loading">{t('app.loading')}</p>}>
-              <SceneCanvas
-                label={chapter ? t(chapter.sceneAlt) : t('app.loading')}
-                fallback={<p className="no-webgl">{t('app.noWebgl')}</p>}
-              >
-                <ErrorBoundary key={chapter?.id} fallback={() => null}>
-                  {Scene && <Scene />}
-                </ErrorBoundary>
-              </SceneCanvas>
-            </Suspense>
+            {/* WebGL that cannot start throws from the canvas: this boundary keeps the page. */}
+            <ErrorBoundary fallback={() => <NoWebGL />}>
+              <Suspense fallback={<p className="hint scene-loading">{t('app.loading')}</p>}>
+                <SceneCanvas
+                  label={chapter ? t(chapter.sceneAlt) : t('app.loading')}
+                  fallback={<NoWebGL />}
+                >
+                  <ErrorBoundary key={chapter?.id} fallback={() => null}>
+                    {Scene && <Scene />}
+                  </ErrorBoundary>
+                </SceneCanvas>
+              </Suspense>
+            </ErrorBoundary>
           </div>
           {chapter?.Figure && (
             <div className="figure-slot">

@@ -1,6 +1,7 @@
 import { useRef } from 'react';
 import { DoubleSide, type Group, type Mesh, Quaternion, Vector3 } from 'three';
 import type { ConeShape, Derived } from '../quaternion';
+import type { AppState } from '../state/store';
 import { useSceneUpdate } from './useSceneUpdate';
 
 const UP = new Vector3(0, 1, 0);
@@ -10,7 +11,7 @@ const orientation = new Quaternion();
 const THIN = 1e-4;
 
 interface ConeProps {
-  readonly pick: (derived: Derived) => ConeShape;
+  readonly pick: (derived: Derived, state: AppState) => ConeShape;
   readonly color: string;
   readonly visible?: boolean;
 }
@@ -22,9 +23,9 @@ interface ConeProps {
 export function Cone({ pick, color, visible = true }: ConeProps) {
   const frame = useRef<Group>(null);
   const mesh = useRef<Mesh>(null);
-  useSceneUpdate((derived) => {
+  useSceneUpdate((derived, state) => {
     if (!frame.current || !mesh.current) return;
-    const { axis, radius, height } = pick(derived);
+    const { axis, radius, height } = pick(derived, state);
     direction.set(axis.x, axis.y, axis.z);
     frame.current.quaternion.copy(orientation.setFromUnitVectors(UP, direction));
     mesh.current.visible = radius > THIN;

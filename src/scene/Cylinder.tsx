@@ -37,7 +37,7 @@ function useUnitCircle(): BufferGeometry {
 }
 
 interface CylinderProps {
-  readonly pick: (derived: Derived) => CylinderShape;
+  readonly pick: (derived: Derived, state: AppState) => CylinderShape;
   /** Height along the axis at which to draw a bright ring (where the moving tip is). */
   readonly ringAt?: (derived: Derived, state: AppState) => number;
   readonly color: string;
@@ -56,7 +56,7 @@ export function Cylinder({ pick, ringAt, color, visible = true }: CylinderProps)
 
   useSceneUpdate((derived, state) => {
     if (!frame.current || !surface.current) return;
-    const { axis, radius, halfHeight } = pick(derived);
+    const { axis, radius, halfHeight } = pick(derived, state);
     direction.set(axis.x, axis.y, axis.z);
     frame.current.quaternion.copy(orientation.setFromUnitVectors(UP, direction));
     const hasSurface = radius > MIN_RADIUS;

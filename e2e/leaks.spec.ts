@@ -1,0 +1,85 @@
+import { CHAPTER_IDS } from '../src/state/store';
+import { expect, gotoApp, test } from './fixtures';
+
+interface Memory {
+  geometries: number;
+  textures: number;
+}
+
+declare global {
+  interface Window {
+    __qgDebug?: { memory(): Memory; render(): { frame: number } };
+    __qgContexts?: number;
+  }
+}
+
+test('10 000 slider changes and 50 chapter switches leak no geometry, texture, context or heap', async ({
+  page,
+}) => {
+  test.setTimeout(600_000);
+  // Count every WebGL context the page ever creates.
+  await page.addInitScript(() => {
+    window.__qgContexts = 0;
+    const original = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (
+      this: HTMLCanvasElement,
+      kind: string,
+      ...rest: unknown[]
+    ) {
+      const before = (this as unknown as { __qgHasContext?: boolean }).__qgHasContext;
+      const context = (original as (...a: unknown[]) => unknown).call(this, kind, ...rest);
+      if (context && !before && kind.startsWith('webgl')) {
+        (this as unknown as { __qgHasContext?: boolean }).__qgHasContext = true;
+        window.__qgContexts = (window.__qgContexts ?? 0) + 1;
+      }
+      return context;
+    } as typeof original;
+  });
+  await gotoApp(page, '?v=1&ch=left&lang=en');
+  const cdp = await page.context().newCDPSession(page);
+  const heap = async () => {
+    await cdp.send('HeapProfiler.collectGarbage');
+    return (await cdp.send('Runtime.getHeapUsage')).usedSize;
+  };
+  const settle = () =>
+    page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+
+  // Warm up once through every chapter so that lazily made things exist before the baseline.
+  for (let i = 0; i < CHAPTER_IDS.length; i++) {
+    await page.getByRole('navigation').getByRole('button').nth(i).click();
+    await settle();
+  }
+  await page.getByRole('navigation').getByRole('button', { name: 'Left multiplication' }).click();
+  await settle();
+  const startMemory = await page.evaluate(() => window.__qgDebug?.memory());
+  const startContexts = await page.evaluate(() => window.__qgContexts);
+  const startHeap = await heap();
+
+  // 10 000 slider changes, as input events on the φ slider.
+  await page.evaluate(async () => {
+    const slider = document.querySelector<HTMLInputElement>('input[type="range"]');
+    if (!slider) throw new Error('no slider');
+    const setValue = Object.getOwnPropertyDescriptor(HTMLInputElement.prototype, 'value')?.set;
+    for (let i = 0; i < 10_000; i++) {
+      setValue?.call(slider, String((i % 360) - 180));
+      slider.dispatchEvent(new Event('input', { bubbles: true }));
+      if (i % 500 === 0) await new Promise((r) => requestAnimationFrame(r));
+    }
+  });
+  // 50 chapter switches, ending where we started.
+  const nav = page.getByRole('navigation').getByRole('button');
+  for (let i = 0; i < 50; i++) {
+    await nav.nth(i % CHAPTER_IDS.length).click();
+    await settle();
+  }
+  await page.getByRole('navigation').getByRole('button', { name: 'Left multiplication' }).click();
+  await settle();
+
+  const endMemory = await page.evaluate(() => window.__qgDebug?.memory());
+  expect(endMemory).toEqual(startMemory);
+  expect(await page.evaluate(() => window.__qgContexts)).toBe(startContexts);
+  expect(startContexts).toBe(1);
+  expect(await page.locator('canvas').count()).toBe(1);
+  const growth = (await heap()) - startHeap;
+  expect(growth).toBeLessThan(5 * 1024 * 1024);
+});
