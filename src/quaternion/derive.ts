@@ -71,7 +71,8 @@ export interface Derived {
   /**
    * q's special frame: n along +z, m in the yz-plane with y ≥ 0 (§6). It is built from the axes
    * n and m rather than from vec q and vec p, so it stays still while φ or θ plays, and it is
-   * defined at q = ±1 and p = ±1, where vec q or vec p vanishes.
+   * defined at q = ±1 and p = ±1, where vec q or vec p vanishes. Note that its `q` and `p`
+   * are the turned axes as pure quaternions; the turned factors are turnQuat(rotation, q).
    */
   readonly qFrame: SpecialFrame;
   /** p's special frame for the reciprocity picture: m along +z, n in the yz-plane. */

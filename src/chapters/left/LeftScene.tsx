@@ -22,52 +22,55 @@ export function LeftScene() {
   const t = useT();
   const show = useStore((s) => s.show);
   return (
-    <FrameGroup pick={chosenFrame}>
+    <>
+      {/* The axes stay fixed: a frame turns the objects, so that in the q-frame n lies on z. */}
       <CoordinateAxes visible={show.axes} />
-      <AxisLine
-        color={PALETTE.q}
-        label="n"
-        pick={(d) => ({
-          axis: d.n,
-          halfLength: d.leftCylinder.halfHeight + 0.25,
-          emphasis: d.leftCylinder.radius < 1e-4,
-        })}
-      />
-      <Cylinder
-        color={PALETTE.cylinder}
-        visible={show.cylinder}
-        pick={(d) => d.leftCylinder}
-        ringAt={(d) => dot(vectorPart(d.qp), d.n)}
-      />
-      <TraceLine
-        capacity={PATH_SAMPLES + 1}
-        color={PALETTE.path}
-        width={1.5}
-        opacity={0.6}
-        visible={show.path}
-        fill={(points, d) => {
-          leftActionTraceInto(points, d.n, d.p, -Math.PI, Math.PI, PATH_SAMPLES + 1);
-          return PATH_SAMPLES + 1;
-        }}
-      />
-      <TraceLine
-        capacity={PATH_SAMPLES + 1}
-        color={PALETTE.trace}
-        width={3}
-        visible={show.trace}
-        fill={(points, d, s) => {
-          const { from, to } = s.phiTrace;
-          const count = Math.max(2, Math.ceil(((to - from) / (2 * Math.PI)) * PATH_SAMPLES) + 1);
-          if (to - from < 1e-9) return 0;
-          leftActionTraceInto(points, d.n, d.p, from, to, count);
-          return count;
-        }}
-      />
-      <Arrow color={PALETTE.q} label={t('object.q')} pick={(d) => vectorPart(d.q)} />
-      <Arrow color={PALETTE.p} label={t('object.p')} pick={(d) => vectorPart(d.p)} />
-      <Arrow color={PALETTE.product} label={t('object.qp')} pick={(d) => vectorPart(d.qp)} />
-      <AxisHandle which="n" color={PALETTE.q} label={t('object.axisN')} pick={(d) => d.n} />
-      <AxisHandle which="m" color={PALETTE.p} label={t('object.axisM')} pick={(d) => d.m} />
-    </FrameGroup>
+      <FrameGroup pick={chosenFrame}>
+        <AxisLine
+          color={PALETTE.q}
+          label="n"
+          pick={(d) => ({
+            axis: d.n,
+            halfLength: d.leftCylinder.halfHeight + 0.25,
+            emphasis: d.leftCylinder.radius < 1e-4,
+          })}
+        />
+        <Cylinder
+          color={PALETTE.cylinder}
+          visible={show.cylinder}
+          pick={(d) => d.leftCylinder}
+          ringAt={(d) => dot(vectorPart(d.qp), d.n)}
+        />
+        <TraceLine
+          capacity={PATH_SAMPLES + 1}
+          color={PALETTE.path}
+          width={1.5}
+          opacity={0.6}
+          visible={show.path}
+          fill={(points, d) => {
+            leftActionTraceInto(points, d.n, d.p, -Math.PI, Math.PI, PATH_SAMPLES + 1);
+            return PATH_SAMPLES + 1;
+          }}
+        />
+        <TraceLine
+          capacity={PATH_SAMPLES + 1}
+          color={PALETTE.trace}
+          width={3}
+          visible={show.trace}
+          fill={(points, d, s) => {
+            const { from, to } = s.phiTrace;
+            const count = Math.max(2, Math.ceil(((to - from) / (2 * Math.PI)) * PATH_SAMPLES) + 1);
+            if (to - from < 1e-9) return 0;
+            leftActionTraceInto(points, d.n, d.p, from, to, count);
+            return count;
+          }}
+        />
+        <Arrow color={PALETTE.q} label={t('object.q')} pick={(d) => vectorPart(d.q)} />
+        <Arrow color={PALETTE.p} label={t('object.p')} pick={(d) => vectorPart(d.p)} />
+        <Arrow color={PALETTE.product} label={t('object.qp')} pick={(d) => vectorPart(d.qp)} />
+        <AxisHandle which="n" color={PALETTE.q} label={t('object.axisN')} pick={(d) => d.n} />
+        <AxisHandle which="m" color={PALETTE.p} label={t('object.axisM')} pick={(d) => d.m} />
+      </FrameGroup>
+    </>
   );
 }
