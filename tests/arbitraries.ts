@@ -9,6 +9,12 @@ import { type Quat, quat, type Vec3, vec3 } from '../src/quaternion';
 /** Every property runs at least this many cases. */
 export const PROPERTY_RUNS = { numRuns: 1000 } as const;
 
+/**
+ * A thousand cases take well under a second alone, but several seconds on a loaded machine,
+ * past vitest's default 5 s; files of property tests raise their timeout to this.
+ */
+export const PROPERTY_TIMEOUT_MS = 60_000;
+
 /** Shorter vectors (and quaternions) are rejected before they are normalised. */
 export const MIN_LENGTH = 1e-3;
 

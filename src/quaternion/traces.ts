@@ -134,3 +134,13 @@ export function conjugationTraceInto<T extends Float32Array | Float64Array>(
   }
   return out;
 }
+
+/**
+ * How many samples to draw a trace over [from, to] with: `perTurn` per full turn, at least 2,
+ * and never more than one full turn's worth (perTurn + 1), which is what its buffer holds.
+ * (Rounding must not let a full turn ask for perTurn + 2.)
+ */
+export function traceSampleCount(from: number, to: number, perTurn: number): number {
+  const span = Math.min(Math.max(to - from, 0), 2 * Math.PI);
+  return Math.min(perTurn + 1, Math.max(2, Math.ceil((span / (2 * Math.PI)) * perTurn) + 1));
+}

@@ -1,7 +1,9 @@
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { degToRad, radToDeg, wrapAngle } from '../../src/quaternion';
-import { PROPERTY_RUNS } from '../arbitraries';
+import { PROPERTY_RUNS, PROPERTY_TIMEOUT_MS } from '../arbitraries';
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT_MS });
 
 describe('degToRad and radToDeg', () => {
   it('180° is π and π/2 is 90°', () => {

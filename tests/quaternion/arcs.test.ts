@@ -1,5 +1,5 @@
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
   angleBetween,
   anyPerpendicular,
@@ -16,7 +16,9 @@ import {
   Z_AXIS,
   ZERO3,
 } from '../../src/quaternion';
-import { nonZeroVec3, PROPERTY_RUNS } from '../arbitraries';
+import { nonZeroVec3, PROPERTY_RUNS, PROPERTY_TIMEOUT_MS } from '../arbitraries';
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT_MS });
 
 /** The i-th xyz triplet of a buffer. */
 function sampleAt(buffer: Float32Array | Float64Array, i: number): Vec3 {

@@ -1,5 +1,5 @@
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
   absComplex,
   addComplex,
@@ -12,7 +12,9 @@ import {
   negComplex,
   wrapAngle,
 } from '../../src/quaternion';
-import { angle, PROPERTY_RUNS } from '../arbitraries';
+import { angle, PROPERTY_RUNS, PROPERTY_TIMEOUT_MS } from '../arbitraries';
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT_MS });
 
 const anyComplex: fc.Arbitrary<Complex> = fc
   .tuple(

@@ -1,5 +1,5 @@
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
   applyMatrix3,
   axisAngleMatrix,
@@ -24,7 +24,9 @@ import {
   Z_AXIS,
   ZERO3,
 } from '../../src/quaternion';
-import { angle, nonZeroVec3, PROPERTY_RUNS } from '../arbitraries';
+import { angle, nonZeroVec3, PROPERTY_RUNS, PROPERTY_TIMEOUT_MS } from '../arbitraries';
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT_MS });
 
 const params: fc.Arbitrary<GeometryParams> = fc.record({
   n: nonZeroVec3,

@@ -1,5 +1,5 @@
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
   absComplex,
   argComplex,
@@ -26,7 +26,9 @@ import {
   Y_AXIS,
   Z_AXIS,
 } from '../../src/quaternion';
-import { anyQuat, PROPERTY_RUNS, unitQuat, unitVec3 } from '../arbitraries';
+import { anyQuat, PROPERTY_RUNS, PROPERTY_TIMEOUT_MS, unitQuat, unitVec3 } from '../arbitraries';
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT_MS });
 
 /** A quaternion angle whose sine is not small, so that the vector part has a direction. */
 const offAxisAngle = fc.double({ noNaN: true, min: 0.01, max: Math.PI - 0.01 });

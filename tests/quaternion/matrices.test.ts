@@ -1,5 +1,5 @@
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
   addComplex,
   type Complex,
@@ -21,7 +21,9 @@ import {
   toComplex2,
   toReal4,
 } from '../../src/quaternion';
-import { anyQuat, PROPERTY_RUNS, unitQuat } from '../arbitraries';
+import { anyQuat, PROPERTY_RUNS, PROPERTY_TIMEOUT_MS, unitQuat } from '../arbitraries';
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT_MS });
 
 const PAIRS = [0, 1] as const;
 const FOURS = [0, 1, 2, 3] as const;

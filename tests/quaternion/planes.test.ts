@@ -1,5 +1,5 @@
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
   type Complex,
   complex,
@@ -13,7 +13,9 @@ import {
   splitTwoPlusTwo,
   Z_AXIS,
 } from '../../src/quaternion';
-import { angle, anyQuat, PROPERTY_RUNS } from '../arbitraries';
+import { angle, anyQuat, PROPERTY_RUNS, PROPERTY_TIMEOUT_MS } from '../arbitraries';
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT_MS });
 
 const I = quat(0, 1, 0, 0);
 

@@ -1,5 +1,5 @@
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
   add,
   axisFromSpherical,
@@ -28,7 +28,17 @@ import {
   Z_AXIS,
   ZERO3,
 } from '../../src/quaternion';
-import { angle, anyQuat, nonZeroVec3, PROPERTY_RUNS, unitQuat, unitVec3 } from '../arbitraries';
+import {
+  angle,
+  anyQuat,
+  nonZeroVec3,
+  PROPERTY_RUNS,
+  PROPERTY_TIMEOUT_MS,
+  unitQuat,
+  unitVec3,
+} from '../arbitraries';
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT_MS });
 
 /** The smallest positive normal double; below it a number has fewer than 53 significant bits. */
 const SMALLEST_NORMAL = 2 ** -1022;

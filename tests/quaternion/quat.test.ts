@@ -1,5 +1,5 @@
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
   add,
   conj,
@@ -24,7 +24,9 @@ import {
   vec3,
   vectorPart,
 } from '../../src/quaternion';
-import { anyQuat, PROPERTY_RUNS, unitQuat } from '../arbitraries';
+import { anyQuat, PROPERTY_RUNS, PROPERTY_TIMEOUT_MS, unitQuat } from '../arbitraries';
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT_MS });
 
 const ONE = quat(1, 0, 0, 0);
 const I = quat(0, 1, 0, 0);

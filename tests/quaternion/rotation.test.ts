@@ -1,5 +1,5 @@
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
   applyMatrix3,
   axisAngleMatrix,
@@ -23,7 +23,17 @@ import {
   Y_AXIS,
   Z_AXIS,
 } from '../../src/quaternion';
-import { angle, anyQuat, nonZeroVec3, PROPERTY_RUNS, unitQuat, unitVec3 } from '../arbitraries';
+import {
+  angle,
+  anyQuat,
+  nonZeroVec3,
+  PROPERTY_RUNS,
+  PROPERTY_TIMEOUT_MS,
+  unitQuat,
+  unitVec3,
+} from '../arbitraries';
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT_MS });
 
 const INDICES = [0, 1, 2] as const;
 

@@ -1,5 +1,5 @@
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
   conjugationTraceInto,
   extendRange,
@@ -11,13 +11,23 @@ import {
   quat,
   rightActionTraceInto,
   startRange,
+  traceSampleCount,
   type Vec3,
   vec3,
   vectorPart,
   wrapAngle,
   Z_AXIS,
 } from '../../src/quaternion';
-import { angle, anyQuat, PROPERTY_RUNS, unitQuat, unitVec3 } from '../arbitraries';
+import {
+  angle,
+  anyQuat,
+  PROPERTY_RUNS,
+  PROPERTY_TIMEOUT_MS,
+  unitQuat,
+  unitVec3,
+} from '../arbitraries';
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT_MS });
 
 type TraceInto = (
   out: Float64Array,
@@ -189,5 +199,20 @@ describe('startRange and extendRange', () => {
       }),
       PROPERTY_RUNS,
     );
+  });
+});
+
+describe('traceSampleCount', () => {
+  it('never asks for more than a full turn holds, however the span rounds', () => {
+    const perTurn = 256;
+    for (const span of [2 * Math.PI, 2 * Math.PI * (1 + 1e-15), 2 * Math.PI - 1e-15, 7, 100]) {
+      expect(traceSampleCount(0.3, 0.3 + span, perTurn)).toBeLessThanOrEqual(perTurn + 1);
+    }
+    expect(traceSampleCount(1, 1 + 2 * Math.PI, perTurn)).toBe(perTurn + 1);
+  });
+  it('gives at least 2 samples, in proportion to the span', () => {
+    expect(traceSampleCount(0, 0, 256)).toBe(2);
+    expect(traceSampleCount(0, Math.PI, 256)).toBe(129);
+    expect(traceSampleCount(2, 1, 256)).toBe(2);
   });
 });

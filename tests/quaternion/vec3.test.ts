@@ -1,5 +1,5 @@
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
   add,
   angleBetween,
@@ -19,7 +19,9 @@ import {
   Z_AXIS,
   ZERO3,
 } from '../../src/quaternion';
-import { nonZeroVec3, PROPERTY_RUNS, unitVec3 } from '../arbitraries';
+import { nonZeroVec3, PROPERTY_RUNS, PROPERTY_TIMEOUT_MS, unitVec3 } from '../arbitraries';
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT_MS });
 
 describe('constants and arithmetic', () => {
   it('the axis constants are the frozen unit vectors, and ZERO3 is frozen too', () => {

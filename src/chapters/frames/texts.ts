@@ -5,13 +5,115 @@ export const framesTexts = defineTexts(
   {
     'chapter.frames.title': 'Special frames',
     'chapter.frames.short': 'three turns that simplify everything',
-    'chapter.frames.cite': '§6, (6.9)–(6.17)',
-    'chapter.frames.alt': 'The figure of the chapter “Special frames”.',
+    'chapter.frames.cite': '§6, (6.9)–(6.18)',
+    'chapter.frames.alt':
+      'The arrows q (green), p (blue) and qp (red) with the axes n and m, turned together with the whole space towards a special frame. The fixed coordinate axes stay put; the axis of the current turn is drawn thick and yellow.',
+    'frames.sphere': 'unit sphere',
+    'frames.stepper': 'The three turns',
+    'frames.stepBack': 'Step back',
+    'frames.stepForward': 'Step forward',
+    'frames.playTurns': 'Play the turns',
+    'frames.pauseTurns': 'Pause the turns',
+    'frames.status.world': 'World frame: no turn made. Step forward to make turn 1 of 3.',
+    'frames.status.partial': 'Turn {k} of 3 made, on the way to the {target}.',
+    'frames.status.done': '{target}: all three turns made.',
+    'frames.toQ': 'q-frame',
+    'frames.toP': 'p-frame',
+    'frames.turn': 'Turn {k}: about {axis} by {angle}',
+    'frames.goal1': '{a}’s x-component becomes 0',
+    'frames.goal2': '{a}’s y-component becomes 0, so {a} lies on the z-axis',
+    'frames.goal3': '{b}’s x-component becomes 0; {a} stays on the z-axis',
+    'frames.made': 'made',
+    'frames.next': 'next',
+    'frames.axisNext': 'next turn: about {axis}',
+    'frames.axisMade': 'turn {k}: about {axis}',
+    'frames.tableCaption': 'Components in the current frame ({made} of 3 turns made)',
+    'frames.tableName': 'quaternion',
+    'frames.zero': 'zero',
+    'frames.tableLegend':
+      '✓ in a box marks a component that is zero (|c| < 0.00005). The column w never changes: turning space touches only the vector parts.',
+    'frames.switchNote':
+      'Here the frame switch says where the turns lead, and goes there: World undoes every turn; q-frame makes the article’s three turns, which put q on the z-axis; p-frame makes the same three turns with p and q exchanged. The step buttons walk the way one turn at a time; from the world they lead to the q-frame.',
+    'frames.builtFromAxes':
+      'The turns are computed from the axes n and m, not from vec q and vec p. So the frame stays still while φ and θ play, and it exists even when q = ±1. In the q-frame n points up the z-axis; for φ < 0, vec q = n sin φ points down it.',
+    'frames.firstIsOne':
+      '{a} = ±1 now: vec {a} = 0, so every axis is an axis of {a}. The turns use the chosen axis {axis} instead, so they are still defined.',
+    'frames.secondIsOne':
+      '{b} = ±1 now: vec {b} = 0. The third turn uses {b}’s axis {axis} instead, so it is still defined.',
+    'frames.thirdFree':
+      'The axis {axis} of {b} is along the z-axis after two turns, so any turn about z would do: the third turn is free, and it is made the identity (0°).',
+    'frames.turnsSoFar': 'The turns made so far, the latest on the left',
+    'frames.keepsProduct': 'Turning space keeps the product',
+    'frames.formHeading': 'In the q-frame (all three turns towards q)',
+    'frames.formNote':
+      'j p₂ exp(−kφ) = exp(kφ) j p₂: moved to the right of j, exp(kφ) changes the sign of its angle. So this part, too, is turned by +φ (see the chapter “2+2 planes”).',
+    'frames.try':
+      'Step forward three times and watch the table: each turn is a turn of the whole picture about one fixed coordinate axis, and one more component becomes zero. Then press play on φ: in the q-frame only the red arrow moves.',
+    'frames.predict':
+      'Before you step: after the three turns, which components of q and p will be zero, and which column of the table will never change?',
+    'frames.reveal': 'Show the answer',
+    'frames.answer':
+      'q’s x and y and p’s x become zero, so q = cos φ + k sin φ and p has only w, y and z. The column w never changes: a turn of space moves only vector parts.',
+    'frames.notice':
+      'The scene turns, the camera does not. The lengths of the arrows and the angles between them stay the same, and so does qp’s place relative to q and p: a turn of space cannot change how the product sits among its factors.',
+    'frames.why':
+      'A turn R of space sends every quaternion a to R a R⁻¹: it keeps the scalar part and turns the vector part. Dot and cross products of turned vectors are the turned dot and cross products, so the product of two turned quaternions is the turned product. We may therefore pick the frame that makes the numbers simplest, multiply there, and read off the geometry.',
   },
   {
     'chapter.frames.title': 'Специальные системы координат',
     'chapter.frames.short': 'три поворота, которые всё упрощают',
-    'chapter.frames.cite': '§6, (6.9)–(6.17)',
-    'chapter.frames.alt': 'Рисунок главы «Специальные системы координат».',
+    'chapter.frames.cite': '§6, (6.9)–(6.18)',
+    'chapter.frames.alt':
+      'Стрелки q (зелёная), p (синяя) и qp (красная) с осями n и m, повёрнутые вместе со всем пространством к специальной системе координат. Неподвижные оси координат остаются на месте; ось текущего поворота нарисована толстой жёлтой линией.',
+    'frames.sphere': 'единичная сфера',
+    'frames.stepper': 'Три поворота',
+    'frames.stepBack': 'Шаг назад',
+    'frames.stepForward': 'Шаг вперёд',
+    'frames.playTurns': 'Показать повороты',
+    'frames.pauseTurns': 'Остановить повороты',
+    'frames.status.world': 'Исходная система: поворотов нет. Шаг вперёд сделает поворот 1 из 3.',
+    'frames.status.partial': 'Сделан поворот {k} из 3, по пути в {target}.',
+    'frames.status.done': '{target}: сделаны все три поворота.',
+    'frames.toQ': 'систему q',
+    'frames.toP': 'систему p',
+    'frames.turn': 'Поворот {k}: вокруг {axis} на {angle}',
+    'frames.goal1': 'x-компонента {a} становится 0',
+    'frames.goal2': 'y-компонента {a} становится 0, и {a} ложится на ось z',
+    'frames.goal3': 'x-компонента {b} становится 0; {a} остаётся на оси z',
+    'frames.made': 'сделан',
+    'frames.next': 'следующий',
+    'frames.axisNext': 'следующий поворот: вокруг {axis}',
+    'frames.axisMade': 'поворот {k}: вокруг {axis}',
+    'frames.tableCaption': 'Компоненты в текущей системе (сделано поворотов: {made} из 3)',
+    'frames.tableName': 'кватернион',
+    'frames.zero': 'ноль',
+    'frames.tableLegend':
+      '✓ в рамке отмечает нулевую компоненту (|c| < 0,00005). Столбец w не меняется никогда: поворот пространства затрагивает только векторные части.',
+    'frames.switchNote':
+      'Здесь переключатель систем говорит, куда ведут повороты, и сразу переходит туда: «Исходная» отменяет все повороты; «Система q» делает три поворота из статьи, которые кладут q на ось z; «Система p» делает такие же три поворота, поменяв местами p и q. Кнопки шагов проходят путь по одному повороту; из исходной системы они ведут в систему q.',
+    'frames.builtFromAxes':
+      'Повороты вычисляются по осям n и m, а не по vec q и vec p. Поэтому система стоит на месте, пока меняются φ и θ, и существует даже при q = ±1. В системе q ось n направлена вверх по оси z; при φ < 0 вектор vec q = n sin φ направлен вниз.',
+    'frames.firstIsOne':
+      'Сейчас {a} = ±1: vec {a} = 0, поэтому любая ось годится в оси {a}. Повороты используют выбранную ось {axis}, так что они по-прежнему определены.',
+    'frames.secondIsOne':
+      'Сейчас {b} = ±1: vec {b} = 0. Третий поворот использует ось {axis} кватерниона {b}, так что он по-прежнему определён.',
+    'frames.thirdFree':
+      'Ось {axis} кватерниона {b} после двух поворотов лежит вдоль оси z, так что годится любой поворот вокруг z: третий поворот свободен, и мы делаем его тождественным (0°).',
+    'frames.turnsSoFar': 'Сделанные повороты, последний — слева',
+    'frames.keepsProduct': 'Поворот пространства сохраняет произведение',
+    'frames.formHeading': 'В системе q (все три поворота к q)',
+    'frames.formNote':
+      'j p₂ exp(−kφ) = exp(kφ) j p₂: при переносе направо от j множитель exp(kφ) меняет знак угла. Значит, и эта часть повёрнута на +φ (см. главу «Плоскости 2+2»).',
+    'frames.try':
+      'Сделайте три шага вперёд и следите за таблицей: каждый поворот — это поворот всей картинки вокруг одной неподвижной оси координат, и ещё одна компонента обращается в ноль. Потом запустите φ: в системе q движется только красная стрелка.',
+    'frames.predict':
+      'Прежде чем делать шаги: какие компоненты q и p обратятся в ноль после трёх поворотов и какой столбец таблицы не изменится ни разу?',
+    'frames.reveal': 'Показать ответ',
+    'frames.answer':
+      'Обнулятся x и y у q и x у p, так что q = cos φ + k sin φ, а у p останутся только w, y и z. Столбец w не меняется: поворот пространства двигает только векторные части.',
+    'frames.notice':
+      'Поворачивается сцена, а не камера. Длины стрелок и углы между ними остаются прежними, как и положение qp относительно q и p: поворот пространства не может изменить то, как произведение расположено среди своих множителей.',
+    'frames.why':
+      'Поворот R пространства переводит каждый кватернион a в R a R⁻¹: скалярная часть сохраняется, векторная поворачивается. Скалярное и векторное произведения повёрнутых векторов равны повёрнутым произведениям, поэтому произведение повёрнутых кватернионов — это повёрнутое произведение. Значит, можно выбрать систему, где числа проще всего, перемножить там и прочитать геометрию.',
   },
 );

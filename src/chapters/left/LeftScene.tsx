@@ -1,5 +1,5 @@
 import { useT } from '../../components/useT';
-import { dot, leftActionTraceInto, vectorPart } from '../../quaternion';
+import { dot, leftActionTraceInto, traceSampleCount, vectorPart } from '../../quaternion';
 import { Arrow } from '../../scene/Arrow';
 import { AxisHandle } from '../../scene/AxisHandle';
 import { AxisLine } from '../../scene/AxisLine';
@@ -59,7 +59,7 @@ export function LeftScene() {
           visible={show.trace}
           fill={(points, d, s) => {
             const { from, to } = s.phiTrace;
-            const count = Math.max(2, Math.ceil(((to - from) / (2 * Math.PI)) * PATH_SAMPLES) + 1);
+            const count = traceSampleCount(from, to, PATH_SAMPLES);
             if (to - from < 1e-9) return 0;
             leftActionTraceInto(points, d.n, d.p, from, to, count);
             return count;

@@ -1,11 +1,5 @@
 import { useT } from '../../components/useT';
-import {
-  conjugationTraceInto,
-  dot,
-  leftActionTraceInto,
-  rightActionTraceInto,
-  vectorPart,
-} from '../../quaternion';
+import { type Derived, dot, IDENTITY, type Quat, vectorPart } from '../../quaternion';
 import { Arrow } from '../../scene/Arrow';
 import { AxisHandle } from '../../scene/AxisHandle';
 import { AxisLine } from '../../scene/AxisLine';
@@ -13,17 +7,25 @@ import { Cone } from '../../scene/Cone';
 import { CoordinateAxes } from '../../scene/CoordinateAxes';
 import { Cylinder } from '../../scene/Cylinder';
 import { FrameGroup } from '../../scene/FrameGroup';
-import { chosenFrame } from '../../scene/framePick';
 import { PALETTE } from '../../scene/palette';
 import { TraceLine } from '../../scene/TraceLine';
-import { useStore } from '../../state/store';
+import { type AppState, useStore } from '../../state/store';
 import { ROTATION_COLORS } from './colors';
-import { asConjStep, SAMPLES_PER_TURN, samplesFor, shownInStep } from './model';
+import { asConjStep, cylinderFor, shownInStep } from './model';
+import {
+  CIRCLE_CAPACITY,
+  fillCircleTrace,
+  fillStepOne,
+  fillStepTwo,
+  fillWholeCircle,
+  STEP_CAPACITY,
+  WHOLE_CIRCLE_SAMPLES,
+} from './traces';
 
-/** The circle's trace: φ may span a full turn, so 2φ spans two. */
-const CIRCLE_CAPACITY = 2 * SAMPLES_PER_TURN + 2;
-/** A step's trace: its angle runs over |φ| ≤ π, half a turn. */
-const STEP_CAPACITY = SAMPLES_PER_TURN / 2 + 2;
+/** The chapter offers the world and q's frame; a p-frame chosen elsewhere shows as the world. */
+function rotationFrame(d: Derived, s: AppState): Quat {
+  return s.frame === 'q' ? d.qFrame.rotation : IDENTITY;
+}
 
 /**
  * q p q⁻¹ (DESIGN.md geometry 4): the arrow sweeps a cone about n and its tip runs on a circle
@@ -37,7 +39,7 @@ export function RotationScene() {
   const step = asConjStep(useStore((s) => s.conjStep));
   const shown = shownInStep(step);
   return (
-    <FrameGroup pick={chosenFrame}>
+    <FrameGroup pick={rotationFrame}>
       <CoordinateAxes visible={show.axes} />
       <AxisLine
         color={PALETTE.q}
@@ -51,60 +53,39 @@ export function RotationScene() {
       <Cylinder
         color={PALETTE.cylinder}
         visible={show.cylinder}
-        pick={(d) => d.leftCylinder}
+        // The store's current step (a closure over the rendered one would lag by a change).
+        pick={(d) => cylinderFor(d, asConjStep(useStore.getState().conjStep))}
         ringAt={(d, s) => dot(vectorPart(asConjStep(s.conjStep) === 1 ? d.pqInv : d.qpqInv), d.n)}
       />
       <Cone color={ROTATION_COLORS.cone} visible={show.cone && shown.qpqInv} pick={(d) => d.cone} />
       <TraceLine
-        capacity={SAMPLES_PER_TURN / 2 + 1}
+        capacity={WHOLE_CIRCLE_SAMPLES}
         color={PALETTE.path}
         width={1.5}
         opacity={0.6}
         visible={show.path && shown.qpqInv}
-        fill={(points, d) => {
-          // φ over half a turn is 2φ over a whole one: the full circle.
-          conjugationTraceInto(points, d.n, d.p, 0, Math.PI, SAMPLES_PER_TURN / 2 + 1);
-          return SAMPLES_PER_TURN / 2 + 1;
-        }}
+        fill={fillWholeCircle}
       />
       <TraceLine
         capacity={CIRCLE_CAPACITY}
         color={PALETTE.trace}
         width={3}
         visible={show.trace && step === 0}
-        fill={(points, d, s) => {
-          const { from, to } = s.phiTrace;
-          const count = Math.min(samplesFor(2 * (to - from)), CIRCLE_CAPACITY);
-          if (count === 0) return 0;
-          conjugationTraceInto(points, d.n, d.p, from, to, count);
-          return count;
-        }}
+        fill={(points, d, s) => fillCircleTrace(points, d, s.phiTrace)}
       />
       <TraceLine
         capacity={STEP_CAPACITY}
         color={ROTATION_COLORS.stepOneTrace}
         width={3}
         visible={show.trace && step >= 1}
-        fill={(points, d, s) => {
-          const count = Math.min(samplesFor(s.phi), STEP_CAPACITY);
-          if (count === 0) return 0;
-          // p (cos t + n sin t) for t from 0 to −φ ends at p q⁻¹.
-          rightActionTraceInto(points, d.p, d.n, 0, -s.phi, count);
-          return count;
-        }}
+        fill={(points, d, s) => fillStepOne(points, d, s.phi)}
       />
       <TraceLine
         capacity={STEP_CAPACITY}
         color={PALETTE.trace}
         width={3}
         visible={show.trace && step === 2}
-        fill={(points, d, s) => {
-          const count = Math.min(samplesFor(s.phi), STEP_CAPACITY);
-          if (count === 0) return 0;
-          // (cos t + n sin t) p q⁻¹ for t from 0 to φ ends at q p q⁻¹.
-          leftActionTraceInto(points, d.n, d.pqInv, 0, s.phi, count);
-          return count;
-        }}
+        fill={(points, d, s) => fillStepTwo(points, d, s.phi)}
       />
       <Arrow color={PALETTE.q} label={t('object.q')} pick={(d) => vectorPart(d.q)} />
       <Arrow color={PALETTE.p} label={t('object.p')} pick={(d) => vectorPart(d.p)} />

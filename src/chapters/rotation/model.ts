@@ -4,6 +4,7 @@
  * computation in q's frame. Memoised per Derived object, so readouts and text share it.
  */
 import {
+  type CylinderShape,
   conjugationInFrame,
   type Derived,
   dot,
@@ -11,6 +12,7 @@ import {
   length,
   perpendicularTurn,
   type Quat,
+  traceSampleCount,
   vectorPart,
 } from '../../quaternion';
 
@@ -94,12 +96,13 @@ export const SAMPLES_PER_TURN = 256;
 
 /**
  * How many samples a trace needs when its drawing angle runs over `span` radians: in
- * proportion, at least 2, and 0 when the span is too short to draw.
+ * proportion, at least 2, at most a full turn's SAMPLES_PER_TURN + 1, and 0 when the span is
+ * too short to draw.
  */
 export function samplesFor(span: number): number {
   const size = Math.abs(span);
   if (!(size > 1e-9)) return 0;
-  return Math.max(2, Math.ceil((size / (2 * Math.PI)) * SAMPLES_PER_TURN) + 1);
+  return traceSampleCount(0, size, SAMPLES_PER_TURN);
 }
 
 /** The two-step mode: 0 shows q p q⁻¹ at once, 1 the first step, 2 the second. */
@@ -113,4 +116,14 @@ export function asConjStep(value: number): ConjStep {
 /** Which arrows the current step shows. */
 export function shownInStep(step: ConjStep): { readonly pqInv: boolean; readonly qpqInv: boolean } {
   return { pqInv: step >= 1, qpqInv: step !== 1 };
+}
+
+/**
+ * The cylinder about n to draw. At once, q p q⁻¹ stays at the height of p, so a short cylinder
+ * around that circle is enough (and less translucent area to fill). The steps slide along it,
+ * by as much as the left action does, so they get derive's full left cylinder.
+ */
+export function cylinderFor(d: Derived, step: ConjStep): CylinderShape {
+  if (step !== 0) return d.leftCylinder;
+  return { axis: d.n, radius: d.cone.radius, halfHeight: Math.abs(d.cone.height) + 0.3 };
 }

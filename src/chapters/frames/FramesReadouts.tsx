@@ -1,0 +1,50 @@
+import { Formula } from '../../components/Formula';
+import { useT } from '../../components/useT';
+import { specialFormOfProduct, turnQuat } from '../../quaternion';
+import { selectDerived } from '../../state/derived';
+import { framesNotes, targetFrame } from './framesModel';
+import { texPForm, texProductForm, texQForm, texTurnsSoFar } from './framesTex';
+import { useCalmState } from './useCalmState';
+
+const AXIS_OF = { q: 'n', p: 'm' } as const;
+
+/**
+ * The turns made so far, the simple forms (6.16)–(6.18) in the q-frame with live numbers, and
+ * what the frame does in the degenerate cases.
+ */
+export function FramesReadouts() {
+  const t = useT();
+  const s = useCalmState();
+  const d = selectDerived(s);
+  const notes = framesNotes(d, s.frame);
+  // qFrame is built from the axes, so its own .p is the turned axis m: turn p itself.
+  const form = specialFormOfProduct(s.phi, turnQuat(d.qFrame.rotation, d.p));
+  const names = { a: notes.first, b: notes.second };
+  return (
+    <div className="frames-readouts">
+      <p className="hint">{t('frames.turnsSoFar')}</p>
+      <Formula tex={texTurnsSoFar(targetFrame(d, s.frame), s.frameStep)} display />
+      <h3 className="frames-heading">{t('frames.formHeading')}</h3>
+      <Formula tex={texQForm(s.phi, turnQuat(d.qFrame.rotation, d.q))} display cite="6.16" />
+      <Formula tex={texPForm(form)} display cite="6.17" />
+      <Formula tex={texProductForm(s.phi, form)} display cite="6.18" />
+      <p className="hint">{t('frames.formNote')}</p>
+      <p className="hint">{t('frames.builtFromAxes')}</p>
+      {notes.firstIsOne && (
+        <p className="degenerate" role="note" data-testid="frames-first-one">
+          {t('frames.firstIsOne', { ...names, axis: AXIS_OF[notes.first] })}
+        </p>
+      )}
+      {notes.secondIsOne && (
+        <p className="degenerate" role="note" data-testid="frames-second-one">
+          {t('frames.secondIsOne', { ...names, axis: AXIS_OF[notes.second] })}
+        </p>
+      )}
+      {notes.thirdFree && (
+        <p className="degenerate" role="note" data-testid="frames-third-free">
+          {t('frames.thirdFree', { ...names, axis: AXIS_OF[notes.second] })}
+        </p>
+      )}
+    </div>
+  );
+}

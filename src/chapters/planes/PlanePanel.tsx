@@ -1,0 +1,138 @@
+import { useId } from 'react';
+import type { Complex } from '../../quaternion';
+import { PALETTE } from '../../scene/palette';
+import type { PlaneCurve } from './usePlaneCurves';
+
+/** The drawing spans [−EXTENT, EXTENT] on both axes, in the plane's own units. */
+const EXTENT = 1.32;
+const VIEW_BOX = `${-EXTENT} ${-EXTENT} ${2 * EXTENT} ${2 * EXTENT}`;
+const TURN_RADIUS = 0.32;
+
+export interface PlanePoint {
+  readonly id: string;
+  readonly label: string;
+  readonly color: string;
+  readonly value: Complex;
+}
+
+interface PlanePanelProps {
+  readonly title: string;
+  /** The names of the horizontal and vertical axes, e.g. ['w', 'z']. */
+  readonly axes: readonly [string, string];
+  readonly points: readonly PlanePoint[];
+  readonly trace: PlaneCurve;
+  readonly path: PlaneCurve | null;
+  /** The arc from p's angle to qp's, and its label; null when either has no angle. */
+  readonly turn: { readonly from: number; readonly by: number; readonly label: string } | null;
+  /** The text alternative: what the panel is, then what it shows now. */
+  readonly label: string;
+  readonly description: string;
+  readonly caption: string;
+  readonly testId: string;
+}
+
+/** Screen coordinates: the plane's imaginary axis points up, SVG's y points down. */
+const sx = (re: number) => re.toFixed(4);
+const sy = (im: number) => (-im).toFixed(4);
+
+function polyline(curve: PlaneCurve): string {
+  const parts: string[] = [];
+  for (let i = 0; i < curve.count; i++) {
+    const k = 4 * i + curve.offset;
+    parts.push(`${sx(curve.buffer[k] ?? 0)},${sy(curve.buffer[k + 1] ?? 0)}`);
+  }
+  return parts.join(' ');
+}
+
+/** An arc about the origin from angle `from` turning by `by` (|by| ≤ π), counter-clockwise if by > 0. */
+function arcPath(from: number, by: number, r: number): string {
+  const a = [r * Math.cos(from), r * Math.sin(from)] as const;
+  const b = [r * Math.cos(from + by), r * Math.sin(from + by)] as const;
+  // On screen y points down, so counter-clockwise is SVG's negative sweep.
+  const sweep = by > 0 ? 0 : 1;
+  return `M ${sx(a[0])} ${sy(a[1])} A ${r} ${r} 0 0 ${sweep} ${sx(b[0])} ${sy(b[1])}`;
+}
+
+/**
+ * One 2+2 plane (6.7) as a crisp SVG: the unit circle, the axes, the whole path and the trace
+ * of qp as φ runs, q, p and qp as labelled arrows from the origin, and the arc by which qp's
+ * part is turned from p's. Controlled: it draws what it is given and computes no quaternion.
+ */
+export function PlanePanel(props: PlanePanelProps) {
+  const { title, axes, points, trace, path, turn, label, description, caption, testId } = props;
+  const id = useId();
+  return (
+    <figure className="planes-panel" data-testid={testId}>
+      <figcaption className="planes-panel-title">{title}</figcaption>
+      <svg
+        viewBox={VIEW_BOX}
+        role="img"
+        aria-labelledby={`${id}-label`}
+        aria-describedby={`${id}-desc`}
+        className="planes-svg"
+      >
+        <title id={`${id}-label`}>{label}</title>
+        <desc id={`${id}-desc`}>{description}</desc>
+        <g className="planes-grid">
+          <line x1={-EXTENT} y1={0} x2={EXTENT} y2={0} />
+          <line x1={0} y1={-EXTENT} x2={0} y2={EXTENT} />
+          <circle cx={0} cy={0} r={1} />
+        </g>
+        <text className="planes-axis-label" x={EXTENT - 0.05} y={-0.06} textAnchor="end">
+          {axes[0]}
+        </text>
+        <text className="planes-axis-label" x={0.06} y={-EXTENT + 0.12}>
+          {axes[1]}
+        </text>
+        <text className="planes-tick" x={1.02} y={0.13}>
+          1
+        </text>
+        {path && path.count > 1 && (
+          <polyline className="planes-path" points={polyline(path)} stroke={PALETTE.path} />
+        )}
+        {trace.count > 1 && (
+          <polyline className="planes-trace" points={polyline(trace)} stroke={PALETTE.trace} />
+        )}
+        {turn && (
+          <g className="planes-turn">
+            <path d={arcPath(turn.from, turn.by, TURN_RADIUS)} />
+            <text
+              x={sx((TURN_RADIUS + 0.17) * Math.cos(turn.from + turn.by / 2))}
+              y={sy((TURN_RADIUS + 0.17) * Math.sin(turn.from + turn.by / 2))}
+              textAnchor="middle"
+              dominantBaseline="middle"
+            >
+              {turn.label}
+            </text>
+          </g>
+        )}
+        {points.map((pt) => (
+          <PlaneArrow key={pt.id} point={pt} />
+        ))}
+      </svg>
+      <p className="planes-caption">{caption}</p>
+    </figure>
+  );
+}
+
+/** An arrow from the origin to a point, with its label beyond the tip (a dot when it is 0). */
+function PlaneArrow({ point }: { readonly point: PlanePoint }) {
+  const { re, im } = point.value;
+  const r = Math.hypot(re, im);
+  const [ux, uy] = r > 1e-6 ? [re / r, im / r] : [Math.SQRT1_2, Math.SQRT1_2];
+  return (
+    <g className="planes-point" data-point={point.id}>
+      {r > 1e-6 && <line x1={0} y1={0} x2={sx(re)} y2={sy(im)} stroke={point.color} />}
+      <circle cx={sx(re)} cy={sy(im)} r={0.035} fill={point.color} />
+      <text
+        x={sx(re + 0.13 * ux)}
+        y={sy(im + 0.13 * uy)}
+        fill={point.color}
+        textAnchor="middle"
+        dominantBaseline="middle"
+      >
+        {point.label}
+      </text>
+    </g>
+  );
+}

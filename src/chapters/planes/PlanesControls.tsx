@@ -1,0 +1,29 @@
+import { CommonControls } from '../../components/CommonControls';
+import { FrameSwitch } from '../../components/FrameSwitch';
+import { QuatControls } from '../../components/QuatControls';
+import { ToggleList } from '../../components/ToggleList';
+import { useT } from '../../components/useT';
+import { useOpenInQFrame } from './planesModel';
+
+/** The controls of the 2+2 chapter: the same q, p, frame and toggles as the 3D chapters. */
+export function PlanesControls() {
+  const t = useT();
+  useOpenInQFrame();
+  return (
+    <>
+      <QuatControls which="q" />
+      <QuatControls which="p" />
+      <FrameSwitch />
+      <p className="hint">{t('planes.frameNote')}</p>
+      <CommonControls />
+      <ToggleList
+        items={[
+          { id: 'trace', label: 'object.trace' },
+          { id: 'path', label: 'planes.path' },
+          { id: 'axes', label: 'object.axes' },
+          { id: 'labels', label: 'object.labels' },
+        ]}
+      />
+    </>
+  );
+}

@@ -1,0 +1,40 @@
+import { useState } from 'react';
+import { Formula } from '../../components/Formula';
+import { useT } from '../../components/useT';
+import { selectDerived } from '../../state/derived';
+import { useCalmState } from '../frames/useCalmState';
+import { planesView } from './planesModel';
+import { TEX_LAW, TEX_SPLIT, texPolarForm, texTurns } from './planesTex';
+
+/** What to try, what to notice and why, with live formulas and a predict-then-reveal prompt. */
+export function PlanesText() {
+  const t = useT();
+  const [revealed, setRevealed] = useState(false);
+  const s = useCalmState();
+  const view = planesView(selectDerived(s), s);
+  return (
+    <div className="explanation planes-text">
+      <p>{t('planes.try')}</p>
+      <div className="predict">
+        <p>{t('planes.predict')}</p>
+        {revealed ? (
+          <p className="answer">{t('planes.answer')}</p>
+        ) : (
+          <button type="button" onClick={() => setRevealed(true)}>
+            {t('planes.reveal')}
+          </button>
+        )}
+      </div>
+      <Formula tex={TEX_SPLIT} display cite="6.7" />
+      <Formula tex={texPolarForm(view, 'p')} display cite="6.8" />
+      <Formula tex={texPolarForm(view, 'qp')} display />
+      <p>{t('planes.notice')}</p>
+      <h3 className="planes-heading">{t('planes.lawHeading')}</h3>
+      <Formula tex={TEX_LAW} display cite="6.18" />
+      <Formula tex={texTurns(view)} display />
+      <p className="hint">{t('planes.equivNote')}</p>
+      <p>{t('planes.why')}</p>
+      <p className="hint">{t('planes.signNote')}</p>
+    </div>
+  );
+}

@@ -1,0 +1,54 @@
+import { useState } from 'react';
+import { Formula } from '../../components/Formula';
+import { useT } from '../../components/useT';
+import { selectDerived } from '../../state/derived';
+import { useStore } from '../../state/store';
+import { frameFormulas, stepFormulas, worldFormulas } from './formulas';
+import { asConjStep, rotationView } from './model';
+
+/** What to try, a prediction to check, what to notice and why; then the live formulas. */
+export function RotationText() {
+  const t = useT();
+  const [revealed, setRevealed] = useState(false);
+  const d = useStore(selectDerived);
+  const phi = useStore((s) => s.phi);
+  const step = asConjStep(useStore((s) => s.conjStep));
+  const view = rotationView(d, phi);
+  return (
+    <div className="explanation">
+      <p>{t('rotation.try')}</p>
+      <div className="predict">
+        <p>{t('rotation.predict')}</p>
+        {revealed ? (
+          <p className="answer" role="status">
+            {t('rotation.answer')}
+          </p>
+        ) : (
+          <button type="button" onClick={() => setRevealed(true)}>
+            {t('rotation.reveal')}
+          </button>
+        )}
+      </div>
+      <p>{t('rotation.notice')}</p>
+      <p>{t('rotation.why')}</p>
+      <div className="rotation-formulas">
+        <p>{t('rotation.formulas.world')}</p>
+        {worldFormulas(d, phi).map((f) => (
+          <Formula key={f.cite} tex={f.tex} cite={f.cite} display />
+        ))}
+        <p>{t('rotation.formulas.frame')}</p>
+        {frameFormulas(view, phi).map((f) => (
+          <Formula key={f.cite} tex={f.tex} cite={f.cite} display />
+        ))}
+        {step > 0 && (
+          <>
+            <p>{t('rotation.formulas.steps')}</p>
+            {stepFormulas(view, phi).map((f) => (
+              <Formula key={f.cite} tex={f.tex} cite={f.cite} display />
+            ))}
+          </>
+        )}
+      </div>
+    </div>
+  );
+}

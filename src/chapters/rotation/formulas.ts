@@ -1,0 +1,86 @@
+/**
+ * The TeX of the chapter's live formulas, (6.24)–(6.29), built from the derived geometry and
+ * the chapter's model: numbers substituted and coloured by the object they belong to.
+ */
+import { texColor, texDegrees, texNumber, texQuat } from '../../components/tex';
+import { type Derived, wrapAngle } from '../../quaternion';
+import { PALETTE } from '../../scene/palette';
+import { ROTATION_COLORS } from './colors';
+import type { RotationView } from './model';
+
+const Q = (body: string) => texColor(PALETTE.q, body);
+const P = (body: string) => texColor(PALETTE.p, body);
+const R = (body: string) => texColor(ROTATION_COLORS.qpqInv, body);
+const H = (body: string) => texColor(ROTATION_COLORS.pqInv, body);
+
+/** An angle as an exponent of e^{k·}: negative angles in parentheses. */
+function texTurn(rad: number): string {
+  const text = texDegrees(rad);
+  return rad < 0 && text.startsWith('-') ? `(${text})` : text;
+}
+
+/** The formulas of the chapter, each with the article's equation number. */
+export interface RotationTex {
+  readonly tex: string;
+  readonly cite: string;
+}
+
+/** (6.24) the product in world components and (6.27) what it keeps and what it turns. */
+export function worldFormulas(d: Derived, phi: number): readonly RotationTex[] {
+  return [
+    { cite: '6.24', tex: `q\\,p\\,q^{-1} = ${R(texQuat(d.qpqInv, 3))}` },
+    {
+      cite: '6.27',
+      tex:
+        `\\begin{aligned}(q\\,p\\,q^{-1})_0 &= ${R(texNumber(d.qpqInv.w, 3))} = p_0 = ${P(texNumber(d.p.w, 3))}\\\\` +
+        `\\operatorname{vec}(q\\,p\\,q^{-1}) &= R_{\\vec n}(2\\varphi)\\operatorname{vec} p,\\ \\ 2\\varphi = ${texDegrees(2 * phi)}\\end{aligned}`,
+    },
+  ];
+}
+
+/** (6.16), (6.29) and (6.28): q and p in q's special frame, and the article's computation. */
+export function frameFormulas(view: RotationView, phi: number): readonly RotationTex[] {
+  const f = view.frame;
+  const p03 = P(texNumber(f.p03, 3));
+  const theta03 = P(texTurn(f.theta03));
+  const p2 = P(texNumber(f.p2, 3));
+  return [
+    { cite: '6.16', tex: `q = e^{k\\varphi} = ${Q(`e^{k\\,${texTurn(phi)}}`)}` },
+    {
+      cite: '6.29',
+      tex:
+        '\\begin{aligned}p &= |p_{03}|\\,e^{k\\theta_{03}} + j\\,p_2\\\\' +
+        `&= ${p03}\\,e^{k\\,${theta03}} + j\\,${p2}\\end{aligned}`,
+    },
+    {
+      cite: '6.28',
+      tex:
+        '\\begin{aligned}q\\,p\\,q^{-1} &= e^{k\\varphi}\\,(|p_{03}|\\,e^{k\\theta_{03}} + j\\,p_2)\\,e^{-k\\varphi}\\\\' +
+        '&= |p_{03}|\\,e^{k\\theta_{03}} + j\\,p_2\\,e^{-k\\,2\\varphi}\\\\' +
+        `&= ${p03}\\,e^{k\\,${theta03}} + j\\,${p2}\\,${Q(`e^{-k\\,${texTurn(2 * phi)}}`)}\\\\` +
+        `&= ${R(texQuat(f.qpqInv, 3))}\\end{aligned}`,
+    },
+  ];
+}
+
+/** (6.25) and (6.26): the two steps in q's frame; the (w, z) part goes −φ and comes back. */
+export function stepFormulas(view: RotationView, phi: number): readonly RotationTex[] {
+  const f = view.frame;
+  const p03 = P(texNumber(f.p03, 3));
+  const p2 = P(texNumber(f.p2, 3));
+  return [
+    {
+      cite: '6.25',
+      tex:
+        '\\begin{aligned}p\\,q^{-1} &= |p_{03}|\\,e^{k(\\theta_{03}-\\varphi)} + j\\,p_2\\,e^{-k\\varphi}\\\\' +
+        `&= ${p03}\\,e^{k\\,${texTurn(wrapAngle(f.theta03 - phi))}} + j\\,${p2}\\,e^{-k\\,${texTurn(phi)}}\\\\` +
+        `&= ${H(texQuat(f.pqInv, 3))}\\end{aligned}`,
+    },
+    {
+      cite: '6.26',
+      tex:
+        '\\begin{aligned}q\\,(p\\,q^{-1}) &= |p_{03}|\\,e^{k\\theta_{03}} + j\\,p_2\\,e^{-k\\,2\\varphi}\\\\' +
+        `&= ${R(texQuat(f.qpqInv, 3))}\\end{aligned}`,
+    },
+  ];
+}

@@ -1,0 +1,22 @@
+import { useT } from '../../components/useT';
+import { setAngle, setNegate, useStore } from '../../state/store';
+
+/** Show −q beside q, and turn q into −q by adding 180° to φ. */
+export function NegateControls() {
+  const t = useT();
+  const negate = useStore((s) => s.negate);
+  return (
+    <fieldset className="unit-negate">
+      <legend className="control-label">{t('unit.negate.legend')}</legend>
+      <div className="button-row wrap">
+        <button type="button" aria-pressed={negate} onClick={() => setNegate(!negate)}>
+          {t('unit.negate.show')}
+        </button>
+        <button type="button" onClick={() => setAngle('phi', useStore.getState().phi + Math.PI)}>
+          {t('unit.negate.halfTurn')}
+        </button>
+      </div>
+      <p className="hint">{t('unit.negate.hint')}</p>
+    </fieldset>
+  );
+}

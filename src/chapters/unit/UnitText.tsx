@@ -1,0 +1,45 @@
+import { useState } from 'react';
+import { Formula } from '../../components/Formula';
+import { useT } from '../../components/useT';
+import { selectDerived } from '../../state/derived';
+import { useStore } from '../../state/store';
+import { negationFormulas, unitFormulas } from './formulas';
+import { unitView } from './model';
+
+/** What to try, a prediction to check, what to notice and why; then the live formulas. */
+export function UnitText() {
+  const t = useT();
+  const [revealed, setRevealed] = useState(false);
+  const d = useStore(selectDerived);
+  const phi = useStore((s) => s.phi);
+  const v = unitView(d);
+  return (
+    <div className="explanation">
+      <p>{t('unit.try')}</p>
+      <div className="predict">
+        <p>{t('unit.predict')}</p>
+        {revealed ? (
+          <p className="answer" role="status">
+            {t('unit.answer')}
+          </p>
+        ) : (
+          <button type="button" onClick={() => setRevealed(true)}>
+            {t('unit.reveal')}
+          </button>
+        )}
+      </div>
+      <p>{t('unit.notice')}</p>
+      <p>{t('unit.why')}</p>
+      <div className="unit-formulas">
+        {unitFormulas(d, v, phi).map((f) => (
+          <Formula key={f.id} tex={f.tex} cite={f.cite} display />
+        ))}
+        {!v.ball.axis && <p className="degenerate">{t('unit.degenerate.noAxis')}</p>}
+        <p>{t('unit.formulas.negation')}</p>
+        {negationFormulas(d, v).map((f) => (
+          <Formula key={f.id} tex={f.tex} display />
+        ))}
+      </div>
+    </div>
+  );
+}
