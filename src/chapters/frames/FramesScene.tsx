@@ -1,11 +1,11 @@
 import { useT } from '../../components/useT';
-import { leftActionTraceInto, traceSampleCount, vectorPart } from '../../quaternion';
+import { vectorPart } from '../../quaternion';
+import { LEFT_ACTION, VisitedTrace } from '../../scene/ActionTraces';
 import { Arrow } from '../../scene/Arrow';
 import { AxisLine } from '../../scene/AxisLine';
 import { CoordinateAxes } from '../../scene/CoordinateAxes';
 import { FrameGroup } from '../../scene/FrameGroup';
 import { PALETTE } from '../../scene/palette';
-import { TraceLine } from '../../scene/TraceLine';
 import { UnitSphere } from '../../scene/UnitSphere';
 import { useStore } from '../../state/store';
 import {
@@ -15,9 +15,6 @@ import {
   TURN_AXIS_VECTORS,
   TURN_COLOR,
 } from './framesModel';
-
-/** Samples of the φ trace per full turn. */
-const TRACE_SAMPLES = 192;
 
 /**
  * The three alignment turns of §6. The coordinate axes (and the sphere's grid) stay still: they
@@ -62,18 +59,11 @@ export function FramesScene() {
           label="m"
           pick={(d) => ({ axis: d.m, halfLength: 1.25, emphasis: false })}
         />
-        <TraceLine
-          capacity={TRACE_SAMPLES + 1}
-          color={PALETTE.trace}
-          width={2.5}
+        <VisitedTrace
+          sample={LEFT_ACTION}
+          range={(s) => s.phiTrace}
           visible={show.trace}
-          fill={(points, d, s) => {
-            const { from, to } = s.phiTrace;
-            if (to - from < 1e-9) return 0;
-            const count = traceSampleCount(from, to, TRACE_SAMPLES);
-            leftActionTraceInto(points, d.n, d.p, from, to, count);
-            return count;
-          }}
+          width={2.5}
         />
         <Arrow color={PALETTE.q} label={t('object.q')} pick={(d) => vectorPart(d.q)} />
         <Arrow color={PALETTE.p} label={t('object.p')} pick={(d) => vectorPart(d.p)} />

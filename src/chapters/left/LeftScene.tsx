@@ -1,5 +1,6 @@
 import { useT } from '../../components/useT';
-import { dot, leftActionTraceInto, traceSampleCount, vectorPart } from '../../quaternion';
+import { dot, vectorPart } from '../../quaternion';
+import { LEFT_ACTION, VisitedTrace, WholePath } from '../../scene/ActionTraces';
 import { Arrow } from '../../scene/Arrow';
 import { AxisHandle } from '../../scene/AxisHandle';
 import { AxisLine } from '../../scene/AxisLine';
@@ -8,11 +9,7 @@ import { Cylinder } from '../../scene/Cylinder';
 import { FrameGroup } from '../../scene/FrameGroup';
 import { chosenFrame } from '../../scene/framePick';
 import { PALETTE } from '../../scene/palette';
-import { TraceLine } from '../../scene/TraceLine';
 import { useStore } from '../../state/store';
-
-/** Samples of the whole ellipse; the visited arc uses as many per full turn. */
-const PATH_SAMPLES = 256;
 
 /**
  * The left action (DESIGN.md geometry 1): as φ runs, vec(qp) runs on the cylinder about n of
@@ -41,30 +38,8 @@ export function LeftScene() {
           pick={(d) => d.leftCylinder}
           ringAt={(d) => dot(vectorPart(d.qp), d.n)}
         />
-        <TraceLine
-          capacity={PATH_SAMPLES + 1}
-          color={PALETTE.path}
-          width={1.5}
-          opacity={0.6}
-          visible={show.path}
-          fill={(points, d) => {
-            leftActionTraceInto(points, d.n, d.p, -Math.PI, Math.PI, PATH_SAMPLES + 1);
-            return PATH_SAMPLES + 1;
-          }}
-        />
-        <TraceLine
-          capacity={PATH_SAMPLES + 1}
-          color={PALETTE.trace}
-          width={3}
-          visible={show.trace}
-          fill={(points, d, s) => {
-            const { from, to } = s.phiTrace;
-            const count = traceSampleCount(from, to, PATH_SAMPLES);
-            if (to - from < 1e-9) return 0;
-            leftActionTraceInto(points, d.n, d.p, from, to, count);
-            return count;
-          }}
-        />
+        <WholePath sample={LEFT_ACTION} visible={show.path} />
+        <VisitedTrace sample={LEFT_ACTION} range={(s) => s.phiTrace} visible={show.trace} />
         <Arrow color={PALETTE.q} label={t('object.q')} pick={(d) => vectorPart(d.q)} />
         <Arrow color={PALETTE.p} label={t('object.p')} pick={(d) => vectorPart(d.p)} />
         <Arrow color={PALETTE.product} label={t('object.qp')} pick={(d) => vectorPart(d.qp)} />

@@ -1,18 +1,16 @@
 import { useEffect, useMemo } from 'react';
 import { BufferGeometry, Float32BufferAttribute } from 'three';
 import { useT } from '../../components/useT';
-import { leftActionTraceInto, traceSampleCount, vectorPart } from '../../quaternion';
+import { vectorPart } from '../../quaternion';
+import { LEFT_ACTION, VisitedTrace, WholePath } from '../../scene/ActionTraces';
 import { Arrow } from '../../scene/Arrow';
 import { AxisLine } from '../../scene/AxisLine';
 import { CoordinateAxes } from '../../scene/CoordinateAxes';
 import { FrameGroup } from '../../scene/FrameGroup';
 import { chosenFrame } from '../../scene/framePick';
 import { PALETTE } from '../../scene/palette';
-import { TraceLine } from '../../scene/TraceLine';
 import { useStore } from '../../state/store';
 
-/** Samples of a full turn of φ. */
-const PATH_SAMPLES = 256;
 const CIRCLE_SEGMENTS = 96;
 
 /** The unit circle of the (x, y) plane: the plane of the right-hand panel, seen in 3D. */
@@ -53,30 +51,8 @@ export function PlanesScene() {
           label="n"
           pick={(d) => ({ axis: d.n, halfLength: 1.25, emphasis: false })}
         />
-        <TraceLine
-          capacity={PATH_SAMPLES + 1}
-          color={PALETTE.path}
-          width={1.5}
-          opacity={0.6}
-          visible={show.path}
-          fill={(points, d) => {
-            leftActionTraceInto(points, d.n, d.p, -Math.PI, Math.PI, PATH_SAMPLES + 1);
-            return PATH_SAMPLES + 1;
-          }}
-        />
-        <TraceLine
-          capacity={PATH_SAMPLES + 1}
-          color={PALETTE.trace}
-          width={3}
-          visible={show.trace}
-          fill={(points, d, s) => {
-            const { from, to } = s.phiTrace;
-            if (to - from < 1e-9) return 0;
-            const count = traceSampleCount(from, to, PATH_SAMPLES);
-            leftActionTraceInto(points, d.n, d.p, from, to, count);
-            return count;
-          }}
-        />
+        <WholePath sample={LEFT_ACTION} visible={show.path} />
+        <VisitedTrace sample={LEFT_ACTION} range={(s) => s.phiTrace} visible={show.trace} />
         <Arrow color={PALETTE.q} label={t('object.q')} pick={(d) => vectorPart(d.q)} />
         <Arrow color={PALETTE.p} label={t('object.p')} pick={(d) => vectorPart(d.p)} />
         <Arrow color={PALETTE.product} label={t('object.qp')} pick={(d) => vectorPart(d.qp)} />
