@@ -1,17 +1,6 @@
 import { CHAPTER_IDS } from '../src/state/store';
+import './debug-hook';
 import { expect, gotoApp, test } from './fixtures';
-
-interface Memory {
-  geometries: number;
-  textures: number;
-}
-
-declare global {
-  interface Window {
-    __qgDebug?: { memory(): Memory; render(): { frame: number } };
-    __qgContexts?: number;
-  }
-}
 
 test('10 000 slider changes and 50 chapter switches leak no geometry, texture, context or heap', async ({
   page,

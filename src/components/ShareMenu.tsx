@@ -8,7 +8,7 @@ import { useT } from './useT';
 
 /** Every TeX source typeset on the page (KaTeX keeps it in a MathML annotation). */
 function pageLatex(): string {
-  const sources = [...document.querySelectorAll('.panel annotation[encoding="application/x-tex"]')];
+  const sources = [...document.querySelectorAll('main annotation[encoding="application/x-tex"]')];
   return sources
     .map((a) => a.textContent?.trim() ?? '')
     .filter(Boolean)

@@ -112,10 +112,34 @@ function ContextLossWatch() {
 /** Marks <html data-ready="true"> once the first frame has been drawn, for tests and embeds. */
 function ReadyMarker() {
   const gl = useThree((s) => s.gl);
+  const scene = useThree((s) => s.scene);
   useEffect(() => {
-    const hook = { memory: () => ({ ...gl.info.memory }), render: () => ({ ...gl.info.render }) };
+    const hook = {
+      memory: () => ({ ...gl.info.memory }),
+      render: () => ({ ...gl.info.render }),
+      /** How many numbers in the scene's vertex buffers and transforms are not finite. */
+      nonFinite: () => {
+        let count = 0;
+        const scan = (values: ArrayLike<number>) => {
+          for (let i = 0; i < values.length; i++) if (!Number.isFinite(values[i] ?? 0)) count++;
+        };
+        scene.traverse((object) => {
+          scan(object.matrixWorld.elements);
+          const geometry = (object as { geometry?: { attributes?: Record<string, unknown> } })
+            .geometry;
+          for (const attribute of Object.values(geometry?.attributes ?? {})) {
+            const a = attribute as {
+              array?: ArrayLike<number>;
+              data?: { array: ArrayLike<number> };
+            };
+            scan(a.data?.array ?? a.array ?? []);
+          }
+        });
+        return count;
+      },
+    };
     Object.defineProperty(window, '__qgDebug', { value: Object.freeze(hook), configurable: true });
-  }, [gl]);
+  }, [gl, scene]);
   useFrame(() => {
     if (document.documentElement.dataset.ready === 'true') return;
     requestAnimationFrame(() => {

@@ -1,15 +1,21 @@
 import type { Chapter } from '../types';
+import { AlgebraControls } from './AlgebraControls';
+import { AlgebraReadouts } from './AlgebraReadouts';
+import { AlgebraScene } from './AlgebraScene';
+import { AlgebraText } from './AlgebraText';
+import { UnitTable } from './UnitTable';
+import './algebra.css';
 
-const Empty = () => null;
-
-/** Algebra (§4–5, (4.1)–(5.11)). Not written yet: a placeholder that keeps the registry complete. */
+/** Algebra (§4–5): the table of i, j, k, the rotated basis, and the product formula (5.2). */
 export const algebraChapter: Chapter = {
   id: 'algebra',
   title: 'chapter.algebra.title',
   short: 'chapter.algebra.short',
   cite: 'chapter.algebra.cite',
   sceneAlt: 'chapter.algebra.alt',
-  Controls: Empty,
-  Readouts: Empty,
-  Text: Empty,
+  Scene: AlgebraScene,
+  Figure: UnitTable,
+  Controls: AlgebraControls,
+  Readouts: AlgebraReadouts,
+  Text: AlgebraText,
 };

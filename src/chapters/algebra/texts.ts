@@ -5,13 +5,119 @@ export const algebraTexts = defineTexts(
   {
     'chapter.algebra.title': 'Algebra',
     'chapter.algebra.short': 'i, j, k and the product formula',
-    'chapter.algebra.cite': '§4–5, (4.1)–(5.11)',
-    'chapter.algebra.alt': 'The figure of the chapter “Algebra”.',
+    'chapter.algebra.cite': '§4–5, (4.1)–(5.6)',
+    'chapter.algebra.alt':
+      'A 3D view. For the product formula: u = q (green) and v = p (blue), the three vector terms u₀v, v₀u and [u, v] placed head to tail, and their sum vec(uv) (red) from the origin. For the rotated basis: the arrows i′, j′, k′, the axis they were turned about, and a red marker at the computed product i′j′.',
+    'algebra.scene.u': 'u = q',
+    'algebra.scene.v': 'v = p',
+    'algebra.scene.uv': 'vec(uv)',
+    'algebra.scene.axis': 'rotation axis',
+    'algebra.table.row': 'Left factor (row)',
+    'algebra.table.column': 'Right factor (column)',
+    'algebra.table.caption': 'Multiplication table of 1, i, j, k: the row times the column',
+    'algebra.table.corner': 'row times column',
+    'algebra.rule.one': '1 changes nothing, on either side.',
+    'algebra.rule.square': 'Each of i, j, k squares to −1 (4.1.1).',
+    'algebra.rule.cyclic':
+      'The factors follow the cycle i → j → k → i, so the sign is plus and the answer is the third unit (4.1).',
+    'algebra.rule.anticyclic':
+      'The factors go against the cycle i → j → k → i, so the sign is minus (4.1).',
+    'algebra.rule.swapped': 'Swap them and the sign flips: {swapped}.',
+    'algebra.view.legend': '3D picture',
+    'algebra.view.product': 'the product formula uv (5.2)',
+    'algebra.view.basis': 'the rotated basis i′, j′, k′ (4.1.7–4.1.10)',
+    'algebra.uvNote': 'Here u is q and v is p: set them with their angles and axes.',
+    'algebra.turn': 'Turn i, j, k towards i′, j′, k′',
+    'algebra.turnInput': 'Turn, percent',
+    'algebra.scale': 'Length s of a = s·q (for the inverse)',
+    'algebra.scaleInput': 's, the length of a',
+    'algebra.scalarLine':
+      'The scalar terms on a number line: u₀v₀, then −(u, v) added to it, ending at the scalar part of uv.',
+    'algebra.readout.u': 'u = q',
+    'algebra.readout.v': 'v = p',
+    'algebra.readout.uv': 'uv, the sum of the five terms',
+    'algebra.scalarTerms': 'Scalar part: two numbers.',
+    'algebra.vectorTerms': 'Vector part: three arrows, head to tail in the picture.',
+    'algebra.basis.distance': 'Distance of the computed i′j′ from k′:',
+    'algebra.basis.rounding':
+      'Not zero only because the article prints six digits: the basis is exact, the printed numbers are not.',
+    'algebra.basis.rotation':
+      'i′, j′, k′ are i, j, k turned by {angle} about the axis {axis}. A turned copy of i, j, k multiplies by the same table.',
+    'algebra.basis.turned':
+      'At {percent}% of the turn, i′j′ differs from k′ by {distance}: any turned copy of the basis keeps ij = k.',
+    'algebra.inverse.title': 'Conjugate, norm and inverse (5.3)–(5.6)',
+    'algebra.inverse.intro':
+      'q has length 1, so its inverse is just its conjugate. To see the division by |a|², take a = s·q with s = {s}.',
+    'algebra.inverse.check': 'a a⁻¹ differs from 1 by {miss}: the inverse undoes a.',
+    'algebra.try':
+      'Pick a row and a column in the table, then swap them. Below the 3D view, drag φ and θ and watch the three coloured arrows: together they always reach the red tip of vec(uv).',
+    'algebra.predict':
+      'Before you try it: set both axes equal (the preset “Parallel axes”). Which arrow of the product disappears?',
+    'algebra.reveal': 'Show the answer',
+    'algebra.answer':
+      'The amber [u, v]: the vector product of parallel vectors is zero. Then uv = vu, and the product works like a product of complex numbers.',
+    'algebra.notice':
+      'Swapping two different units flips the sign, but 1 commutes with everything. In the product formula only [u, v] notices the order of u and v; the other four terms are the same for vu.',
+    'algebra.why':
+      'Multiply (u₀ + u₁i + u₂j + u₃k)(v₀ + v₁i + v₂j + v₃k) term by term with the table. Products with 1 give u₀v₀, u₀v and v₀u; squares give −u₁v₁ − u₂v₂ − u₃v₃ = −(u, v); the mixed products like ij = k and ji = −k pair up into the vector product [u, v]. Turning i, j, k together keeps their table, which is why the rotated basis multiplies in the same way.',
   },
   {
     'chapter.algebra.title': 'Алгебра',
     'chapter.algebra.short': 'i, j, k и формула произведения',
-    'chapter.algebra.cite': '§4–5, (4.1)–(5.11)',
-    'chapter.algebra.alt': 'Рисунок главы «Алгебра».',
+    'chapter.algebra.cite': '§4–5, (4.1)–(5.6)',
+    'chapter.algebra.alt':
+      'Трёхмерный вид. Для формулы произведения: u = q (зелёный) и v = p (синий), три векторных слагаемых u₀v, v₀u и [u, v], приставленные друг к другу, и их сумма vec(uv) (красная) из начала координат. Для повёрнутого базиса: стрелки i′, j′, k′, ось, вокруг которой их повернули, и красная метка в точке вычисленного произведения i′j′.',
+    'algebra.scene.u': 'u = q',
+    'algebra.scene.v': 'v = p',
+    'algebra.scene.uv': 'vec(uv)',
+    'algebra.scene.axis': 'ось поворота',
+    'algebra.table.row': 'Левый множитель (строка)',
+    'algebra.table.column': 'Правый множитель (столбец)',
+    'algebra.table.caption': 'Таблица умножения 1, i, j, k: строка, умноженная на столбец',
+    'algebra.table.corner': 'строка на столбец',
+    'algebra.rule.one': '1 ничего не меняет, с какой стороны ни умножай.',
+    'algebra.rule.square': 'Каждая из единиц i, j, k в квадрате даёт −1 (4.1.1).',
+    'algebra.rule.cyclic':
+      'Множители идут по циклу i → j → k → i, поэтому знак плюс, а ответ — третья единица (4.1).',
+    'algebra.rule.anticyclic':
+      'Множители идут против цикла i → j → k → i, поэтому знак минус (4.1).',
+    'algebra.rule.swapped': 'Переставьте их — и знак сменится: {swapped}.',
+    'algebra.view.legend': 'Трёхмерная картинка',
+    'algebra.view.product': 'формула произведения uv (5.2)',
+    'algebra.view.basis': 'повёрнутый базис i′, j′, k′ (4.1.7–4.1.10)',
+    'algebra.uvNote': 'Здесь u — это q, а v — это p: задайте их углами и осями.',
+    'algebra.turn': 'Повернуть i, j, k к i′, j′, k′',
+    'algebra.turnInput': 'Поворот, процентов',
+    'algebra.scale': 'Длина s кватерниона a = s·q (для обратного)',
+    'algebra.scaleInput': 's, длина a',
+    'algebra.scalarLine':
+      'Скалярные слагаемые на числовой прямой: u₀v₀, к нему прибавлено −(u, v), в итоге — скалярная часть uv.',
+    'algebra.readout.u': 'u = q',
+    'algebra.readout.v': 'v = p',
+    'algebra.readout.uv': 'uv, сумма пяти слагаемых',
+    'algebra.scalarTerms': 'Скалярная часть: два числа.',
+    'algebra.vectorTerms': 'Векторная часть: три стрелки, на рисунке — одна за другой.',
+    'algebra.basis.distance': 'Расстояние от вычисленного i′j′ до k′:',
+    'algebra.basis.rounding':
+      'Не ноль только потому, что в статье напечатано шесть знаков: сам базис точный, а напечатанные числа — нет.',
+    'algebra.basis.rotation':
+      'i′, j′, k′ — это i, j, k, повёрнутые на {angle} вокруг оси {axis}. Повёрнутая копия i, j, k умножается по той же таблице.',
+    'algebra.basis.turned':
+      'На {percent}% поворота i′j′ отличается от k′ на {distance}: любая повёрнутая копия базиса сохраняет ij = k.',
+    'algebra.inverse.title': 'Сопряжённый, норма и обратный (5.3)–(5.6)',
+    'algebra.inverse.intro':
+      'Длина q равна 1, поэтому обратный к нему — просто сопряжённый. Чтобы увидеть деление на |a|², возьмите a = s·q с s = {s}.',
+    'algebra.inverse.check': 'a a⁻¹ отличается от 1 на {miss}: обратный отменяет a.',
+    'algebra.try':
+      'Выберите в таблице строку и столбец, потом поменяйте их местами. Под трёхмерным видом двигайте φ и θ и следите за тремя цветными стрелками: вместе они всегда приходят в красный конец vec(uv).',
+    'algebra.predict':
+      'Прежде чем пробовать: сделайте оси одинаковыми (пример «Параллельные оси»). Какая стрелка произведения исчезнет?',
+    'algebra.reveal': 'Показать ответ',
+    'algebra.answer':
+      'Жёлтая [u, v]: векторное произведение параллельных векторов равно нулю. Тогда uv = vu, и произведение устроено как произведение комплексных чисел.',
+    'algebra.notice':
+      'Перестановка двух разных единиц меняет знак, а 1 перестановочна со всеми. В формуле произведения порядок u и v замечает только [u, v]; остальные четыре слагаемых для vu те же.',
+    'algebra.why':
+      'Перемножьте (u₀ + u₁i + u₂j + u₃k)(v₀ + v₁i + v₂j + v₃k) почленно по таблице. Произведения с 1 дают u₀v₀, u₀v и v₀u; квадраты дают −u₁v₁ − u₂v₂ − u₃v₃ = −(u, v); смешанные произведения вроде ij = k и ji = −k складываются в векторное произведение [u, v]. Поворот всех трёх i, j, k сразу сохраняет их таблицу, поэтому повёрнутый базис умножается так же.',
   },
 );

@@ -46,7 +46,7 @@ function FactorControls({ which, name, color }: { which: Which; name: string; co
         max={MAX_MODULUS}
         step={0.01}
         digits={2}
-        onChange={(r) => setComplex(which, fromPolarComplex(r, angle))}
+        onChange={(modulus) => setComplex(which, fromPolarComplex(modulus, angle))}
       />
       <NumberSlider
         label={t('complex.angle', { name })}

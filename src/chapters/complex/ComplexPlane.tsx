@@ -40,10 +40,11 @@ export function ComplexPlane() {
   const z1 = useStore((s) => s.z1);
   const z2 = useStore((s) => s.z2);
   const view = useComplexView();
+  const locked = useStore((s) => s.locked);
   const picture = complexPicture(z1, z2);
   const { ref, width, height } = useSize();
   const svg = useRef<SVGSVGElement>(null);
-  const frame = planeFrame(width, height, EXTENTS[view.zoom] ?? 3.5);
+  const frame = planeFrame(width, height, EXTENTS[view.zoom] ?? 2.5);
 
   const fromClient = useCallback(
     (clientX: number, clientY: number): Complex | null => {
@@ -68,6 +69,7 @@ export function ComplexPlane() {
     <div className="complex-figure">
       <div ref={ref} className="complex-plane">
         {width > 0 && (
+          // biome-ignore lint/a11y/useSemanticElements: an SVG cannot be a fieldset; it groups the two points.
           <svg
             ref={svg}
             width={width}
@@ -105,16 +107,17 @@ export function ComplexPlane() {
                   describedBy={helpId}
                   fromClient={fromClient}
                   onMove={(z) => setComplex(p.id, clampModulus(z))}
+                  disabled={locked}
                 />
               );
             })}
           </svg>
         )}
       </div>
+      <p id={helpId} className="hint complex-help">
+        {t('complex.pointHelp', { max: MAX_MODULUS })}
+      </p>
       <div className="complex-overlay">
-        <p id={helpId} className="hint">
-          {t('complex.pointHelp', { max: MAX_MODULUS })}
-        </p>
         <div className="button-row">
           <button type="button" onClick={() => setZoom(view.zoom - 1)} disabled={view.zoom === 0}>
             {t('complex.zoomIn')}

@@ -20,6 +20,8 @@ interface MovablePointProps {
   /** Where the pointer is on the plane, for dragging. */
   readonly fromClient: (clientX: number, clientY: number) => Complex | null;
   readonly onMove: (z: Complex) => void;
+  /** The figure's parameters are locked (an embedded slide): the point stays put. */
+  readonly disabled?: boolean;
 }
 
 /**
@@ -29,7 +31,7 @@ interface MovablePointProps {
  */
 export function MovablePoint(props: MovablePointProps) {
   const { value, x, y, color, label, roleDescription, valueText, modulus, maxModulus } = props;
-  const { describedBy, fromClient, onMove } = props;
+  const { describedBy, fromClient, onMove, disabled = false } = props;
   const dragging = useRef(false);
 
   const onKeyDown = (e: KeyboardEvent<SVGGElement>) => {
@@ -41,7 +43,7 @@ export function MovablePoint(props: MovablePointProps) {
       ArrowDown: [0, -step],
     };
     const d = delta[e.key];
-    if (!d) return;
+    if (!d || disabled) return;
     e.preventDefault();
     onMove({ re: value.re + d[0], im: value.im + d[1] });
   };
@@ -59,7 +61,6 @@ export function MovablePoint(props: MovablePointProps) {
   };
 
   return (
-    // biome-ignore lint/a11y/useSemanticElements: a point of a 2D plane has no native element.
     <g
       className="complex-point"
       role="slider"
@@ -73,7 +74,9 @@ export function MovablePoint(props: MovablePointProps) {
       aria-describedby={describedBy}
       transform={`translate(${x.toFixed(2)} ${y.toFixed(2)})`}
       onKeyDown={onKeyDown}
+      aria-disabled={disabled || undefined}
       onPointerDown={(e) => {
+        if (disabled) return;
         e.preventDefault();
         dragging.current = true;
         e.currentTarget.setPointerCapture(e.pointerId);

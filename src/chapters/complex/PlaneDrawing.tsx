@@ -1,10 +1,10 @@
 import type { Complex } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import type { ComplexPicture } from './complexView';
-import { arcLabelAt, arcPath, insideView, type PlaneFrame, toPx } from './planeGeometry';
+import { arcLabelAt, arcPath, arcRadius, insideView, type PlaneFrame, toPx } from './planeGeometry';
 
-/** Arc radii in pixels: φ₁ inside, φ₂ next, the sum φ₁ + φ₂ outermost. */
-const ARC_RADII = [24, 36, 50] as const;
+/** Arc radii as fractions of the unit: φ₁ inside, φ₂ next, the sum φ₁ + φ₂ outermost. */
+const ARC_RADII = [0.3, 0.45, 0.62] as const;
 const ZERO = 1e-9;
 
 interface PlaneDrawingProps {
@@ -32,7 +32,7 @@ function Arc(props: {
   const { frame, radius, to, from = 0, color, label } = props;
   const d = arcPath(frame, radius, from, to);
   if (!d) return null;
-  const at = arcLabelAt(frame, radius + 11, from, to);
+  const at = arcLabelAt(frame, radius + 14, from, to);
   return (
     <g className="complex-arc">
       <path d={d} stroke={color} />
@@ -60,8 +60,8 @@ function Label({
   return (
     <text
       className="complex-label"
-      x={x + (right ? 12 : -12)}
-      y={y + (z.im >= 0 ? -10 : 20)}
+      x={x + (right ? 15 : -15)}
+      y={y + (z.im >= 0 ? -12 : 22)}
       fill={color}
       textAnchor={right ? 'start' : 'end'}
     >
@@ -94,17 +94,30 @@ export function PlaneDrawing({ frame, picture: c, showConjugates, showEuler }: P
   const u = toPx(frame, unit1);
   const at = toPx(frame, c.product);
   return (
+    // biome-ignore lint/a11y/noAriaHiddenOnFocusable: an SVG group is not focusable; the readouts say all this in words.
     <g aria-hidden="true">
       {c.r1 > ZERO && (
-        <Arc frame={frame} radius={ARC_RADII[0]} to={c.phi1} color={PALETTE.q} label="φ₁" />
+        <Arc
+          frame={frame}
+          radius={arcRadius(frame, ARC_RADII[0])}
+          to={c.phi1}
+          color={PALETTE.q}
+          label="φ₁"
+        />
       )}
       {c.r2 > ZERO && (
-        <Arc frame={frame} radius={ARC_RADII[1]} to={c.phi2} color={PALETTE.p} label="φ₂" />
+        <Arc
+          frame={frame}
+          radius={arcRadius(frame, ARC_RADII[1])}
+          to={c.phi2}
+          color={PALETTE.p}
+          label="φ₂"
+        />
       )}
       {c.r1 > ZERO && c.r2 > ZERO && (
         <Arc
           frame={frame}
-          radius={ARC_RADII[2]}
+          radius={arcRadius(frame, ARC_RADII[2])}
           to={c.phiSum}
           color={PALETTE.product}
           label="φ₁+φ₂"

@@ -15,7 +15,7 @@ import {
 import { MAX_MODULUS } from '../../state/url';
 
 /** Half-widths of the view, in units of the plane; the product can reach 3 × 3 = 9. */
-export const EXTENTS = [2, 3.5, 6, 10] as const;
+export const EXTENTS = [1.5, 2.5, 4, 6, 10] as const;
 
 export interface ComplexView {
   /** Index into EXTENTS. */
@@ -55,6 +55,8 @@ export interface ComplexPicture {
   readonly phi2: number;
   readonly product: Complex;
   readonly rProduct: number;
+  /** r₁r₂, by the rule (2.7): equal to rProduct to rounding. */
+  readonly r1r2: number;
   /** φ₁ + φ₂ as added, in (−2π, 2π]: the product's angle before wrapping. */
   readonly phiSum: number;
   /** The product's principal angle. */
@@ -64,6 +66,8 @@ export interface ComplexPicture {
   /** z₁ z̄₁ and z₂ z̄₂: real, |z|². */
   readonly norm1: Complex;
   readonly norm2: Complex;
+  /** e^{iφ₁} = cos φ₁ + i sin φ₁ (2.13). */
+  readonly euler1: Complex;
 }
 
 let last: { z1: Complex; z2: Complex; picture: ComplexPicture } | undefined;
@@ -85,12 +89,14 @@ export function complexPicture(z1: Complex, z2: Complex): ComplexPicture {
     phi2,
     product,
     rProduct: absComplex(product),
+    r1r2: absComplex(z1) * absComplex(z2),
     phiSum: phi1 + phi2,
     phiProduct: argComplex(product),
     conj1,
     conj2,
     norm1: mulComplex(z1, conj1),
     norm2: mulComplex(z2, conj2),
+    euler1: fromPolarComplex(1, phi1),
   };
   last = { z1, z2, picture };
   return picture;

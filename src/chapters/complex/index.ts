@@ -1,15 +1,19 @@
 import type { Chapter } from '../types';
+import { ComplexControls } from './ComplexControls';
+import { ComplexPlane } from './ComplexPlane';
+import { ComplexReadouts } from './ComplexReadouts';
+import { ComplexText } from './ComplexText';
+import './complex.css';
 
-const Empty = () => null;
-
-/** Complex numbers (§2). Not written yet: a placeholder that keeps the registry complete. */
+/** Complex numbers (§2): a 2D chapter; the product of two points is (r₁r₂, φ₁ + φ₂). */
 export const complexChapter: Chapter = {
   id: 'complex',
   title: 'chapter.complex.title',
   short: 'chapter.complex.short',
   cite: 'chapter.complex.cite',
   sceneAlt: 'chapter.complex.alt',
-  Controls: Empty,
-  Readouts: Empty,
-  Text: Empty,
+  Figure: ComplexPlane,
+  Controls: ComplexControls,
+  Readouts: ComplexReadouts,
+  Text: ComplexText,
 };

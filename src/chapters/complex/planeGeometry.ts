@@ -3,6 +3,8 @@ import type { Complex } from '../../quaternion';
 
 /** How the plane sits in the SVG: the origin's pixel position and pixels per unit. */
 export interface PlaneFrame {
+  /** The half-width the frame was made to show, in units of the plane. */
+  readonly extent: number;
   readonly width: number;
   readonly height: number;
   readonly cx: number;
@@ -13,6 +15,7 @@ export interface PlaneFrame {
 /** A frame that shows at least ±extent in both directions in a width × height box. */
 export function planeFrame(width: number, height: number, extent: number): PlaneFrame {
   return {
+    extent,
     width,
     height,
     cx: width / 2,
@@ -63,4 +66,9 @@ export function arcLabelAt(f: PlaneFrame, radius: number, from: number, to: numb
 /** The grid spacing for an extent: lines every unit up to ±6, every two units beyond. */
 export function gridStep(extent: number): number {
   return extent > 6 ? 2 : 1;
+}
+
+/** Arc radius in pixels: a fraction of the unit circle, but never crowded into the origin. */
+export function arcRadius(f: PlaneFrame, fraction: number): number {
+  return Math.max(fraction * f.scale, 60 * fraction);
 }

@@ -1,15 +1,19 @@
 import type { Chapter } from '../types';
+import { ExampleControls } from './ExampleControls';
+import { ExampleReadouts } from './ExampleReadouts';
+import { ExampleSteps } from './ExampleSteps';
+import { ExampleText } from './ExampleText';
+import './example.css';
 
-const Empty = () => null;
-
-/** Worked example (§7). Not written yet: a placeholder that keeps the registry complete. */
+/** Worked example (§7): the article's rotation step by step, and the half-angle note. */
 export const exampleChapter: Chapter = {
   id: 'example',
   title: 'chapter.example.title',
   short: 'chapter.example.short',
   cite: 'chapter.example.cite',
   sceneAlt: 'chapter.example.alt',
-  Controls: Empty,
-  Readouts: Empty,
-  Text: Empty,
+  Figure: ExampleSteps,
+  Controls: ExampleControls,
+  Readouts: ExampleReadouts,
+  Text: ExampleText,
 };

@@ -1,15 +1,19 @@
 import type { Chapter } from '../types';
+import { ReciprocityControls } from './ReciprocityPanel';
+import { ReciprocityReadouts } from './ReciprocityReadouts';
+import { ReciprocityScene } from './ReciprocityScene';
+import { ReciprocityText } from './ReciprocityText';
+import './reciprocity.css';
 
-const Empty = () => null;
-
-/** Reciprocity (§6, (6.19)–(6.23)). Not written yet: a placeholder that keeps the registry complete. */
+/** Reciprocity, §6 (6.19)–(6.23): the one product qp lies on the cylinders about n and m at once. */
 export const reciprocityChapter: Chapter = {
   id: 'reciprocity',
   title: 'chapter.reciprocity.title',
   short: 'chapter.reciprocity.short',
   cite: 'chapter.reciprocity.cite',
   sceneAlt: 'chapter.reciprocity.alt',
-  Controls: Empty,
-  Readouts: Empty,
-  Text: Empty,
+  Scene: ReciprocityScene,
+  Controls: ReciprocityControls,
+  Readouts: ReciprocityReadouts,
+  Text: ReciprocityText,
 };

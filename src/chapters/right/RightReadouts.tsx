@@ -1,6 +1,7 @@
 import { formatDegrees, formatNumber } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
+import { wrapAngle } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { selectDerived } from '../../state/derived';
 import { useStore } from '../../state/store';
@@ -42,7 +43,9 @@ export function RightReadouts() {
           <dd className="mono">{turn === null ? t('right.turnNone') : formatDegrees(turn)}</dd>
         </div>
       </dl>
-      <p className="hint">{t('right.turnNote', { minusTheta: formatDegrees(-theta) })}</p>
+      <p className="hint">
+        {t('right.turnNote', { minusTheta: formatDegrees(wrapAngle(-theta)) })}
+      </p>
       {degenerate !== 'none' && (
         <p className="degenerate" role="note">
           {t(degenerate === 'qIsScalar' ? 'right.degenerateQ' : 'right.degenerateRadius')}

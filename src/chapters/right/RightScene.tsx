@@ -1,5 +1,5 @@
 import { useT } from '../../components/useT';
-import { dot, rightActionTraceInto, vectorPart } from '../../quaternion';
+import { dot, rightActionTraceInto, traceSampleCount, vectorPart } from '../../quaternion';
 import { Arrow } from '../../scene/Arrow';
 import { AxisHandle } from '../../scene/AxisHandle';
 import { AxisLine } from '../../scene/AxisLine';
@@ -59,7 +59,7 @@ export function RightScene() {
         fill={(points, d, s) => {
           const { from, to } = s.thetaTrace;
           if (to - from < 1e-9) return 0;
-          const count = Math.max(2, Math.ceil(((to - from) / (2 * Math.PI)) * PATH_SAMPLES) + 1);
+          const count = traceSampleCount(from, to, PATH_SAMPLES);
           rightActionTraceInto(points, d.q, d.m, from, to, count);
           return count;
         }}

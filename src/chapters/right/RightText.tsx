@@ -1,4 +1,4 @@
-import { useState } from 'react';
+import { useRef, useState } from 'react';
 import { Formula } from '../../components/Formula';
 import { useT } from '../../components/useT';
 import { rightActionTerms, rightFrameForm } from './rightAction';
@@ -9,6 +9,7 @@ import {
   rightActionTex,
   rightInvariantTex,
   rightTurnTex,
+  signFlipTex,
 } from './rightTex';
 import { useCalmDerived } from './useCalmDerived';
 
@@ -16,7 +17,8 @@ import { useCalmDerived } from './useCalmDerived';
 export function RightText() {
   const t = useT();
   const [revealed, setRevealed] = useState(false);
-  const d = useCalmDerived();
+  const formulas = useRef<HTMLDivElement>(null);
+  const d = useCalmDerived(formulas);
   const form = rightFrameForm(d);
   return (
     <div className="explanation">
@@ -33,7 +35,7 @@ export function RightText() {
       </div>
       <p>{t('right.notice')}</p>
       <p>{t('right.why')}</p>
-      <div className="right-formulas" data-testid="right-formulas">
+      <div ref={formulas} className="right-formulas" data-testid="right-formulas">
         <h3>{t('right.formulas')}</h3>
         <Formula tex={rightActionTex(rightActionTerms(d))} display cite="6.20" />
         <Formula tex={rightInvariantTex(d)} display />
@@ -42,7 +44,8 @@ export function RightText() {
         <Formula tex={qInPFrameTex(form)} display cite="6.21" />
         <Formula tex={pInPFrameTex(form)} display cite="6.22" />
         <Formula tex={qpInPFrameTex(form)} display cite="6.23" />
-        <p className="hint">{t('right.signNote')}</p>
+        <p>{t('right.signNote')}</p>
+        <Formula tex={signFlipTex(form)} display />
       </div>
     </div>
   );

@@ -12,8 +12,8 @@ const p = (body: string) => texColor(PALETTE.p, body);
 const product = (body: string) => texColor(PALETTE.product, body);
 
 /** "+ 0.500" or "- 0.500": a coefficient that follows another term. */
-function signed(value: number, paint: (body: string) => string): string {
-  const text = texNumber(Math.abs(value), 3);
+export function signed(value: number, paint: (body: string) => string, digits = 3): string {
+  const text = texNumber(Math.abs(value), digits);
   const sign = value < 0 && Number(text) !== 0 ? '-' : '+';
   return `${sign} ${paint(text)}`;
 }
@@ -29,7 +29,7 @@ function signedDegrees(rad: number, paint: (body: string) => string): string {
 export function rightActionTex(t: RightActionTerms): string {
   return [
     '\\begin{aligned}',
-    `\\vec{qp} &= ${p('\\cos\\theta')}\\,${q('\\vec q')} + ${p('\\sin\\theta')}\\,(${q('\\vec q')}\\times ${p('m')}) + ${q('q_0')}${p('\\sin\\theta')}\\,${p('m')} \\\\`,
+    `\\overrightarrow{qp} &= ${p('\\cos\\theta')}\\,${q('\\vec q')} + ${p('\\sin\\theta')}\\,(${q('\\vec q')}\\times ${p('m')}) + ${q('q_0')}${p('\\sin\\theta')}\\,${p('m')} \\\\`,
     `&= ${p(texNumber(t.cosTheta, 3))}\\,${q(texVec(t.vq))} \\\\`,
     `&\\quad ${signed(t.sinTheta, p)}\\,${texVec(t.vqCrossM)} \\\\`,
     `&\\quad ${signed(t.q0SinTheta, (b) => b)}\\,${p(texVec(t.m))} \\\\`,
@@ -41,7 +41,7 @@ export function rightActionTex(t: RightActionTerms): string {
 /** The cylinder invariant: |vec(qp)⊥m| = |vec q⊥m|. */
 export function rightInvariantTex(d: Derived): string {
   return (
-    `|\\vec{qp}_{\\perp ${p('m')}}| = ${product(texNumber(d.qpDistanceToM))}` +
+    `|\\overrightarrow{qp}_{\\perp ${p('m')}}| = ${product(texNumber(d.qpDistanceToM))}` +
     ` = |${q('\\vec q')}_{\\perp ${p('m')}}| = ${q(texNumber(d.rightCylinder.radius))}`
   );
 }
@@ -49,7 +49,7 @@ export function rightInvariantTex(d: Derived): string {
 /** The sense of the turn: vec q⊥m turned about m by −θ gives vec(qp)⊥m. */
 export function rightTurnTex(f: RightFrameForm): string {
   const turn = f.turn === null ? '\\text{—}' : product(texDegrees(f.turn));
-  return `\\angle\\bigl(${q('\\vec q')}_{\\perp m} \\to \\vec{qp}_{\\perp m}\\bigr) = ${turn} = -${p('\\theta')}`;
+  return `\\angle\\bigl(${q('\\vec q')}_{\\perp m} \\to \\overrightarrow{qp}_{\\perp m}\\bigr) = ${turn} = -${p('\\theta')}`;
 }
 
 /** (6.21): q in p's special frame. */
@@ -76,6 +76,16 @@ export function qpInPFrameTex(f: RightFrameForm): string {
     `qp &= |q_{03}|\\,e^{k(\\varphi_{03}+\\theta)} + j\\,q_2\\,e^{k\\theta} \\\\`,
     `&= ${mod}\\,e^{k(${q(texDegrees(f.q03Angle))} ${signedDegrees(f.theta, p)})} + j\\,(${q(texNumber(f.q2))})\\,e^{k\\,${theta}} \\\\`,
     `&= ${product(texQuat(f.qp))}`,
+    '\\end{aligned}',
+  ].join('\n');
+}
+
+/** Why (6.23) turns by −θ: j moves across the exponential and flips its sign. */
+export function signFlipTex(f: RightFrameForm): string {
+  return [
+    '\\begin{aligned}',
+    `j\\,q_2\\,e^{k\\theta} &= e^{-k\\theta}\\,j\\,q_2 = q_2\\sin\\theta\\,i + q_2\\cos\\theta\\,j \\\\`,
+    `&= ${product(texNumber(f.qp.x))}\\,i ${signed(f.qp.y, product, 4)}\\,j`,
     '\\end{aligned}',
   ].join('\n');
 }

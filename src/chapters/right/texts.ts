@@ -31,7 +31,7 @@ export const rightTexts = defineTexts(
     'right.frameIntro':
       'In p’s special frame (m along z, n in the yz-plane) the article writes the factors and the product like this:',
     'right.signNote':
-      'The exponent in j q₂ e^{kθ} looks like a turn by +θ, but j e^{kθ} = e^{−kθ} j: in the (x, y) plane, vec q⊥m = j q₂ is turned by −θ.',
+      'The exponent in (6.23) looks like a turn by +θ. But moving j across the exponential flips its sign, so in the (x, y) plane vec q⊥m = j q₂ turns by −θ, clockwise seen from m:',
     'right.degenerateQ':
       'q = ±1, so vec q = 0: the cylinder has radius 0 and has shrunk to its axis line m, and qp = ±p moves along that line.',
     'right.degenerateRadius':
@@ -67,7 +67,7 @@ export const rightTexts = defineTexts(
     'right.frameIntro':
       'В специальной системе координат p (m по оси z, n в плоскости yz) статья записывает сомножители и произведение так:',
     'right.signNote':
-      'Показатель в j q₂ e^{kθ} выглядит как поворот на +θ, но j e^{kθ} = e^{−kθ} j: в плоскости (x, y) вектор vec q⊥m = j q₂ поворачивается на −θ.',
+      'Показатель в (6.23) выглядит как поворот на +θ. Но если перенести j через экспоненту, знак меняется, так что в плоскости (x, y) вектор vec q⊥m = j q₂ поворачивается на −θ, по часовой стрелке, если смотреть с m:',
     'right.degenerateQ':
       'q = ±1, поэтому vec q = 0: радиус цилиндра равен нулю, цилиндр выродился в свою ось m, и qp = ±p движется вдоль этой прямой.',
     'right.degenerateRadius':

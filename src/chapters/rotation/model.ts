@@ -12,7 +12,6 @@ import {
   length,
   perpendicularTurn,
   type Quat,
-  traceSampleCount,
   vectorPart,
 } from '../../quaternion';
 
@@ -96,13 +95,13 @@ export const SAMPLES_PER_TURN = 256;
 
 /**
  * How many samples a trace needs when its drawing angle runs over `span` radians: in
- * proportion, at least 2, at most a full turn's SAMPLES_PER_TURN + 1, and 0 when the span is
- * too short to draw.
+ * proportion, at least 2, and 0 when the span is too short to draw. Callers clamp it to
+ * their buffer's capacity.
  */
 export function samplesFor(span: number): number {
   const size = Math.abs(span);
   if (!(size > 1e-9)) return 0;
-  return traceSampleCount(0, size, SAMPLES_PER_TURN);
+  return Math.max(2, Math.ceil((size / (2 * Math.PI)) * SAMPLES_PER_TURN) + 1);
 }
 
 /** The two-step mode: 0 shows q p q⁻¹ at once, 1 the first step, 2 the second. */

@@ -1,0 +1,92 @@
+import { CHAPTER_IDS } from '../src/state/store';
+import './debug-hook';
+import { expect, gotoApp, test } from './fixtures';
+
+/** A small seeded generator, so a failing sequence can be replayed. */
+function random(seed: number): () => number {
+  let s = seed >>> 0;
+  return () => {
+    s = (s * 1664525 + 1013904223) >>> 0;
+    return s / 2 ** 32;
+  };
+}
+
+const HOSTILE = [
+  'phi=1e999&theta=NaN&n=0,0,0&m=abc&ch=nope&lang=xx&speed=-5&play=banana&hide=sun&cam=1e308,0,0',
+  'phi=10&phi=20&phi=30&n=1e-320,0,0&m=-0,-0,1e-300',
+  `theta=${'9'.repeat(3000)}&ch=rotation`,
+  'ch=frames&step=9&cstep=-1&frame=z&neg=2&z1=99,0&z2=,&seq=%7C%7C%7C',
+  'ch=complex&z1=0,0&z2=3,180&lang=ru',
+  '%00=%00&<script>=1&ch=planes&phi=-180',
+  'ch=unit&phi=180&theta=-180&n=0,1e-15,0&m=0,-1e-15,0',
+  'ch=reciprocity&n=1,1,1&m=1,1,1.000000000000001&play=phi,theta',
+];
+
+async function expectHealthy(page: import('@playwright/test').Page) {
+  await expect(page.locator('body')).not.toContainText(/NaN|Infinity/);
+  await expect(page.getByRole('heading', { level: 1 }).first()).toBeAttached();
+  const bad = await page.evaluate(() => window.__qgDebug?.nonFinite() ?? 0);
+  expect(bad).toBe(0);
+}
+
+test('hostile links never break the page or put a non-finite number on screen or in a buffer', async ({
+  page,
+}) => {
+  test.setTimeout(600_000);
+  for (const query of HOSTILE) {
+    await gotoApp(page, `?v=1&${query}`);
+    await expectHealthy(page);
+  }
+});
+
+test('300 random key presses and clicks leave no error, no NaN, and a canvas that still draws', async ({
+  page,
+}) => {
+  test.setTimeout(900_000);
+  const next = random(20261213);
+  await gotoApp(page, '?v=1&ch=left&lang=en');
+  const keys = [
+    'ArrowLeft',
+    'ArrowRight',
+    'PageUp',
+    'PageDown',
+    'Home',
+    'End',
+    ' ',
+    'c',
+    'v',
+    ']',
+    '[',
+  ];
+  for (let i = 0; i < 300; i++) {
+    const roll = next();
+    if (roll < 0.5) {
+      const sliders = page.getByRole('slider');
+      const count = await sliders.count();
+      if (count > 0) {
+        const slider = sliders.nth(Math.floor(next() * count));
+        if (await slider.isEnabled())
+          await slider.press(keys[Math.floor(next() * 6)] ?? 'ArrowRight');
+      }
+    } else if (roll < 0.75) {
+      const boxes = page.locator('main').getByRole('checkbox');
+      const count = await boxes.count();
+      if (count > 0) await boxes.nth(Math.floor(next() * count)).click();
+    } else if (roll < 0.9) {
+      await page.locator('body').press(keys[Math.floor(next() * keys.length)] ?? 'c');
+    } else {
+      const id = CHAPTER_IDS[Math.floor(next() * CHAPTER_IDS.length)] ?? 'left';
+      await page.getByRole('navigation').getByRole('button').nth(CHAPTER_IDS.indexOf(id)).click();
+    }
+    if (i % 50 === 49) await expectHealthy(page);
+  }
+  await page.getByRole('navigation').getByRole('button', { name: 'Left multiplication' }).click();
+  await expectHealthy(page);
+  // The canvas still draws: a change of φ changes its pixels.
+  const canvas = page.locator('canvas');
+  const slider = page.getByRole('slider', { name: 'Quaternion angle φ of q' });
+  const before = await canvas.screenshot();
+  await slider.focus();
+  await slider.press('PageUp');
+  await expect.poll(async () => (await canvas.screenshot()).equals(before)).toBe(false);
+});

@@ -1,0 +1,15 @@
+import { useAlgebra } from './algebraState';
+import { BasisReadouts } from './BasisReadouts';
+import { InverseReadouts } from './InverseReadouts';
+import { ProductReadouts } from './ProductReadouts';
+
+/** The numbers of the picture shown, and the conjugate, norm and inverse. */
+export function AlgebraReadouts() {
+  const view = useAlgebra((s) => s.view);
+  return (
+    <>
+      {view === 'product' ? <ProductReadouts /> : <BasisReadouts />}
+      <InverseReadouts />
+    </>
+  );
+}

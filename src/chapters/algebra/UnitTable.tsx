@@ -1,0 +1,105 @@
+import { useId } from 'react';
+import { useT } from '../../components/useT';
+import { BASIS_UNITS, type BasisUnit, unitProduct } from '../../quaternion';
+import { setAlgebra, useAlgebra } from './algebraState';
+import { formatSignedUnit, formatUnitProduct, signRule } from './unitText';
+
+function UnitPicker({ which, legend }: { which: 'row' | 'column'; legend: string }) {
+  const name = useId();
+  const value = useAlgebra((s) => s[which]);
+  return (
+    <fieldset className="algebra-picker">
+      <legend className="control-label">{legend}</legend>
+      {BASIS_UNITS.map((u) => (
+        <label key={u} className="algebra-unit-choice">
+          <input
+            type="radio"
+            name={name}
+            value={u}
+            checked={value === u}
+            onChange={() => setAlgebra({ [which]: u })}
+          />
+          <span>{u}</span>
+        </label>
+      ))}
+    </fieldset>
+  );
+}
+
+/**
+ * The multiplication table (4.1): pick the left factor (row) and the right factor (column)
+ * with the two radio groups, or click a cell. Every entry is read from the core's product.
+ */
+export function UnitTable() {
+  const t = useT();
+  const row = useAlgebra((s) => s.row);
+  const column = useAlgebra((s) => s.column);
+  const product = unitProduct(row, column);
+  const pick = (r: BasisUnit, c: BasisUnit) => setAlgebra({ row: r, column: c });
+  return (
+    <div className="algebra-table-figure">
+      <div className="algebra-pickers">
+        <UnitPicker which="row" legend={t('algebra.table.row')} />
+        <UnitPicker which="column" legend={t('algebra.table.column')} />
+      </div>
+      <table className="algebra-table">
+        <caption className="visually-hidden">{t('algebra.table.caption')}</caption>
+        <thead>
+          <tr>
+            <th scope="col" aria-label={t('algebra.table.corner')}>
+              ×
+            </th>
+            {BASIS_UNITS.map((c) => (
+              <th key={c} scope="col" className={c === column ? 'algebra-picked' : undefined}>
+                {c}
+              </th>
+            ))}
+          </tr>
+        </thead>
+        <tbody>
+          {BASIS_UNITS.map((r) => (
+            <tr key={r}>
+              <th scope="row" className={r === row ? 'algebra-picked' : undefined}>
+                {r}
+              </th>
+              {BASIS_UNITS.map((c) => {
+                const cell = unitProduct(r, c);
+                const picked = r === row && c === column;
+                return (
+                  <td key={c} className={cell.sign < 0 ? 'algebra-negative' : undefined}>
+                    <button
+                      type="button"
+                      tabIndex={-1}
+                      aria-pressed={picked}
+                      aria-label={formatUnitProduct(r, c)}
+                      onClick={() => pick(r, c)}
+                    >
+                      {formatSignedUnit(cell)}
+                    </button>
+                  </td>
+                );
+              })}
+            </tr>
+          ))}
+        </tbody>
+      </table>
+      <div className="algebra-pick" aria-live="polite">
+        <p
+          className="algebra-pick-product"
+          data-testid="algebra-pick"
+          data-sign={product.sign}
+          data-unit={product.unit}
+        >
+          {formatUnitProduct(row, column)}
+        </p>
+        <p className="hint">
+          {t(signRule(row, column))}{' '}
+          {row !== column &&
+            row !== '1' &&
+            column !== '1' &&
+            t('algebra.rule.swapped', { swapped: formatUnitProduct(column, row) })}
+        </p>
+      </div>
+    </div>
+  );
+}

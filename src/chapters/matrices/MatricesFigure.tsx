@@ -1,0 +1,101 @@
+import type { ReactNode } from 'react';
+import { Formula } from '../../components/Formula';
+import { texColor, texDegrees, texVec } from '../../components/tex';
+import { useT } from '../../components/useT';
+import { vectorPart } from '../../quaternion';
+import { PALETTE } from '../../scene/palette';
+import { selectDerived } from '../../state/derived';
+import { useStore } from '../../state/store';
+import { texSci } from './formatSci';
+import { matrixForms } from './matrixForms';
+import { texColumn, texComplexEntry, texComplexMatrix, texRealMatrix } from './texMatrix';
+
+const { q: G, p: B, product: R } = PALETTE;
+
+const PREAMBLE = String.raw`M(\vec n, \alpha) = \begin{pmatrix}
+\cos\alpha + (1-\cos\alpha)x^2 & (1-\cos\alpha)xy - (\sin\alpha)z & (1-\cos\alpha)xz + (\sin\alpha)y \\
+(1-\cos\alpha)yx + (\sin\alpha)z & \cos\alpha + (1-\cos\alpha)y^2 & (1-\cos\alpha)yz - (\sin\alpha)x \\
+(1-\cos\alpha)zx - (\sin\alpha)y & (1-\cos\alpha)zy + (\sin\alpha)x & \cos\alpha + (1-\cos\alpha)z^2
+\end{pmatrix}`;
+
+const COMPLEX_FORM = String.raw`q = \begin{pmatrix} a & -\bar b \\ b & \bar a \end{pmatrix}
+= \begin{pmatrix} q_0 + i q_2 & -q_1 + i q_3 \\ q_1 + i q_3 & q_0 - i q_2 \end{pmatrix},\quad a = q_0 + i q_2,\ b = q_1 + i q_3`;
+
+const REAL_FORM = String.raw`q = \begin{pmatrix} q_0 & -q_1 & -q_2 & -q_3 \\ q_1 & q_0 & -q_3 & q_2 \\
+q_2 & q_3 & q_0 & -q_1 \\ q_3 & -q_2 & q_1 & q_0 \end{pmatrix}`;
+
+function Section({ title, children }: { title: string; children: ReactNode }) {
+  return (
+    <section className="matrices-section">
+      <h3>{title}</h3>
+      {children}
+    </section>
+  );
+}
+
+/** The three matrix forms of the current q, live, and the products that agree with qp. */
+export function MatricesFigure() {
+  const t = useT();
+  const d = useStore(selectDerived);
+  const phi = useStore((s) => s.phi);
+  const f = matrixForms(d, phi);
+  const check = (id: string, tex: string, value: number) => (
+    <p className="matrices-check" data-testid={`matrices-diff-${id}`} data-value={value}>
+      {t('matrices.largestDifference')} <Formula tex={`${tex} = ${texSci(value)}`} />
+    </p>
+  );
+  return (
+    <section
+      className="matrices-figure"
+      // biome-ignore lint/a11y/noNoninteractiveTabindex: it scrolls, and a keyboard must be able to scroll it (axe: scrollable-region-focusable).
+      tabIndex={0}
+      aria-label={t('chapter.matrices.alt')}
+    >
+      <Section title={t('matrices.section.rotation')}>
+        <div className="matrices-preamble">
+          <Formula display cite={t('matrices.citePreamble')} tex={PREAMBLE} />
+        </div>
+        <p>{t('matrices.withValues')}</p>
+        <div className="matrices-pair">
+          <Formula
+            display
+            tex={`M\\big(${texColor(G, texVec(d.n))},\\ ${texColor(G, texDegrees(f.alpha))}\\big) = ${texRealMatrix(f.preamble, G)}`}
+          />
+          <Formula display tex={`R(q) = ${texRealMatrix(f.fromQ, G)}`} />
+        </div>
+        {check('rotation', '\\max_{ij} |M_{ij} - R_{ij}|', f.rotationDifference)}
+        <p>{t('matrices.applyIntro')}</p>
+        <Formula
+          display
+          cite="6.24"
+          tex={`M\\,${texColumn(vectorPart(d.p), B)} = ${texColumn(f.rotatedP, R)},\\qquad \\operatorname{vec}(q\\,p\\,q^{-1}) = ${texColumn(f.conjugatedP, R)}`}
+        />
+        {check('apply', '|M \\vec p - \\operatorname{vec}(q\\,p\\,q^{-1})|', f.applyDifference)}
+      </Section>
+      <Section title={t('matrices.section.complex')}>
+        <Formula display cite="6.4–6.5" tex={COMPLEX_FORM} />
+        <Formula
+          display
+          tex={`q = ${texComplexMatrix(f.complexQ, G)},\\qquad \\det q = |a|^2 + |b|^2 = ${texColor(G, texComplexEntry(f.detQ, 4))}`}
+        />
+      </Section>
+      <Section title={t('matrices.section.real')}>
+        <Formula display cite="6.6" tex={REAL_FORM} />
+        <Formula display tex={`q = ${texRealMatrix(f.realQ, G)}`} />
+      </Section>
+      <Section title={t('matrices.section.product')}>
+        <p>{t('matrices.productIntro')}</p>
+        <Formula
+          display
+          tex={`\\begin{aligned} q\\,p &= ${texRealMatrix(f.realQ, G, 3)}${texRealMatrix(f.realP, B, 3)} \\\\ &= ${texRealMatrix(f.realProduct, R, 3)} \\end{aligned}`}
+        />
+        {check('real', '\\max_{ij}\\,\\big|[q][p] - [q\\,p]\\big|_{ij}', f.realDifference)}
+        <Formula
+          display
+          tex={`\\begin{aligned} q\\,p &= ${texComplexMatrix(f.complexQ, G)}${texComplexMatrix(f.complexP, B)} \\\\ &= ${texComplexMatrix(f.complexProduct, R)} \\end{aligned}`}
+        />
+        {check('complex', '\\max_{ij}\\,\\big|[q][p] - [q\\,p]\\big|_{ij}', f.complexDifference)}
+      </Section>
+    </section>
+  );
+}

@@ -1,0 +1,125 @@
+import { useT } from '../../components/useT';
+import {
+  type AngleRange,
+  dot,
+  leftActionTraceInto,
+  rightActionTraceInto,
+  traceSampleCount,
+  type Vec3,
+  vectorPart,
+} from '../../quaternion';
+import { Arrow } from '../../scene/Arrow';
+import { AxisHandle } from '../../scene/AxisHandle';
+import { AxisLine } from '../../scene/AxisLine';
+import { CoordinateAxes } from '../../scene/CoordinateAxes';
+import { Cylinder } from '../../scene/Cylinder';
+import { FrameGroup } from '../../scene/FrameGroup';
+import { chosenFrame } from '../../scene/framePick';
+import { GreatArc } from '../../scene/GreatArc';
+import { PALETTE } from '../../scene/palette';
+import { TraceLine } from '../../scene/TraceLine';
+import { UnitSphere } from '../../scene/UnitSphere';
+import { useStore } from '../../state/store';
+import { ZERO_RADIUS } from '../right/rightAction';
+import { ARC_COLOR } from './arcColor';
+import { type Corner, triangleOf } from './triangle';
+
+/** Samples of a trace over a full turn. */
+const TRACE_SAMPLES = 256;
+
+/** How many samples a trace over `range` needs, or 0 when it has not moved yet. */
+function traceCount({ from, to }: AngleRange): number {
+  if (to - from < 1e-9) return 0;
+  return traceSampleCount(from, to, TRACE_SAMPLES);
+}
+
+const SIDES: readonly (readonly [Corner, Corner])[] = [
+  ['q', 'p'],
+  ['p', 'qp'],
+  ['qp', 'q'],
+];
+
+/**
+ * Reciprocity (DESIGN.md geometry 3): the one product qp on the cylinder about n (left action)
+ * and on the cylinder about m (right action) at once, with the spherical triangle (geometry 7).
+ */
+export function ReciprocityScene() {
+  const t = useT();
+  const show = useStore((s) => s.show);
+  return (
+    <FrameGroup pick={chosenFrame}>
+      <CoordinateAxes visible={show.axes} />
+      <UnitSphere visible={show.sphere} />
+      <AxisLine
+        color={PALETTE.q}
+        label="n"
+        pick={(d) => ({
+          axis: d.n,
+          halfLength: d.leftCylinder.halfHeight + 0.25,
+          emphasis: d.leftCylinder.radius < ZERO_RADIUS,
+        })}
+      />
+      <AxisLine
+        color={PALETTE.p}
+        label="m"
+        pick={(d) => ({
+          axis: d.m,
+          halfLength: d.rightCylinder.halfHeight + 0.25,
+          emphasis: d.rightCylinder.radius < ZERO_RADIUS,
+        })}
+      />
+      <Cylinder
+        color={PALETTE.q}
+        visible={show.cylinder}
+        pick={(d) => d.leftCylinder}
+        ringAt={(d) => dot(vectorPart(d.qp), d.n)}
+      />
+      <Cylinder
+        color={PALETTE.p}
+        visible={show.cylinderM}
+        pick={(d) => d.rightCylinder}
+        ringAt={(d) => dot(vectorPart(d.qp), d.m)}
+      />
+      <TraceLine
+        capacity={TRACE_SAMPLES + 1}
+        color={PALETTE.trace}
+        width={3}
+        visible={show.trace}
+        fill={(points, d, s) => {
+          const count = traceCount(s.phiTrace);
+          if (count > 0)
+            leftActionTraceInto(points, d.n, d.p, s.phiTrace.from, s.phiTrace.to, count);
+          return count;
+        }}
+      />
+      <TraceLine
+        capacity={TRACE_SAMPLES + 1}
+        color={PALETTE.trace}
+        width={3}
+        visible={show.trace}
+        fill={(points, d, s) => {
+          const count = traceCount(s.thetaTrace);
+          if (count > 0)
+            rightActionTraceInto(points, d.q, d.m, s.thetaTrace.from, s.thetaTrace.to, count);
+          return count;
+        }}
+      />
+      {SIDES.map(([from, to]) => (
+        <GreatArc
+          key={`${from}-${to}`}
+          color={ARC_COLOR}
+          visible={show.arcs}
+          pick={(d): readonly [Vec3, Vec3] => {
+            const { corners } = triangleOf(d);
+            return [corners[from], corners[to]];
+          }}
+        />
+      ))}
+      <Arrow color={PALETTE.q} label={t('object.q')} pick={(d) => vectorPart(d.q)} />
+      <Arrow color={PALETTE.p} label={t('object.p')} pick={(d) => vectorPart(d.p)} />
+      <Arrow color={PALETTE.product} label={t('object.qp')} pick={(d) => vectorPart(d.qp)} />
+      <AxisHandle which="n" color={PALETTE.q} label={t('object.axisN')} pick={(d) => d.n} />
+      <AxisHandle which="m" color={PALETTE.p} label={t('object.axisM')} pick={(d) => d.m} />
+    </FrameGroup>
+  );
+}

@@ -1,0 +1,40 @@
+import { useRef, useState } from 'react';
+import { Formula } from '../../components/Formula';
+import { useT } from '../../components/useT';
+import { rightActionTerms } from '../right/rightAction';
+import { rightActionTex, rightInvariantTex } from '../right/rightTex';
+import { useCalmDerived } from '../right/useCalmDerived';
+import { leftActionTerms } from './leftAction';
+import { leftActionTex, leftInvariantTex } from './reciprocityTex';
+
+/** What to try, a predict-then-reveal prompt, what to notice, why, and both readings live. */
+export function ReciprocityText() {
+  const t = useT();
+  const [revealed, setRevealed] = useState(false);
+  const formulas = useRef<HTMLDivElement>(null);
+  const d = useCalmDerived(formulas);
+  return (
+    <div className="explanation">
+      <p>{t('reciprocity.try')}</p>
+      <div className="predict">
+        <p>{t('reciprocity.predict')}</p>
+        {revealed ? (
+          <p className="answer">{t('reciprocity.answer')}</p>
+        ) : (
+          <button type="button" onClick={() => setRevealed(true)}>
+            {t('reciprocity.reveal')}
+          </button>
+        )}
+      </div>
+      <p>{t('reciprocity.notice')}</p>
+      <p>{t('reciprocity.why')}</p>
+      <div ref={formulas} className="reciprocity-formulas" data-testid="reciprocity-formulas">
+        <h3>{t('reciprocity.formulas')}</h3>
+        <Formula tex={leftActionTex(leftActionTerms(d))} display cite="6.19" />
+        <Formula tex={leftInvariantTex(d)} display />
+        <Formula tex={rightActionTex(rightActionTerms(d))} display cite="6.20" />
+        <Formula tex={rightInvariantTex(d)} display />
+      </div>
+    </div>
+  );
+}

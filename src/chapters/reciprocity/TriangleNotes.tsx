@@ -1,0 +1,29 @@
+import { useT } from '../../components/useT';
+import type { Derived } from '../../quaternion';
+import { triangleOf } from './triangle';
+
+/** Says in words what the drawing of a degenerate spherical triangle cannot. */
+export function TriangleNotes({ d }: { readonly d: Derived }) {
+  const t = useT();
+  const { missing, sides } = triangleOf(d);
+  const notes = [
+    ...missing.map((name) => t('reciprocity.noDirection', { name })),
+    ...sides
+      .filter((s) => s.kind === 'same' || s.kind === 'opposite')
+      .map((s) =>
+        t(s.kind === 'same' ? 'reciprocity.same' : 'reciprocity.opposite', {
+          from: s.from,
+          to: s.to,
+        }),
+      ),
+  ];
+  return (
+    <>
+      {notes.map((note) => (
+        <p key={note} className="degenerate" role="note">
+          {note}
+        </p>
+      ))}
+    </>
+  );
+}

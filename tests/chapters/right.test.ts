@@ -1,0 +1,217 @@
+import fc from 'fast-check';
+import katex from 'katex';
+import { describe, expect, it } from 'vitest';
+import {
+  rightActionTerms,
+  rightDegeneracy,
+  rightFrameForm,
+} from '../../src/chapters/right/rightAction';
+import {
+  pInPFrameTex,
+  qInPFrameTex,
+  qpInPFrameTex,
+  rightActionTex,
+  rightInvariantTex,
+  rightTurnTex,
+  signed,
+  signFlipTex,
+} from '../../src/chapters/right/rightTex';
+import { texDegrees, texNumber, texQuat, texVec } from '../../src/components/tex';
+import {
+  add,
+  cross,
+  degToRad,
+  derive,
+  quat,
+  scale,
+  vec3,
+  vectorPart,
+  wrapAngle,
+} from '../../src/quaternion';
+import { angle, PROPERTY_RUNS, unitVec3 } from '../arbitraries';
+
+const state = fc.record({ n: unitVec3, phi: angle, m: unitVec3, theta: angle });
+/** States whose cylinder about m has a radius of at least about 0.002: axes apart, q ≠ ±1. */
+const turningState = fc
+  .record({
+    n: unitVec3,
+    phi: fc.double({ noNaN: true, min: 0.05, max: Math.PI - 0.05 }),
+    negative: fc.boolean(),
+    m: unitVec3,
+    theta: angle,
+  })
+  .filter(
+    ({ n, m }) =>
+      Math.hypot(n.y * m.z - n.z * m.y, n.z * m.x - n.x * m.z, n.x * m.y - n.y * m.x) > 0.05,
+  )
+  .map(({ negative, phi, ...rest }) => ({ ...rest, phi: negative ? -phi : phi }));
+const DEFAULT = { n: vec3(-1, 1, 1), phi: degToRad(40), m: vec3(1, 2, 3), theta: degToRad(60) };
+
+/** KaTeX must accept every formula we build (throwOnError makes a TeX mistake fail here). */
+function typesets(tex: string): boolean {
+  katex.renderToString(tex, { displayMode: true, throwOnError: true });
+  return true;
+}
+
+describe('rightActionTerms: vec(qp) = cos θ·vec q + sin θ·(vec q × m) + q₀ sin θ·m', () => {
+  it('its three terms add up to the vector part of the product, for every q and p', () => {
+    fc.assert(
+      fc.property(state, (s) => {
+        const t = rightActionTerms(derive(s));
+        const sum = add(
+          add(scale(t.vq, t.cosTheta), scale(t.vqCrossM, t.sinTheta)),
+          scale(t.m, t.q0SinTheta),
+        );
+        expect(sum).toBeVec3CloseTo(t.vqp, 1e-12);
+        expect(t.cosTheta).toBeCloseTo(Math.cos(s.theta), 12);
+        expect(t.sinTheta).toBeCloseTo(Math.sin(s.theta), 12);
+      }),
+      PROPERTY_RUNS,
+    );
+  });
+
+  it('has a cross term that is perpendicular to both vec q and m', () => {
+    const t = rightActionTerms(derive(DEFAULT));
+    expect(
+      Math.abs(t.vqCrossM.x * t.m.x + t.vqCrossM.y * t.m.y + t.vqCrossM.z * t.m.z),
+    ).toBeLessThan(1e-15);
+    expect(t.vqCrossM).toBeVec3CloseTo(cross(t.vq, t.m), 0);
+  });
+});
+
+describe('rightFrameForm: the product in p’s special frame (6.21)–(6.23)', () => {
+  it('puts p along k and q in the (w, y, z) space: p = e^{kθ}, q = |q₀₃| e^{kφ₀₃} + j q₂', () => {
+    fc.assert(
+      fc.property(state, (s) => {
+        const f = rightFrameForm(derive(s));
+        const theta = wrapAngle(s.theta);
+        expect(f.p).toEqualQuat(quat(Math.cos(theta), 0, 0, Math.sin(theta)), 1e-12);
+        expect(Math.abs(wrapAngle(f.theta - theta))).toBeLessThan(1e-12);
+        expect(Math.abs(f.q.x)).toBeLessThan(1e-12);
+        expect(f.q2).toBe(f.q.y);
+        const rebuilt = quat(
+          f.q03Modulus * Math.cos(f.q03Angle),
+          0,
+          f.q2,
+          f.q03Modulus * Math.sin(f.q03Angle),
+        );
+        expect(rebuilt).toEqualQuat(f.q, 1e-12);
+      }),
+      PROPERTY_RUNS,
+    );
+  });
+
+  it('gives qp = |q₀₃| e^{k(φ₀₃+θ)} + j q₂ e^{kθ}, with j e^{kθ} = j cos θ + i sin θ (6.23)', () => {
+    fc.assert(
+      fc.property(state, (s) => {
+        const f = rightFrameForm(derive(s));
+        const a = f.q03Angle + f.theta;
+        const expected = quat(
+          f.q03Modulus * Math.cos(a),
+          f.q2 * Math.sin(f.theta),
+          f.q2 * Math.cos(f.theta),
+          f.q03Modulus * Math.sin(a),
+        );
+        expect(f.qp).toEqualQuat(expected, 1e-12);
+      }),
+      PROPERTY_RUNS,
+    );
+  });
+
+  it('measures the turn of vec q⊥m into vec(qp)⊥m as −θ: the opposite sense to the left action', () => {
+    fc.assert(
+      fc.property(turningState, (s) => {
+        const d = derive(s);
+        const { turn } = rightFrameForm(d);
+        expect(turn).not.toBeNull();
+        expect(Math.abs(wrapAngle((turn ?? Number.NaN) + s.theta))).toBeLessThan(1e-9);
+      }),
+      PROPERTY_RUNS,
+    );
+  });
+
+  it('turns the article’s example by −60° when θ = 60°', () => {
+    expect(rightFrameForm(derive(DEFAULT)).turn).toBeCloseTo(degToRad(-60), 12);
+  });
+
+  it('has no turn to measure when q = ±1 or when n is along m', () => {
+    expect(rightFrameForm(derive({ ...DEFAULT, phi: 0 })).turn).toBeNull();
+    expect(rightFrameForm(derive({ ...DEFAULT, phi: Math.PI })).turn).toBeNull();
+    expect(rightFrameForm(derive({ ...DEFAULT, n: DEFAULT.m })).turn).toBeNull();
+    expect(rightFrameForm(derive({ ...DEFAULT, n: scale(DEFAULT.m, -2) })).turn).toBeNull();
+  });
+});
+
+describe('rightDegeneracy: when the cylinder about m is only its axis line', () => {
+  it('is none in general, qIsScalar for q = ±1 and qAlongM for parallel or antiparallel axes', () => {
+    expect(rightDegeneracy(derive(DEFAULT))).toBe('none');
+    expect(rightDegeneracy(derive({ ...DEFAULT, phi: 0 }))).toBe('qIsScalar');
+    expect(rightDegeneracy(derive({ ...DEFAULT, phi: Math.PI }))).toBe('qIsScalar');
+    expect(rightDegeneracy(derive({ ...DEFAULT, n: DEFAULT.m }))).toBe('qAlongM');
+    expect(rightDegeneracy(derive({ ...DEFAULT, n: scale(DEFAULT.m, -1) }))).toBe('qAlongM');
+  });
+
+  it('ignores θ: p = ±1 leaves the cylinder about m as it was', () => {
+    expect(rightDegeneracy(derive({ ...DEFAULT, theta: 0 }))).toBe('none');
+    expect(rightDegeneracy(derive({ ...DEFAULT, theta: Math.PI }))).toBe('none');
+  });
+});
+
+describe('the TeX of the right-multiplication formulas', () => {
+  it('typesets in KaTeX for every state, the degenerate ones included', () => {
+    const cases = [
+      DEFAULT,
+      { ...DEFAULT, phi: 0 },
+      { ...DEFAULT, theta: -Math.PI / 3 },
+      { ...DEFAULT, n: DEFAULT.m },
+    ];
+    for (const s of cases) {
+      const d = derive(s);
+      const f = rightFrameForm(d);
+      for (const tex of [
+        rightActionTex(rightActionTerms(d)),
+        rightInvariantTex(d),
+        rightTurnTex(f),
+        qInPFrameTex(f),
+        pInPFrameTex(f),
+        qpInPFrameTex(f),
+        signFlipTex(f),
+      ])
+        expect(typesets(tex)).toBe(true);
+    }
+  });
+
+  it('substitutes the current numbers: the terms, the product and the radius', () => {
+    const d = derive(DEFAULT);
+    const t = rightActionTerms(d);
+    const f = rightFrameForm(d);
+    const action = rightActionTex(t);
+    expect(action).toContain(texNumber(t.cosTheta, 3));
+    expect(action).toContain(texVec(t.vq));
+    expect(action).toContain(texVec(t.vqCrossM));
+    expect(action).toContain(texVec(vectorPart(d.qp)));
+    expect(rightInvariantTex(d)).toContain(texNumber(d.rightCylinder.radius));
+    expect(rightTurnTex(f)).toContain(texDegrees(degToRad(-60)));
+    expect(qpInPFrameTex(f)).toContain(texQuat(f.qp));
+    expect(qInPFrameTex(f)).toContain(texNumber(f.q03Modulus));
+  });
+
+  it('writes a negative angle after another as a subtraction, never as “+ -”', () => {
+    const f = rightFrameForm(derive({ ...DEFAULT, theta: degToRad(-65) }));
+    const tex = qpInPFrameTex(f);
+    expect(tex).not.toMatch(/\+\s*\\textcolor\{[^}]+\}\{-/);
+    expect(tex).toContain('- \\textcolor');
+  });
+
+  it('signs a coefficient once, and never shows −0', () => {
+    const plain = (b: string) => b;
+    expect(signed(0.5, plain)).toBe('+ 0.500');
+    expect(signed(-0.5, plain)).toBe('- 0.500');
+    expect(signed(-0.00001, plain)).toBe('+ 0.000');
+    expect(signed(-0.12345, plain, 4)).toBe('- 0.1235');
+  });
+
+  it('says there is no turn when vec q⊥m is zero', () => {
+    expect(rightTurnTex(rightFrameForm(derive({ ...DEFAULT, phi: 0 })))).toContain('\\text{—}');
+  });
+});
