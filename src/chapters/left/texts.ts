@@ -18,6 +18,8 @@ export const leftTexts = defineTexts(
     'left.reveal': 'Show the answer',
     'left.answer':
       'Counter-clockwise as seen from the tip of n, by the angle φ itself (not 2φ). Play it and watch the trace.',
+    'left.frame':
+      'In q’s special frame (n along z, m in the yz-plane) the same product reads as two turns by φ: in the (w, z) plane and in the (x, y) plane.',
     'left.degenerateRadius':
       'vec p lies on the axis of q, so the cylinder has shrunk to its axis line: qp moves along the line.',
   },
@@ -37,6 +39,8 @@ export const leftTexts = defineTexts(
     'left.reveal': 'Показать ответ',
     'left.answer':
       'Против часовой стрелки, если смотреть с конца n, и на сам угол φ (а не 2φ). Запустите и посмотрите на след.',
+    'left.frame':
+      'В специальной системе q (n вдоль z, m в плоскости yz) то же произведение выглядит как два поворота на φ: в плоскости (w, z) и в плоскости (x, y).',
     'left.degenerateRadius':
       'vec p лежит на оси q, поэтому цилиндр выродился в свою ось: qp движется вдоль этой прямой.',
   },

@@ -3,7 +3,7 @@ import { Formula } from '../../components/Formula';
 import { useT } from '../../components/useT';
 import { rightActionTerms } from '../right/rightAction';
 import { rightActionTex, rightInvariantTex } from '../right/rightTex';
-import { useCalmDerived } from '../right/useCalmDerived';
+import { useCalmDerived } from '../../components/useCalmDerived';
 import { leftActionTerms } from './leftAction';
 import { leftActionTex, leftInvariantTex } from './reciprocityTex';
 

@@ -11,7 +11,7 @@ import {
   rightTurnTex,
   signFlipTex,
 } from './rightTex';
-import { useCalmDerived } from './useCalmDerived';
+import { useCalmDerived } from '../../components/useCalmDerived';
 
 /** What to try, a predict-then-reveal prompt, what to notice, why, and the live formulas. */
 export function RightText() {

@@ -1,7 +1,7 @@
 import { type RefObject, useEffect, useState } from 'react';
-import type { Derived } from '../../quaternion';
-import { selectDerived } from '../../state/derived';
-import { type AppState, useStore } from '../../state/store';
+import type { Derived } from '../quaternion';
+import { selectDerived } from '../state/derived';
+import { type AppState, useStore } from '../state/store';
 
 /** While an angle plays, formulas are retypeset at most this often. */
 const PLAYING_INTERVAL_MS = 500;
