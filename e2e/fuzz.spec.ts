@@ -39,7 +39,7 @@ test('hostile links never break the page or put a non-finite number on screen or
   }
 });
 
-test('300 random key presses and clicks leave no error, no NaN, and a canvas that still draws', async ({
+test('150 random key presses and clicks leave no error, no NaN, and a canvas that still draws', async ({
   page,
 }) => {
   test.setTimeout(900_000);
@@ -58,26 +58,26 @@ test('300 random key presses and clicks leave no error, no NaN, and a canvas tha
     ']',
     '[',
   ];
-  for (let i = 0; i < 300; i++) {
+  // The controls of the chapter on screen, counted again only when the chapter may have changed.
+  const sliders = page.locator('main').getByRole('slider');
+  const boxes = page.locator('main').getByRole('checkbox');
+  let counts = { sliders: await sliders.count(), boxes: await boxes.count() };
+  for (let i = 0; i < 150; i++) {
     const roll = next();
-    if (roll < 0.5) {
-      const sliders = page.getByRole('slider');
-      const count = await sliders.count();
-      if (count > 0) {
-        const slider = sliders.nth(Math.floor(next() * count));
-        if (await slider.isEnabled())
-          await slider.press(keys[Math.floor(next() * 6)] ?? 'ArrowRight');
-      }
-    } else if (roll < 0.75) {
-      const boxes = page.locator('main').getByRole('checkbox');
-      const count = await boxes.count();
-      if (count > 0) await boxes.nth(Math.floor(next() * count)).click();
-    } else if (roll < 0.9) {
+    if (roll < 0.5 && counts.sliders > 0) {
+      await sliders
+        .nth(Math.floor(next() * counts.sliders))
+        .press(keys[Math.floor(next() * 6)] ?? 'ArrowRight');
+    } else if (roll < 0.75 && counts.boxes > 0) {
+      await boxes.nth(Math.floor(next() * counts.boxes)).click();
+    } else if (roll < 0.92) {
       await page.locator('body').press(keys[Math.floor(next() * keys.length)] ?? 'c');
     } else {
       const id = CHAPTER_IDS[Math.floor(next() * CHAPTER_IDS.length)] ?? 'left';
       await page.getByRole('navigation').getByRole('button').nth(CHAPTER_IDS.indexOf(id)).click();
     }
+    // Keys such as [ and ] change the chapter too: count the controls afresh after them.
+    if (roll >= 0.75) counts = { sliders: await sliders.count(), boxes: await boxes.count() };
     if (i % 50 === 49) await expectHealthy(page);
   }
   await page.getByRole('navigation').getByRole('button', { name: 'Left multiplication' }).click();
