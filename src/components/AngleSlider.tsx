@@ -16,7 +16,7 @@ interface AngleSliderProps {
 }
 
 /**
- * A controlled angle control: a slider from −180° to 180° (arrow keys step 1°, Page keys 15°)
+ * A controlled angle control: a slider from −180° to 180° (arrow keys step 1°, Page keys a tenth of the range, 36°)
  * and a box to type a value. Typed text that is not an angle shows why and changes nothing.
  */
 export function AngleSlider({ value, onChange, label, symbol, color }: AngleSliderProps) {
