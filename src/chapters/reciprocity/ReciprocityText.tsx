@@ -1,9 +1,9 @@
 import { useRef, useState } from 'react';
 import { Formula } from '../../components/Formula';
+import { useCalmDerived } from '../../components/useCalmDerived';
 import { useT } from '../../components/useT';
 import { rightActionTerms } from '../right/rightAction';
 import { rightActionTex, rightInvariantTex } from '../right/rightTex';
-import { useCalmDerived } from '../../components/useCalmDerived';
 import { leftActionTerms } from './leftAction';
 import { leftActionTex, leftInvariantTex } from './reciprocityTex';
 

@@ -1,5 +1,6 @@
 import { useRef, useState } from 'react';
 import { Formula } from '../../components/Formula';
+import { useCalmDerived } from '../../components/useCalmDerived';
 import { useT } from '../../components/useT';
 import { rightActionTerms, rightFrameForm } from './rightAction';
 import {
@@ -11,7 +12,6 @@ import {
   rightTurnTex,
   signFlipTex,
 } from './rightTex';
-import { useCalmDerived } from '../../components/useCalmDerived';
 
 /** What to try, a predict-then-reveal prompt, what to notice, why, and the live formulas. */
 export function RightText() {
