@@ -2,9 +2,13 @@ import { expect, test } from './fixtures';
 
 const STATE = 'v=1&ch=left&lang=en&phi=40&n=0,0,1&theta=90&m=1,0,0';
 
+// The host page is served by a route; a service worker of the app (same origin) would take the
+// navigation itself, past the route. Offline behaviour has its own test (offline.spec.ts).
+test.use({ serviceWorkers: 'block' });
+
 /** A slide-like host page, taller than the window, with the explorer in an iframe. */
 function hostPage(src: string): string {
-  return `<!doctype html><html><body style="margin:0">
+  return `<!doctype html><html><head><link rel="icon" href="data:,"></head><body style="margin:0">
     <h1>Lecture 3</h1>
     <iframe id="figure" src="${src}" width="800" height="450" style="border:0" title="Quaternion Geometry"></iframe>
     <div style="height:3000px">more slides</div></body></html>`;

@@ -1,3 +1,4 @@
+import { useThree } from '@react-three/fiber';
 import { useLayoutEffect, useRef } from 'react';
 import type { Derived } from '../quaternion';
 import { selectDerived } from '../state/derived';
@@ -12,9 +13,12 @@ import { type AppState, useStore } from '../state/store';
 export function useSceneUpdate(update: (derived: Derived, state: AppState) => void): void {
   const latest = useRef(update);
   latest.current = update;
+  const invalidate = useThree((s) => s.invalidate);
   useLayoutEffect(() => {
     const run = (state: AppState) => latest.current(selectDerived(state), state);
     run(useStore.getState());
+    // The canvas draws on demand: an object that appears (a chapter switch) asks for a frame.
+    invalidate();
     return useStore.subscribe(run);
-  }, []);
+  }, [invalidate]);
 }
