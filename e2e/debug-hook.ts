@@ -3,6 +3,7 @@ export interface DebugHook {
   memory(): { geometries: number; textures: number };
   render(): { frame: number; calls: number };
   nonFinite(): number;
+  pixelRatio(): number;
 }
 
 declare global {

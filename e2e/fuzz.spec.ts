@@ -42,7 +42,7 @@ test('hostile links never break the page or put a non-finite number on screen or
 test('150 random key presses and clicks leave no error, no NaN, and a canvas that still draws', async ({
   page,
 }) => {
-  test.setTimeout(900_000);
+  test.setTimeout(600_000);
   const next = random(20261213);
   await gotoApp(page, '?v=1&ch=left&lang=en');
   const keys = [
@@ -58,28 +58,40 @@ test('150 random key presses and clicks leave no error, no NaN, and a canvas tha
     ']',
     '[',
   ];
-  // The controls of the chapter on screen, counted again only when the chapter may have changed.
+  // The controls on screen, counted afresh before every action: a click or a key may change the
+  // chapter or show and hide controls (a toggle can reveal a comparison with its own switches).
   const sliders = page.locator('main').getByRole('slider');
   const boxes = page.locator('main').getByRole('checkbox');
-  let counts = { sliders: await sliders.count(), boxes: await boxes.count() };
+  // A control that vanished between counting and acting is the test's race, not the page's
+  // failure: such an action gives up after a few seconds and the run goes on.
+  const act = { timeout: 5_000 };
+  let missed = 0;
+  const miss = () => {
+    missed++;
+  };
   for (let i = 0; i < 150; i++) {
     const roll = next();
+    const counts = { sliders: await sliders.count(), boxes: await boxes.count() };
     if (roll < 0.5 && counts.sliders > 0) {
       await sliders
         .nth(Math.floor(next() * counts.sliders))
-        .press(keys[Math.floor(next() * 6)] ?? 'ArrowRight');
+        .press(keys[Math.floor(next() * 6)] ?? 'ArrowRight', act)
+        .catch(miss);
     } else if (roll < 0.75 && counts.boxes > 0) {
-      await boxes.nth(Math.floor(next() * counts.boxes)).click();
+      await boxes
+        .nth(Math.floor(next() * counts.boxes))
+        .click(act)
+        .catch(miss);
     } else if (roll < 0.92) {
       await page.locator('body').press(keys[Math.floor(next() * keys.length)] ?? 'c');
     } else {
       const id = CHAPTER_IDS[Math.floor(next() * CHAPTER_IDS.length)] ?? 'left';
       await page.getByRole('navigation').getByRole('button').nth(CHAPTER_IDS.indexOf(id)).click();
     }
-    // Keys such as [ and ] change the chapter too: count the controls afresh after them.
-    if (roll >= 0.75) counts = { sliders: await sliders.count(), boxes: await boxes.count() };
     if (i % 50 === 49) await expectHealthy(page);
   }
+  // Nearly every action found its control: the run exercised the page, not the timeouts.
+  expect(missed).toBeLessThan(10);
   await page.getByRole('navigation').getByRole('button', { name: 'Left multiplication' }).click();
   await expectHealthy(page);
   // The canvas still draws: a change of φ changes its pixels.

@@ -14,12 +14,17 @@ import type { MessageKey } from './i18n';
 import { usePresenter } from './state/presenter';
 import { useStore } from './state/store';
 
-/** Said in place of the 3D picture when WebGL cannot start; the panel still teaches. */
-function NoWebGL() {
+/**
+ * Said in place of the 3D picture when WebGL cannot start; the panel still teaches. Shown by the
+ * error boundary, the page is then ready. The same words are also the canvas element's content
+ * (for a browser without canvas at all); React mounts that on every load, so there it must not
+ * mark the page ready before the first frame is drawn.
+ */
+function NoWebGL({ markReady = true }: { readonly markReady?: boolean }) {
   const t = useT();
   useEffect(() => {
-    document.documentElement.dataset.ready = 'true';
-  }, []);
+    if (markReady) document.documentElement.dataset.ready = 'true';
+  }, [markReady]);
   return (
     <p className="no-webgl" role="alert">
       {t('app.noWebgl')}
@@ -108,7 +113,7 @@ export function App() {
               <Suspense fallback={<p className="hint scene-loading">{t('app.loading')}</p>}>
                 <SceneCanvas
                   label={chapter ? t(chapter.sceneAlt) : t('app.loading')}
-                  fallback={<NoWebGL />}
+                  fallback={<NoWebGL markReady={false} />}
                 >
                   <ErrorBoundary key={chapter?.id} fallback={() => null}>
                     {Scene && <Scene />}

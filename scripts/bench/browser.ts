@@ -13,6 +13,15 @@ import { ROOT } from './harness';
 /** DESIGN.md, Budgets: frame rate is judged at 1280×800, one device pixel per CSS pixel. */
 export const VIEWPORT = { width: 1280, height: 800 } as const;
 
+/**
+ * The machine the budgets describe has no GPU at all. On such a machine Chrome draws WebGL with
+ * SwiftShader and composites the page in software (chrome://gpu: "Compositing: Software only").
+ * The e2e flags alone make Chromium composite with SwiftShader's GL as well, a combination no
+ * real browser runs, in which the display's vsync swap and the WebGL frame queue behind each
+ * other on one thread: an empty canvas then made 57 frames/s and a single lit box 34.
+ */
+export const NO_GPU_ARGS = ['--disable-gpu-compositing'] as const;
+
 /** Without these, Chromium paces frames to its (virtual) 60 Hz display even when headless. */
 export const UNCAPPED_ARGS = ['--disable-gpu-vsync', '--disable-frame-rate-limit'] as const;
 
@@ -76,7 +85,7 @@ export function appUrl(site: Served, params: Readonly<Record<string, string>> = 
 /** Headless Chromium with software WebGL (SwiftShader); `uncapped` lifts the 60 Hz pacing. */
 export async function launchChromium(uncapped = false): Promise<Browser> {
   const { path } = findChromium();
-  const args = [...CHROMIUM_ARGS, ...(uncapped ? UNCAPPED_ARGS : [])];
+  const args = [...CHROMIUM_ARGS, ...NO_GPU_ARGS, ...(uncapped ? UNCAPPED_ARGS : [])];
   return chromium.launch({ executablePath: path, args, headless: true });
 }
 

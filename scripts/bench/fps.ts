@@ -3,9 +3,12 @@
  * DESIGN.md, Budgets: in the heaviest chapter, headless Chromium with software WebGL at
  * 1280×800 holds ≥ 55 frames/s with vsync.
  *
- * Each chapter is opened as `?v=1&ch=<id>&play=1` in a fresh context, left to warm up for 1 s
- * (shaders compiled, caches filled), then requestAnimationFrame callbacks are counted in the page
- * for 5 s. rAF alone could mislead (the loop may tick without drawing), so three's own frame
+ * The browser is a machine without a GPU: SwiftShader for WebGL, software compositing (see
+ * NO_GPU_ARGS in ./browser.ts). Each 3D chapter is opened as `?v=1&ch=<id>&play=1` in a fresh
+ * context, left to warm up for 3 s (shaders compiled, the dynamic resolution settled), then
+ * requestAnimationFrame callbacks are counted in the page for 5 s; the pixel ratio the app drew
+ * at is reported beside the rate. Chapters without a 3D scene (complex numbers, matrices, the
+ * worked example) draw no WebGL frame and are listed as not measured. rAF alone could mislead (the loop may tick without drawing), so three's own frame
  * counter, renderer.info.render.frame via window.__qgDebug, is read before and after too: a
  * frame counts only if it was both a rAF tick and a render, so the budget uses the lower rate.
  * Everything is measured twice, with vsync (Chromium's default 60 Hz pacing) and uncapped
@@ -33,7 +36,11 @@ import {
 import { printTable, ROOT, writeResults } from './harness';
 
 const BUDGET_FPS = 55;
-const WARMUP_MS = 1000;
+/**
+ * Long enough for shaders to compile and for the app's dynamic resolution (SceneCanvas.tsx,
+ * AdaptiveResolution: one step a second at most) to settle where the frame rate holds.
+ */
+const WARMUP_MS = 3000;
 const WINDOW_MS = 5000;
 const EMPTY = 'empty R3F canvas';
 
@@ -44,6 +51,8 @@ interface Rate {
   readonly renderedPerS: number;
   /** The longest gap between two rAF callbacks, ms: a stutter shows here, not in the mean. */
   readonly longestFrameMs: number;
+  /** The canvas's pixel ratio at the end (the app lowers it while playing on a slow machine). */
+  readonly pixelRatio: number | null;
 }
 
 /** Builds the empty-canvas page with Vite's JS API, without the app's vite.config.ts. */
@@ -62,7 +71,7 @@ async function buildEmptyCanvas(): Promise<string> {
 
 /** In the page: waits, then counts rAF callbacks and three's rendered frames over a window. */
 async function countFrames(times: { warmupMs: number; windowMs: number }): Promise<Rate> {
-  type Debug = { render: () => { frame: number } };
+  type Debug = { render: () => { frame: number }; pixelRatio?: () => number };
   const debug = (window as unknown as { __qgDebug?: Debug }).__qgDebug;
   if (!debug) throw new Error('window.__qgDebug is missing');
   await new Promise((done) => setTimeout(done, times.warmupMs));
@@ -90,6 +99,7 @@ async function countFrames(times: { warmupMs: number; windowMs: number }): Promi
     rafPerS: ticks / seconds,
     renderedPerS: (debug.render().frame - frame0) / seconds,
     longestFrameMs: longest,
+    pixelRatio: debug.pixelRatio?.() ?? null,
   };
 }
 
@@ -105,13 +115,23 @@ async function measureAll(
       const context = await newContext(browser);
       const page = await context.newPage();
       await openReady(page, url);
+      // A 2D chapter (complex numbers, the algebra table…) draws no WebGL frame: nothing to count.
+      const has3d = await page.evaluate(
+        () => '__qgDebug' in window && document.querySelector('canvas')?.checkVisibility() === true,
+      );
+      if (!has3d) {
+        console.log(`  ${uncapped ? 'uncapped' : 'vsync   '} ${name}: no 3D scene, not measured`);
+        await context.close();
+        continue;
+      }
       const rate = await page.evaluate(countFrames, { warmupMs: WARMUP_MS, windowMs: WINDOW_MS });
       if (rate.renderedPerS <= 0)
         throw new CannotMeasure(`${name}: nothing rendered while playing`);
       rates.set(name, rate);
       console.log(
         `  ${uncapped ? 'uncapped' : 'vsync   '} ${name}: ${rate.rafPerS.toFixed(1)} rAF/s, ` +
-          `${rate.renderedPerS.toFixed(1)} rendered/s, longest frame ${rate.longestFrameMs.toFixed(0)} ms`,
+          `${rate.renderedPerS.toFixed(1)} rendered/s, longest frame ${rate.longestFrameMs.toFixed(0)} ms, ` +
+          `pixel ratio ${rate.pixelRatio?.toFixed(3) ?? '–'}`,
       );
       await context.close();
     }
@@ -145,7 +165,8 @@ async function main(): Promise<boolean> {
   }
 
   const f = (v: number) => v.toFixed(1);
-  const rows = pages.map(({ name }) => {
+  const measured = pages.filter(({ name }) => vsync.has(name));
+  const rows = measured.map(({ name }) => {
     const v = vsync.get(name);
     const u = uncapped.get(name);
     return [
@@ -154,20 +175,32 @@ async function main(): Promise<boolean> {
       f(v?.rafPerS ?? Number.NaN),
       f(v?.renderedPerS ?? Number.NaN),
       (v?.longestFrameMs ?? Number.NaN).toFixed(0),
+      v?.pixelRatio?.toFixed(2) ?? '–',
       f(drawn(u)),
-      f(u?.renderedPerS ?? Number.NaN),
+      u?.pixelRatio?.toFixed(2) ?? '–',
     ];
   });
-  const heaviest = chapters.reduce((a, b) => (drawn(vsync.get(b)) < drawn(vsync.get(a)) ? b : a));
+  const scenes = chapters.filter((id) => vsync.has(id));
+  if (scenes.length === 0) throw new CannotMeasure('no chapter drew a 3D scene');
+  const heaviest = scenes.reduce((a, b) => (drawn(vsync.get(b)) < drawn(vsync.get(a)) ? b : a));
   const heaviestFps = drawn(vsync.get(heaviest));
   const met = heaviestFps >= BUDGET_FPS;
 
   console.log(
-    `\nφ playing, ${VIEWPORT.width}×${VIEWPORT.height}, software WebGL (SwiftShader), ` +
+    `\nφ playing, ${VIEWPORT.width}×${VIEWPORT.height}, software WebGL (SwiftShader) and software compositing, ` +
       `${WINDOW_MS / 1000} s after ${WARMUP_MS / 1000} s warm-up (frames/s)`,
   );
   printTable(
-    ['page', 'vsync fps', 'rAF/s', 'rendered/s', 'longest ms', 'uncapped fps', 'rendered/s'],
+    [
+      'page',
+      'vsync fps',
+      'rAF/s',
+      'rendered/s',
+      'longest ms',
+      'pixel ratio',
+      'uncapped fps',
+      'pixel ratio',
+    ],
     rows,
   );
   console.log('');

@@ -10,18 +10,32 @@ function pageAddress(): string {
   return `${window.location.origin}${window.location.pathname}`;
 }
 
+interface EmbedDialogProps {
+  readonly dialog: React.RefObject<HTMLDialogElement | null>;
+  /** True from showModal() until the dialog's close event. */
+  readonly open: boolean;
+  readonly onClose: () => void;
+}
+
 /**
  * Builds an <iframe> snippet for the current chapter and state, with options: controls shown or
  * hidden, parameters locked, language, autoplay. A native <dialog>: focus is trapped and
- * Escape closes it.
+ * Escape closes it. Its content follows the whole state, so it is rendered only while the
+ * dialog is open: closed, it must not re-render on every frame of a playing angle.
  */
-export function EmbedDialog({
-  dialog,
-}: {
-  readonly dialog: React.RefObject<HTMLDialogElement | null>;
-}) {
+export function EmbedDialog({ dialog, open, onClose }: EmbedDialogProps) {
   const t = useT();
   const id = useId();
+  return (
+    <dialog ref={dialog} className="embed-dialog" aria-labelledby={`${id}-title`} onClose={onClose}>
+      <h2 id={`${id}-title`}>{t('share.embedTitle')}</h2>
+      {open && <EmbedOptions id={id} close={() => dialog.current?.close()} />}
+    </dialog>
+  );
+}
+
+function EmbedOptions({ id, close }: { readonly id: string; readonly close: () => void }) {
+  const t = useT();
   const state = useStore();
   const [controls, setControls] = useState(true);
   const [lock, setLock] = useState(false);
@@ -41,8 +55,7 @@ export function EmbedDialog({
   const snippet = `<iframe src="${src.replace(/&/g, '&amp;')}" width="800" height="500" style="border:0" title="${t('app.title')}" loading="lazy" allow="fullscreen"></iframe>`;
 
   return (
-    <dialog ref={dialog} className="embed-dialog" aria-labelledby={`${id}-title`}>
-      <h2 id={`${id}-title`}>{t('share.embedTitle')}</h2>
+    <>
       <label className="toggle">
         <input
           type="checkbox"
@@ -93,10 +106,10 @@ export function EmbedDialog({
         >
           {copied ? t('share.copied') : t('share.copySnippet')}
         </button>
-        <button type="button" onClick={() => dialog.current?.close()}>
+        <button type="button" onClick={close}>
           {t('share.close')}
         </button>
       </div>
-    </dialog>
+    </>
   );
 }

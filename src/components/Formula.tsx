@@ -1,4 +1,5 @@
-import { useEffect, useState } from 'react';
+import { useEffect, useMemo, useRef, useState } from 'react';
+import { useStore } from '../state/store';
 
 type Katex = typeof import('katex').default;
 
@@ -10,6 +11,35 @@ function loadKatex(): Promise<Katex> {
     ([m]) => m.default,
   );
   return katexPromise;
+}
+
+/** While an angle plays, a formula is typeset again at most this often. */
+export const FORMULA_INTERVAL_MS = 500;
+
+/**
+ * The TeX to show: `tex` itself at rest, and while an angle plays its latest value at most every
+ * FORMULA_INTERVAL_MS. Typesetting one formula costs KaTeX 1–5 ms plus a relayout of its DOM;
+ * on every frame that would eat the scene's frame-rate budget.
+ */
+function useSteadyTex(tex: string): string {
+  const playing = useStore((s) => s.playing.phi || s.playing.theta);
+  const [shown, setShown] = useState(tex);
+  const last = useRef(0);
+  useEffect(() => {
+    if (tex === shown) return;
+    const publish = () => {
+      last.current = performance.now();
+      setShown(tex);
+    };
+    if (!playing) {
+      publish();
+      return;
+    }
+    const wait = Math.max(0, FORMULA_INTERVAL_MS - (performance.now() - last.current));
+    const id = setTimeout(publish, wait);
+    return () => clearTimeout(id);
+  }, [tex, shown, playing]);
+  return playing ? shown : tex;
 }
 
 interface FormulaProps {
@@ -35,11 +65,17 @@ export function Formula({ tex, display = false, cite }: FormulaProps) {
       live = false;
     };
   }, []);
-  const html = katex?.renderToString(tex, {
-    displayMode: display,
-    throwOnError: false,
-    output: 'htmlAndMathml',
-  });
+  const steady = useSteadyTex(tex);
+  // Typeset again only when the TeX changes, not whenever a parent renders.
+  const html = useMemo(
+    () =>
+      katex?.renderToString(steady, {
+        displayMode: display,
+        throwOnError: false,
+        output: 'htmlAndMathml',
+      }),
+    [katex, steady, display],
+  );
   const Tag = display ? 'div' : 'span';
   return (
     // A display formula may scroll sideways on a narrow screen: it takes focus so that the
@@ -49,7 +85,7 @@ export function Formula({ tex, display = false, cite }: FormulaProps) {
         // biome-ignore lint/security/noDangerouslySetInnerHtml: KaTeX output of our own TeX, with trust off
         <span dangerouslySetInnerHTML={{ __html: html }} />
       ) : (
-        <code className="tex-source">{tex}</code>
+        <code className="tex-source">{steady}</code>
       )}
       {cite && <span className="eq-number">({cite})</span>}
     </Tag>

@@ -1,4 +1,5 @@
 import { PALETTE } from '../scene/palette';
+import { useCalm } from '../state/calm';
 import { type AngleId, setAngle, setAxis, setPlaying, useStore } from '../state/store';
 import { AngleSlider } from './AngleSlider';
 import { AxisControl } from './AxisControl';
@@ -17,37 +18,62 @@ interface QuatControlsProps {
   readonly withAxis?: boolean;
 }
 
-/** The angle (with play), and the axis, of one factor. */
+/**
+ * The angle (with play), and the axis, of one factor. Each part follows only its own slice of
+ * the store, so a playing angle re-renders its slider and nothing else.
+ */
 export function QuatControls({ which, withAxis = true }: QuatControlsProps) {
+  return (
+    <div className="quat-controls">
+      <FactorAngle which={which} />
+      <FactorPlay which={which} />
+      {withAxis && <FactorAxis which={which} />}
+    </div>
+  );
+}
+
+function FactorAngle({ which }: { readonly which: 'q' | 'p' }) {
+  const t = useT();
+  const spec = SPEC[which];
+  // While an angle plays, its slider follows the calm state (10 updates a second, see
+  // state/calm.ts): re-rendering it on every frame halved the scene's frame rate in software
+  // rendering. The thumb moves in 1° steps anyway; at rest, a drag is followed change for change.
+  const angle = useCalm((s) => s[spec.angle]);
+  return (
+    <AngleSlider
+      value={angle}
+      onChange={(v) => setAngle(spec.angle, v)}
+      label={t(spec.label)}
+      symbol={spec.symbol}
+      color={spec.color}
+    />
+  );
+}
+
+function FactorPlay({ which }: { readonly which: 'q' | 'p' }) {
   const t = useT();
   const spec = SPEC[which];
   const angleId: AngleId = spec.angle;
-  const angle = useStore((s) => s[spec.angle]);
-  const axis = useStore((s) => s[spec.axis]);
   const playing = useStore((s) => s.playing[angleId]);
   return (
-    <div className="quat-controls">
-      <AngleSlider
-        value={angle}
-        onChange={(v) => setAngle(angleId, v)}
-        label={t(spec.label)}
-        symbol={spec.symbol}
-        color={spec.color}
-      />
-      <PlayButton
-        playing={playing}
-        onToggle={() => setPlaying(angleId, !playing)}
-        playLabel={t('control.play', { name: spec.symbol })}
-        pauseLabel={t('control.pause', { name: spec.symbol })}
-      />
-      {withAxis && (
-        <AxisControl
-          value={axis}
-          onChange={(v) => setAxis(spec.axis, v)}
-          name={which}
-          color={spec.color}
-        />
-      )}
-    </div>
+    <PlayButton
+      playing={playing}
+      onToggle={() => setPlaying(angleId, !playing)}
+      playLabel={t('control.play', { name: spec.symbol })}
+      pauseLabel={t('control.pause', { name: spec.symbol })}
+    />
+  );
+}
+
+function FactorAxis({ which }: { readonly which: 'q' | 'p' }) {
+  const spec = SPEC[which];
+  const axis = useStore((s) => s[spec.axis]);
+  return (
+    <AxisControl
+      value={axis}
+      onChange={(v) => setAxis(spec.axis, v)}
+      name={which}
+      color={spec.color}
+    />
   );
 }

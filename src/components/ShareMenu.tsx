@@ -29,6 +29,7 @@ export function ShareMenu() {
   const chapter = useStore((s) => s.chapter);
   const steps = useStore((s) => s.sequence.length);
   const [status, setStatus] = useState('');
+  const [embedOpen, setEmbedOpen] = useState(false);
 
   const say = (text: string) => {
     setStatus(text);
@@ -52,7 +53,13 @@ export function ShareMenu() {
           >
             {t('share.copyLink')}
           </button>
-          <button type="button" onClick={() => dialog.current?.showModal()}>
+          <button
+            type="button"
+            onClick={() => {
+              setEmbedOpen(true);
+              dialog.current?.showModal();
+            }}
+          >
             {t('share.embed')}
           </button>
           {[1, 2].map((scale) => (
@@ -93,7 +100,7 @@ export function ShareMenu() {
       <span className="share-status" role="status">
         {status}
       </span>
-      <EmbedDialog dialog={dialog} />
+      <EmbedDialog dialog={dialog} open={embedOpen} onClose={() => setEmbedOpen(false)} />
     </div>
   );
 }

@@ -1,12 +1,13 @@
 import { OrbitControls } from '@react-three/drei';
 import { Canvas, useFrame, useThree } from '@react-three/fiber';
-import { type ReactNode, useEffect } from 'react';
+import { type ReactNode, useEffect, useLayoutEffect, useRef } from 'react';
 import { type EventDispatcher, Object3D, Vector3 } from 'three';
 import type { Vec3 } from '../quaternion';
 import { usePageStatus } from '../state/status';
 import { advancePlaying, setCamera, useStore } from '../state/store';
 import { MAX_CAMERA_DISTANCE, MIN_CAMERA_DISTANCE } from '../state/url';
 import { PALETTE } from './palette';
+import { ResolutionGovernor } from './resolutionGovernor';
 import { registerView } from './view';
 
 // z is up in every 3D view (DESIGN.md, Conventions). Set before any object is made.
@@ -42,6 +43,37 @@ function Player() {
   useFrame((_, delta) => {
     // A long pause (a background tab) must not make the angle jump by a large step.
     advancePlaying(Math.min(delta, 0.1));
+  });
+  return null;
+}
+
+/**
+ * What the last playback learned: the scale that held the budget, and whether a step above it
+ * failed. The next playback starts from there rather than learning the machine again.
+ */
+const learned = { scale: 1, capped: false };
+
+/**
+ * Dynamic resolution while an angle plays (see resolutionGovernor.ts). At rest the frame is
+ * drawn at full resolution again, so a paused figure, a screenshot and a PNG export are always
+ * sharp. Labels are DOM text and keep their sharpness throughout.
+ */
+function AdaptiveResolution({ playing }: { readonly playing: boolean }) {
+  const setDpr = useThree((s) => s.setDpr);
+  const initial = useThree((s) => s.viewport.initialDpr);
+  const governor = useRef<ResolutionGovernor | null>(null);
+  useEffect(() => {
+    governor.current = playing ? new ResolutionGovernor(learned.scale, learned.capped) : null;
+    setDpr(initial * (playing ? learned.scale : 1));
+  }, [playing, initial, setDpr]);
+  useFrame(() => {
+    const g = governor.current;
+    if (!g) return;
+    const scale = g.frame(performance.now());
+    if (scale === null) return;
+    learned.scale = scale;
+    learned.capped = g.isCapped;
+    setDpr(initial * scale);
   });
   return null;
 }
@@ -112,11 +144,15 @@ function ContextLossWatch() {
 /** Marks <html data-ready="true"> once the first frame has been drawn, for tests and embeds. */
 function ReadyMarker() {
   const gl = useThree((s) => s.gl);
+  const invalidate = useThree((s) => s.invalidate);
   const scene = useThree((s) => s.scene);
-  useEffect(() => {
+  // A layout effect: in place before the first frame (and so before data-ready) is drawn.
+  useLayoutEffect(() => {
     const hook = {
       memory: () => ({ ...gl.info.memory }),
       render: () => ({ ...gl.info.render }),
+      /** The canvas's pixel ratio now (it drops while an angle plays on a slow machine). */
+      pixelRatio: () => gl.getPixelRatio(),
       /** How many numbers in the scene's vertex buffers and transforms are not finite. */
       nonFinite: () => {
         let count = 0;
@@ -142,6 +178,12 @@ function ReadyMarker() {
   }, [gl, scene]);
   useFrame(() => {
     if (document.documentElement.dataset.ready === 'true') return;
+    // Drawn but hidden (a chapter still loading its panel) is not ready yet: look again on the
+    // next frame, which on-demand rendering would not otherwise draw.
+    if (gl.domElement.checkVisibility?.() === false) {
+      requestAnimationFrame(() => invalidate());
+      return;
+    }
     requestAnimationFrame(() => {
       document.documentElement.dataset.ready = 'true';
     });
@@ -188,6 +230,7 @@ export function SceneCanvas({ children, label, fallback }: SceneCanvasProps) {
       <ContextLossWatch />
       <InvalidateOnStoreChange />
       <Player />
+      <AdaptiveResolution playing={playing} />
       <ReadyMarker />
       {children}
     </Canvas>

@@ -1,11 +1,9 @@
 import { useThree } from '@react-three/fiber';
 import { useEffect, useMemo, useRef } from 'react';
-import type { InstancedInterleavedBuffer, InterleavedBufferAttribute } from 'three';
-import { Line2 } from 'three/examples/jsm/lines/Line2.js';
-import { LineGeometry } from 'three/examples/jsm/lines/LineGeometry.js';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import type { Derived } from '../quaternion';
 import type { AppState } from '../state/store';
+import { FlatLine, FlatSegmentsGeometry } from './flatSegments';
 import { useSceneUpdate } from './useSceneUpdate';
 
 interface TraceLineProps {
@@ -17,7 +15,7 @@ interface TraceLineProps {
    */
   readonly fill: (points: Float32Array, derived: Derived, state: AppState) => number;
   readonly color: string;
-  /** Width in CSS pixels (WebGL ignores lineWidth, so this is a Line2). */
+  /** Width in CSS pixels (WebGL ignores lineWidth, so this is drawn with LineMaterial). */
   readonly width: number;
   readonly opacity?: number;
   readonly visible?: boolean;
@@ -25,7 +23,8 @@ interface TraceLineProps {
 
 /**
  * A thick polyline whose vertices are rewritten in place: one preallocated sample buffer and
- * one preallocated segment buffer, never rebuilt, so a playing angle allocates nothing.
+ * one preallocated segment geometry, never rebuilt, so a playing angle allocates nothing. It is
+ * one plain draw (see flatSegments.ts: Line2's instancing is slow in software WebGL).
  */
 export function TraceLine({
   capacity,
@@ -38,23 +37,17 @@ export function TraceLine({
   const invalidate = useThree((s) => s.invalidate);
   const latestFill = useRef(fill);
   latestFill.current = fill;
-  const { line, points, segments } = useMemo(() => {
-    const geometry = new LineGeometry();
-    geometry.setPositions(new Float32Array(capacity * 3));
+  const { line, points } = useMemo(() => {
+    const geometry = new FlatSegmentsGeometry(Math.max(capacity - 1, 0));
     const material = new LineMaterial({
       linewidth: width,
       transparent: opacity < 1,
       opacity,
       depthWrite: opacity >= 1,
     });
-    const created = new Line2(geometry, material);
-    created.frustumCulled = false; // the bounding sphere was computed for the empty buffer
-    const start = geometry.attributes.instanceStart as InterleavedBufferAttribute;
-    return {
-      line: created,
-      points: new Float32Array(capacity * 3),
-      segments: start.data as InstancedInterleavedBuffer,
-    };
+    const created = new FlatLine(geometry, material);
+    created.frustumCulled = false; // its positions are quad corners, not the curve's extent
+    return { line: created, points: new Float32Array(capacity * 3) };
   }, [capacity, width, opacity]);
 
   useEffect(() => {
@@ -72,13 +65,7 @@ export function TraceLine({
 
   useSceneUpdate((derived, state) => {
     const count = Math.min(latestFill.current(points, derived, state), capacity);
-    const array = segments.array as Float32Array;
-    // Segment i runs from sample i to sample i + 1: six floats per segment.
-    for (let i = 0; i + 1 < count; i++) {
-      array.set(points.subarray(3 * i, 3 * i + 6), 6 * i);
-    }
-    line.geometry.instanceCount = Math.max(count - 1, 0);
-    segments.needsUpdate = true;
+    line.geometry.setPolyline(points, count);
   });
 
   return <primitive object={line} visible={visible} />;

@@ -5,22 +5,27 @@
 import { type Derived, derive } from '../quaternion';
 import type { AppState } from './store';
 
-let lastInput: Pick<AppState, 'n' | 'phi' | 'm' | 'theta'> | undefined;
-let lastDerived: Derived | undefined;
+type Input = Pick<AppState, 'n' | 'phi' | 'm' | 'theta'>;
+
+/**
+ * The last few inputs and their results: the scene follows the store, the readouts and the 2D
+ * figures follow the calm copies of it (./calm.ts), and the three lag one another while an
+ * angle plays; with an entry for each, none evicts another's result.
+ */
+const CACHE_SIZE = 3;
+const cache: { input: Input; derived: Derived }[] = [];
 
 /** derive() of the state's q and p; the same object while n, φ, m and θ are unchanged. */
-export function selectDerived(state: Pick<AppState, 'n' | 'phi' | 'm' | 'theta'>): Derived {
-  if (
-    lastDerived &&
-    lastInput &&
-    lastInput.n === state.n &&
-    lastInput.phi === state.phi &&
-    lastInput.m === state.m &&
-    lastInput.theta === state.theta
-  ) {
-    return lastDerived;
+export function selectDerived(state: Input): Derived {
+  for (const entry of cache) {
+    const i = entry.input;
+    if (i.n === state.n && i.phi === state.phi && i.m === state.m && i.theta === state.theta) {
+      return entry.derived;
+    }
   }
-  lastInput = { n: state.n, phi: state.phi, m: state.m, theta: state.theta };
-  lastDerived = derive(lastInput);
-  return lastDerived;
+  const input = { n: state.n, phi: state.phi, m: state.m, theta: state.theta };
+  const entry = { input, derived: derive(input) };
+  cache.unshift(entry);
+  cache.length = Math.min(cache.length, CACHE_SIZE);
+  return entry.derived;
 }

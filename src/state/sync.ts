@@ -1,7 +1,7 @@
 /**
  * Keeps the store and the address bar in step: reads the link once at start, then writes the
  * state back with history.replaceState (never pushState, so the history is not flooded),
- * at most a few times a second. The language is also remembered across visits.
+ * at most four times a second (once a second while an angle plays). The language is also remembered across visits.
  */
 import { browserLang, isLang, type Lang } from '../i18n';
 import { applyChoices, choicesOf, DEFAULT_TOGGLES, defaultChoices, useStore } from './store';
@@ -9,6 +9,8 @@ import { parseUrl, serializeUrl } from './url';
 
 const LANG_KEY = 'quaternion-geometry.lang';
 const WRITE_DELAY_MS = 250;
+/** While an angle plays the state changes every frame; the link follows once a second. */
+const PLAYING_WRITE_DELAY_MS = 1000;
 
 function rememberedLang(): Lang | undefined {
   try {
@@ -57,7 +59,9 @@ export function startUrlSync(): () => void {
       rememberLang(state.lang);
       document.documentElement.lang = state.lang;
     }
-    if (timer === undefined) timer = setTimeout(write, WRITE_DELAY_MS);
+    if (timer !== undefined) return;
+    const playing = state.playing.phi || state.playing.theta;
+    timer = setTimeout(write, playing ? PLAYING_WRITE_DELAY_MS : WRITE_DELAY_MS);
   });
   return () => {
     unsubscribe();

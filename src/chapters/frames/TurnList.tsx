@@ -1,17 +1,17 @@
 import { formatDegrees } from '../../components/format';
 import { useT } from '../../components/useT';
 import type { FrameStep } from '../../quaternion';
+import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
-import { useStore } from '../../state/store';
 import { type FrameTarget, targetFrame, targetOf, turnState } from './framesModel';
 
 const GOALS = ['frames.goal1', 'frames.goal2', 'frames.goal3'] as const;
 
 /** The turns towards the chosen frame, in the current state. */
 export function TurnList() {
-  const step = useStore((s) => s.frameStep);
-  const frame = useStore((s) => s.frame);
-  const special = targetFrame(useStore(selectDerived), frame);
+  const step = useCalm((s) => s.frameStep);
+  const frame = useCalm((s) => s.frame);
+  const special = targetFrame(useCalm(selectDerived), frame);
   return <TurnListView turns={special.steps} made={step} target={targetOf(frame)} />;
 }
 

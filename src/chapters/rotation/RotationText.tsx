@@ -1,8 +1,8 @@
 import { useState } from 'react';
 import { Formula } from '../../components/Formula';
 import { useT } from '../../components/useT';
+import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
-import { useStore } from '../../state/store';
 import { frameFormulas, stepFormulas, worldFormulas } from './formulas';
 import { asConjStep, rotationView } from './model';
 
@@ -10,9 +10,9 @@ import { asConjStep, rotationView } from './model';
 export function RotationText() {
   const t = useT();
   const [revealed, setRevealed] = useState(false);
-  const d = useStore(selectDerived);
-  const phi = useStore((s) => s.phi);
-  const step = asConjStep(useStore((s) => s.conjStep));
+  const d = useCalm(selectDerived);
+  const phi = useCalm((s) => s.phi);
+  const step = asConjStep(useCalm((s) => s.conjStep));
   const view = rotationView(d, phi);
   return (
     <div className="explanation">
