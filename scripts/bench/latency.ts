@@ -121,6 +121,16 @@ async function main(): Promise<boolean> {
       await context.addInitScript(installFrameProbe);
       const page = await context.newPage();
       await openReady(page, appUrl(site, { ch: chapter }));
+      // A 2D chapter (complex numbers, matrices, the worked example) draws no WebGL frame.
+      const has3d = await page.evaluate(
+        () => '__qgDebug' in window && document.querySelector('canvas')?.checkVisibility() === true,
+      );
+      if (!has3d) {
+        console.log(`  ${chapter}: no 3D scene; skipped`);
+        results.push({ chapter, samples: null });
+        await context.close();
+        continue;
+      }
       const slider = page.getByRole('slider', { name: SLIDER_NAME, exact: true });
       if ((await slider.count()) !== 1) {
         console.log(`  ${chapter}: no single "${SLIDER_NAME}" slider; skipped`);
