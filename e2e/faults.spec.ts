@@ -55,3 +55,40 @@ test.describe('without WebGL', () => {
     await expect(page.getByTestId('readout-qp').locator('dd')).not.toContainText('NaN');
   });
 });
+
+test.describe('a chapter that fails', () => {
+  // The app's service worker would answer from its cache, past the route below.
+  test.use({
+    serviceWorkers: 'block',
+    allowedConsoleErrors: [/broken on purpose|dynamically imported module|rotation-/i],
+  });
+
+  test('says so in its place, and the header, the other chapters and their controls keep working', async ({
+    page,
+  }) => {
+    // The rotation chapter's code throws as it is evaluated: the same path as a chunk that
+    // cannot be fetched, or one broken by a bad deploy.
+    await page.route(/\/assets\/rotation-[A-Za-z0-9_-]+\.js$/, (route) =>
+      route.fulfill({
+        contentType: 'text/javascript',
+        body: "throw new Error('broken on purpose');",
+      }),
+    );
+    await gotoApp(page, '?v=1&ch=left&lang=en');
+    const nav = page.getByRole('navigation');
+    await nav.getByRole('button', { name: 'Rotation q p q⁻¹' }).click();
+    await expect(
+      page.getByRole('alert').filter({ hasText: 'could not be loaded' }),
+    ).toBeVisible();
+    await expect(page.getByRole('heading', { level: 1 })).toBeVisible();
+    await expect(nav.getByRole('button')).toHaveCount(11);
+    // Another chapter opens and answers the keyboard as usual.
+    await nav.getByRole('button', { name: 'Left multiplication' }).click();
+    await expect(page.getByRole('alert').filter({ hasText: 'could not be loaded' })).toBeHidden();
+    const slider = page.getByRole('slider', { name: 'Quaternion angle φ of q' });
+    await slider.focus();
+    await slider.press('ArrowRight');
+    await expect(slider).toHaveValue('41');
+    await expect(page.getByTestId('readout-qp').locator('dd')).not.toContainText('NaN');
+  });
+});

@@ -24,19 +24,22 @@ export const FORMULA_INTERVAL_MS = 500;
 function useSteadyTex(tex: string): string {
   const playing = useStore((s) => s.playing.phi || s.playing.theta);
   const [shown, setShown] = useState(tex);
+  const [wasPlaying, setWasPlaying] = useState(playing);
   const last = useRef(0);
+  // At rest nothing is stored: the formula is the TeX it is given. When playback starts, the
+  // TeX of that moment is taken during the render (React's pattern for state that follows a
+  // prop), so no stale formula is ever shown and no effect updates state at rest.
+  if (playing !== wasPlaying) {
+    setWasPlaying(playing);
+    if (playing) setShown(tex);
+  }
   useEffect(() => {
-    if (tex === shown) return;
-    const publish = () => {
+    if (!playing || tex === shown) return;
+    const wait = Math.max(0, FORMULA_INTERVAL_MS - (performance.now() - last.current));
+    const id = setTimeout(() => {
       last.current = performance.now();
       setShown(tex);
-    };
-    if (!playing) {
-      publish();
-      return;
-    }
-    const wait = Math.max(0, FORMULA_INTERVAL_MS - (performance.now() - last.current));
-    const id = setTimeout(publish, wait);
+    }, wait);
     return () => clearTimeout(id);
   }, [tex, shown, playing]);
   return playing ? shown : tex;
