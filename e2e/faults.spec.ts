@@ -77,9 +77,7 @@ test.describe('a chapter that fails', () => {
     await gotoApp(page, '?v=1&ch=left&lang=en');
     const nav = page.getByRole('navigation');
     await nav.getByRole('button', { name: 'Rotation q p q⁻¹' }).click();
-    await expect(
-      page.getByRole('alert').filter({ hasText: 'could not be loaded' }),
-    ).toBeVisible();
+    await expect(page.getByRole('alert').filter({ hasText: 'could not be loaded' })).toBeVisible();
     await expect(page.getByRole('heading', { level: 1 })).toBeVisible();
     await expect(nav.getByRole('button')).toHaveCount(11);
     // Another chapter opens and answers the keyboard as usual.
