@@ -4,7 +4,7 @@
  * On a machine that cannot draw the scene at full resolution 60 times a second (software
  * WebGL, a weak laptop on a projector), drawing fewer pixels is what keeps the motion smooth;
  * in software WebGL the cost of a frame is mostly its pixels. The governor steps the scale down
- * while the rate is below the budget, and tries one step up when the rate is near the display's
+ * while the rate is below the budget with a margin (TARGET_FPS), and tries one step up when the rate is near the display's
  * refresh. If a step up costs the budget again, it goes back down and stays there: it never
  * oscillates. Pure and framework-free, so its policy is unit-tested; SceneCanvas feeds it.
  *
@@ -14,6 +14,11 @@
 
 /** DESIGN.md, Budgets: frames per second while an angle plays. */
 export const BUDGET_FPS = 55;
+/**
+ * It steps down below this rate, not below the budget itself: a scene that settles just above
+ * 55 in one window falls just below it in the next (rotation measured 56.0, then 53.9).
+ */
+export const TARGET_FPS = 57;
 /** A rate at least this high (with 60 Hz vsync) leaves room for more pixels. */
 export const HEADROOM_FPS = 59;
 /** One step of scale, as a fraction of the screen's own pixel ratio. */
@@ -71,7 +76,7 @@ export class ResolutionGovernor {
       this.settling = false;
       return null;
     }
-    if (fps < BUDGET_FPS && this.scale > MIN_SCALE) {
+    if (fps < TARGET_FPS && this.scale > MIN_SCALE) {
       if (this.lastStep === 'up') this.capped = true;
       return this.step(-SCALE_STEP, 'down');
     }

@@ -5,6 +5,7 @@ import {
   MIN_SCALE,
   ResolutionGovernor,
   SCALE_STEP,
+  TARGET_FPS,
   WINDOW_MS,
 } from '../../src/scene/resolutionGovernor';
 
@@ -32,8 +33,15 @@ describe('ResolutionGovernor', () => {
     const h = new ResolutionGovernor();
     // One window of 51 frames/s, fed frame by frame, gives the same verdict.
     expect(run(h, 51, (WINDOW_MS + 30) / 1000)).toEqual([1 - SCALE_STEP]);
-    // 56 frames/s is within the budget, counted frame by frame too.
-    expect(run(new ResolutionGovernor(), 56, 5)).toEqual([]);
+    // 58 frames/s is within the budget and its margin, counted frame by frame too.
+    expect(run(new ResolutionGovernor(), 58, 5)).toEqual([]);
+  });
+
+  it('keeps a margin: 56 frames a second meets the budget but steps down all the same', () => {
+    expect(TARGET_FPS).toBeGreaterThan(BUDGET_FPS);
+    expect(TARGET_FPS).toBeLessThan(HEADROOM_FPS);
+    expect(new ResolutionGovernor().judge(BUDGET_FPS + 1)).toBe(1 - SCALE_STEP);
+    expect(run(new ResolutionGovernor(), 56, (WINDOW_MS + 30) / 1000)).toEqual([1 - SCALE_STEP]);
   });
 
   it('steps down one step per judged window, skipping the window after each change', () => {
@@ -60,9 +68,9 @@ describe('ResolutionGovernor', () => {
     expect(g.scale).toBe(0.75);
   });
 
-  it('between the budget and the headroom it holds still', () => {
+  it('between the margin and the headroom it holds still', () => {
     const g = new ResolutionGovernor(0.75);
-    expect(g.judge((BUDGET_FPS + HEADROOM_FPS) / 2)).toBeNull();
+    expect(g.judge((TARGET_FPS + HEADROOM_FPS) / 2)).toBeNull();
     expect(g.scale).toBe(0.75);
   });
 
