@@ -118,3 +118,50 @@ test('autoplay from a link waits when the reader prefers less motion', async ({
   );
   await context.close();
 });
+
+test('each chapter’s own choices are written to the link and restored by a reload', async ({
+  page,
+}) => {
+  // Algebra: the picked cell, the rotated-basis view and how far it has turned.
+  await gotoApp(page, '?v=1&ch=algebra&lang=en');
+  await page.getByRole('button', { name: 'k · j = −i' }).click();
+  await page.getByRole('radio', { name: 'the rotated basis i′, j′, k′ (4.1.7–4.1.10)' }).check();
+  const turn = page.getByRole('slider', { name: 'Turn i, j, k towards i′, j′, k′' });
+  await turn.focus();
+  await turn.press('Home');
+  for (let i = 0; i < 25; i++) await turn.press('ArrowRight');
+  await expect(page).toHaveURL(/view=basis&cell=kj&turn=25(&|$)/);
+  await page.reload();
+  await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+  await expect(
+    page.getByRole('radio', { name: 'the rotated basis i′, j′, k′ (4.1.7–4.1.10)' }),
+  ).toBeChecked();
+  await expect(page.getByRole('slider', { name: 'Turn i, j, k towards i′, j′, k′' })).toHaveValue(
+    '25',
+  );
+  await expect(page.getByTestId('algebra-turned-distance')).toContainText('At 25% of the turn');
+  await expect(page.getByTestId('algebra-pick')).toHaveText('k · j = \u2212i');
+
+  // Complex numbers: the zoom and the helpers drawn.
+  await gotoApp(page, '?v=1&ch=complex&lang=en');
+  await page.getByRole('button', { name: 'Zoom out' }).click();
+  await page.getByRole('checkbox', { name: 'conjugates z̄₁, z̄₂' }).uncheck();
+  await expect(page).toHaveURL(/zoom=2&conj=0(&|$)/);
+  await page.reload();
+  await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+  await expect(page.getByRole('checkbox', { name: 'conjugates z̄₁, z̄₂' })).not.toBeChecked();
+  // Zoomed out twice more reaches the widest view: one step, not three, was left.
+  await page.getByRole('button', { name: 'Zoom out' }).click();
+  await page.getByRole('button', { name: 'Zoom out' }).click();
+  await expect(page.getByRole('button', { name: 'Zoom out' })).toBeDisabled();
+
+  // The worked example: the 35° switch.
+  await gotoApp(page, '?v=1&ch=example&lang=en');
+  await page.getByRole('radio', { name: 'φ = 35°: the 70° rotation that was meant' }).check();
+  await expect(page).toHaveURL(/ex=meant(&|$)/);
+  await page.reload();
+  await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+  await expect(
+    page.getByRole('radio', { name: 'φ = 35°: the 70° rotation that was meant' }),
+  ).toBeChecked();
+});

@@ -86,6 +86,8 @@ export const commonEn = {
   'url.unknownFrame': 'no such frame',
   'url.badSequence': 'one of its states is not a valid link',
   'url.tooLong': 'value too long',
+  'url.notOneOf': 'must be one of: {list}',
+  'url.notCell': 'not a row and a column of 1, i, j, k, such as ij',
 
   'object.q': 'q',
   'object.p': 'p',

@@ -85,6 +85,8 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'url.unknownFrame': 'нет такой системы координат',
   'url.badSequence': 'одно из его состояний — неправильная ссылка',
   'url.tooLong': 'слишком длинное значение',
+  'url.notOneOf': 'должно быть одним из: {list}',
+  'url.notCell': 'не строка и столбец из 1, i, j, k, например ij',
 
   'object.q': 'q',
   'object.p': 'p',

@@ -4,16 +4,29 @@
  * other parameter still applies. See README, "URL parameters".
  */
 import { isLang, type Lang, type MessageKey } from '../i18n';
-import { degToRad, fromPolarComplex, radToDeg, type Vec3, wrapAngle } from '../quaternion';
+import {
+  BASIS_UNITS,
+  degToRad,
+  fromPolarComplex,
+  radToDeg,
+  type Vec3,
+  wrapAngle,
+} from '../quaternion';
 import { MAX_SPEED, MIN_SPEED } from './defaults';
 import { parseAxis, parseNumber } from './inputs';
 import {
+  ALGEBRA_VIEWS,
   ANGLE_IDS,
   type AngleId,
   CHAPTER_IDS,
   type Choices,
+  COMPLEX_EXTENTS,
+  DEFAULT_ALGEBRA,
+  DEFAULT_COMPLEX_VIEW,
   DEFAULT_TOGGLES,
+  EXAMPLE_ANGLES,
   FRAME_IDS,
+  INVERSE_SCALE,
   TOGGLE_IDS,
   type ToggleId,
   type UrlIssue,
@@ -36,6 +49,9 @@ const MAX_SEQUENCE_LENGTH = 8000;
 type Values = { -readonly [K in keyof Choices]?: Choices[K] } & {
   hide?: ToggleId[];
   reveal?: ToggleId[];
+  /** Chapter-local choices, each read on its own and merged over the defaults at the end. */
+  algebraPatch?: { -readonly [K in keyof Choices['algebra']]?: Choices['algebra'][K] };
+  complexPatch?: { -readonly [K in keyof Choices['complexView']]?: Choices['complexView'][K] };
 };
 type Reading =
   | { readonly ok: true; readonly apply: (v: Values) => void }
@@ -87,6 +103,39 @@ function readFlag(raw: string, apply: (v: Values, on: boolean) => void): Reading
   return raw === '1' || raw === '0' ? ok((v) => apply(v, raw === '1')) : bad('url.notBoolean');
 }
 
+function readChoice<T extends string>(
+  list: readonly T[],
+  raw: string,
+  apply: (v: Values, value: T) => void,
+): Reading {
+  return oneOf(list, raw)
+    ? ok((v) => apply(v, raw))
+    : bad('url.notOneOf', { list: list.join(', ') });
+}
+
+/** A finite number in [min, max]. */
+function readRange(
+  raw: string,
+  min: number,
+  max: number,
+  apply: (v: Values, x: number) => void,
+): Reading {
+  const parsed = parseNumber(raw);
+  if (!parsed.ok) return bad('url.notNumber');
+  if (parsed.value < min || parsed.value > max)
+    return bad('url.outOfRange', { min: String(min), max: String(max) });
+  return ok((v) => apply(v, parsed.value));
+}
+
+const algebra = (v: Values) => {
+  v.algebraPatch ??= {};
+  return v.algebraPatch;
+};
+const complexView = (v: Values) => {
+  v.complexPatch ??= {};
+  return v.complexPatch;
+};
+
 function readToggles(raw: string, apply: (v: Values, ids: ToggleId[]) => void): Reading {
   const ids = raw.split(',').filter((s) => s.length > 0);
   if (!ids.every((id) => oneOf(TOGGLE_IDS, id))) return bad('url.unknownObject');
@@ -126,6 +175,21 @@ const READERS = {
     raw === '1' || raw === '0' ? ok((v) => (v.negate = raw === '1')) : bad('url.notBoolean'),
   z1: (raw: string) => readComplex(raw, (v, r, deg) => (v.z1 = fromPolarComplex(r, degToRad(deg)))),
   z2: (raw: string) => readComplex(raw, (v, r, deg) => (v.z2 = fromPolarComplex(r, degToRad(deg)))),
+  zoom: (raw: string) =>
+    readInteger(raw, COMPLEX_EXTENTS.length - 1, (v, k) => (complexView(v).zoom = k)),
+  conj: (raw: string) => readFlag(raw, (v, on) => (complexView(v).conjugates = on)),
+  euler: (raw: string) => readFlag(raw, (v, on) => (complexView(v).euler = on)),
+  view: (raw: string) => readChoice(ALGEBRA_VIEWS, raw, (v, view) => (algebra(v).view = view)),
+  cell: (raw: string) => {
+    const [row, column] = [raw[0] ?? '', raw[1] ?? ''];
+    if (raw.length !== 2 || !oneOf(BASIS_UNITS, row) || !oneOf(BASIS_UNITS, column))
+      return bad('url.notCell');
+    return ok((v) => Object.assign(algebra(v), { row, column }));
+  },
+  turn: (raw: string) => readRange(raw, 0, 100, (v, percent) => (algebra(v).turn = percent / 100)),
+  inv: (raw: string) =>
+    readRange(raw, INVERSE_SCALE.min, INVERSE_SCALE.max, (v, s) => (algebra(v).scale = s)),
+  ex: (raw: string) => readChoice(EXAMPLE_ANGLES, raw, (v, angle) => (v.example = angle)),
   cam: (raw: string) => {
     const parts = raw.split(',').map((part) => parseNumber(part));
     if (parts.length !== 3 || !parts.every((part) => part.ok)) return bad('url.notAxis');
@@ -201,7 +265,12 @@ export function parseUrl(search: string, baseShow: Choices['show']): ParsedUrl {
         });
     }
   }
-  const { hide, reveal, ...rest } = values;
+  const { hide, reveal, algebraPatch, complexPatch, ...chosen } = values;
+  const rest: Partial<Choices> = {
+    ...chosen,
+    ...(algebraPatch ? { algebra: { ...DEFAULT_ALGEBRA, ...algebraPatch } } : {}),
+    ...(complexPatch ? { complexView: { ...DEFAULT_COMPLEX_VIEW, ...complexPatch } } : {}),
+  };
   const result: Partial<Choices> =
     hide || reveal
       ? {
@@ -247,10 +316,26 @@ export function serializeUrl(c: Choices): string {
   if (c.frameStep !== 0) params.set('step', String(c.frameStep));
   if (c.conjStep !== 0) params.set('cstep', String(c.conjStep));
   if (c.negate) params.set('neg', '1');
+  // A chapter's own choices are written for that chapter only, and only where they differ
+  // from the defaults, so that links stay short.
   if (c.chapter === 'complex') {
     params.set('z1', formatComplex(c.z1));
     params.set('z2', formatComplex(c.z2));
+    const view = c.complexView;
+    if (view.zoom !== DEFAULT_COMPLEX_VIEW.zoom) params.set('zoom', String(view.zoom));
+    if (view.conjugates !== DEFAULT_COMPLEX_VIEW.conjugates)
+      params.set('conj', view.conjugates ? '1' : '0');
+    if (view.euler !== DEFAULT_COMPLEX_VIEW.euler) params.set('euler', view.euler ? '1' : '0');
   }
+  if (c.chapter === 'algebra') {
+    const a = c.algebra;
+    if (a.view !== DEFAULT_ALGEBRA.view) params.set('view', a.view);
+    if (a.row !== DEFAULT_ALGEBRA.row || a.column !== DEFAULT_ALGEBRA.column)
+      params.set('cell', `${a.row}${a.column}`);
+    if (a.turn !== DEFAULT_ALGEBRA.turn) params.set('turn', formatNumber(a.turn * 100, 4));
+    if (a.scale !== DEFAULT_ALGEBRA.scale) params.set('inv', formatNumber(a.scale, 4));
+  }
+  if (c.chapter === 'example' && c.example !== 'article') params.set('ex', c.example);
   // Objects are written relative to the defaults: hidden ones that are shown by default, and
   // shown ones that are hidden by default.
   if (c.camera) params.set('cam', formatAxis(c.camera));

@@ -1,9 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { formatFull, formatPure, texPure } from '../../src/chapters/example/exampleFormat';
-import { setExampleAngle, useExampleAngle } from '../../src/chapters/example/exampleState';
+import { setExampleAngle } from '../../src/chapters/example/exampleState';
 import { exampleTexts } from '../../src/chapters/example/texts';
 import { formatSci, texSci } from '../../src/chapters/matrices/formatSci';
 import { quat, WORKED_EXAMPLE, workedExample } from '../../src/quaternion';
+import { useStore } from '../../src/state/store';
 
 const MINUS = '\u2212';
 
@@ -38,9 +39,9 @@ describe('the worked example as the chapter shows it (DESIGN.md geometry 8)', ()
 
 describe('the 35° switch', () => {
   it('starts at the article’s angle and can be switched to the meant one', () => {
-    expect(useExampleAngle.getState().angle).toBe('article');
+    expect(useStore.getState().example).toBe('article');
     setExampleAngle('meant');
-    expect(useExampleAngle.getState().angle).toBe('meant');
+    expect(useStore.getState().example).toBe('meant');
     setExampleAngle('article');
   });
 

@@ -1,7 +1,12 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { degToRad, normalizeVec3, vec3 } from '../../src/quaternion';
-import { type Choices, DEFAULT_TOGGLES, defaultChoices } from '../../src/state/store';
+import {
+  type Choices,
+  DEFAULT_ALGEBRA,
+  DEFAULT_TOGGLES,
+  defaultChoices,
+} from '../../src/state/store';
 import { parseUrl, serializeUrl } from '../../src/state/url';
 
 const base = defaultChoices('en');
@@ -64,6 +69,35 @@ describe('parseUrl', () => {
       'z2',
       'play',
     ]);
+  });
+
+  it('reads one chapter choice over the defaults of the others, and refuses bad ones by name', () => {
+    const one = parseUrl('ch=algebra&turn=50', DEFAULT_TOGGLES);
+    expect(one.issues).toEqual([]);
+    expect(one.values.algebra).toEqual({ ...DEFAULT_ALGEBRA, turn: 0.5 });
+    const badOnes = parseUrl(
+      'view=cube&cell=ix&turn=101&inv=0.1&zoom=5&conj=yes&euler=2&ex=42&phi=10',
+      DEFAULT_TOGGLES,
+    );
+    expect(badOnes.issues.map((i) => i.param)).toEqual([
+      'view',
+      'cell',
+      'turn',
+      'inv',
+      'zoom',
+      'conj',
+      'euler',
+      'ex',
+    ]);
+    expect(badOnes.issues[0]?.reason).toBe('url.notOneOf');
+    expect(badOnes.issues[1]?.reason).toBe('url.notCell');
+    expect(badOnes.values.algebra).toBeUndefined();
+    expect(badOnes.values.complexView).toBeUndefined();
+    expect(badOnes.values.example).toBeUndefined();
+    expect(badOnes.values.phi).toBeCloseTo(degToRad(10), 12);
+    // A cell of three letters, or of one, is not a cell.
+    expect(parseUrl('cell=ijk', DEFAULT_TOGGLES).issues[0]?.reason).toBe('url.notCell');
+    expect(parseUrl('cell=i', DEFAULT_TOGGLES).issues[0]?.reason).toBe('url.notCell');
   });
 
   it('uses the first of duplicated parameters and says so', () => {
@@ -130,6 +164,36 @@ describe('serializeUrl', () => {
     expect(values.negate).toBe(true);
     expect(values.z1?.re).toBeCloseTo(0, 6);
     expect(values.z1?.im).toBeCloseTo(2, 6);
+  });
+
+  it('carries each chapter’s own choices, for that chapter only and only when not default', () => {
+    const algebra: Choices = {
+      ...base,
+      chapter: 'algebra',
+      algebra: { view: 'basis', row: 'k', column: '1', turn: 0.37, scale: 0.65 },
+    };
+    const text = serializeUrl(algebra);
+    expect(text).toContain('view=basis&cell=k1&turn=37&inv=0.65');
+    const read = parseUrl(text, DEFAULT_TOGGLES);
+    expect(read.issues).toEqual([]);
+    expect(read.values.algebra).toEqual(algebra.algebra);
+    // The same choices in another chapter are not written: that link shows the other chapter.
+    expect(serializeUrl({ ...algebra, chapter: 'left' })).not.toMatch(/view=|cell=|turn=|inv=/);
+    expect(serializeUrl({ ...base, chapter: 'algebra' })).not.toMatch(/view=|cell=|turn=|inv=/);
+
+    const complex: Choices = {
+      ...base,
+      chapter: 'complex',
+      complexView: { zoom: 4, conjugates: false, euler: true },
+    };
+    const complexText = serializeUrl(complex);
+    expect(complexText).toContain('zoom=4&conj=0&euler=1');
+    expect(parseUrl(complexText, DEFAULT_TOGGLES).values.complexView).toEqual(complex.complexView);
+
+    const example = serializeUrl({ ...base, chapter: 'example', example: 'meant' });
+    expect(example).toContain('ex=meant');
+    expect(parseUrl(example, DEFAULT_TOGGLES).values.example).toBe('meant');
+    expect(serializeUrl({ ...base, chapter: 'example' })).not.toContain('ex=');
   });
 
   it('writes a versioned, readable link', () => {

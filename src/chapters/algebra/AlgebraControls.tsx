@@ -3,6 +3,7 @@ import { CommonControls } from '../../components/CommonControls';
 import { QuatControls } from '../../components/QuatControls';
 import { ToggleList } from '../../components/ToggleList';
 import { useT } from '../../components/useT';
+import { INVERSE_SCALE } from '../../state/store';
 import { NumberSlider } from '../complex/NumberSlider';
 import { type AlgebraView, setAlgebra, useAlgebra } from './algebraState';
 
@@ -59,9 +60,9 @@ export function AlgebraControls() {
         label={t('algebra.scale')}
         inputLabel={t('algebra.scaleInput')}
         value={scale}
-        min={0.25}
-        max={2}
-        step={0.05}
+        min={INVERSE_SCALE.min}
+        max={INVERSE_SCALE.max}
+        step={INVERSE_SCALE.step}
         digits={2}
         onChange={(s) => setAlgebra({ scale: s })}
       />

@@ -9,23 +9,22 @@ import {
   radToDeg,
 } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
-import { resetChoices, setComplex, useStore } from '../../state/store';
+import { resetChoices, setComplex, setComplexView, useStore } from '../../state/store';
 import { MAX_MODULUS } from '../../state/url';
-import { useComplexView } from './complexView';
+import { useKeptAngle } from './complexView';
 import { NumberSlider } from './NumberSlider';
 
 type Which = 'z1' | 'z2';
 
 function keepAngle(which: Which, angle: number) {
-  const kept = useComplexView.getState().keptAngle;
-  if (kept[which] !== angle) useComplexView.setState({ keptAngle: { ...kept, [which]: angle } });
+  if (useKeptAngle.getState()[which] !== angle) useKeptAngle.setState({ [which]: angle });
 }
 
 /** r and φ of one factor. At r = 0 the factor has no angle; the slider keeps the last one. */
 function FactorControls({ which, name, color }: { which: Which; name: string; color: string }) {
   const t = useT();
   const z = useStore((s) => s[which]);
-  const kept = useComplexView((s) => s.keptAngle[which]);
+  const kept = useKeptAngle((s) => s[which]);
   const r = absComplex(z);
   const phi = argComplex(z);
   const angle = r > 0 ? phi : kept;
@@ -69,8 +68,8 @@ function FactorControls({ which, name, color }: { which: Which; name: string; co
 /** The two factors, a few telling choices of z₂, and what the plane shows. */
 export function ComplexControls() {
   const t = useT();
-  const showConjugates = useComplexView((s) => s.showConjugates);
-  const showEuler = useComplexView((s) => s.showEuler);
+  const showConjugates = useStore((s) => s.complexView.conjugates);
+  const showEuler = useStore((s) => s.complexView.euler);
   return (
     <>
       <FactorControls which="z1" name="z₁" color={PALETTE.q} />
@@ -104,7 +103,7 @@ export function ComplexControls() {
           <input
             type="checkbox"
             checked={showConjugates}
-            onChange={(e) => useComplexView.setState({ showConjugates: e.currentTarget.checked })}
+            onChange={(e) => setComplexView({ conjugates: e.currentTarget.checked })}
           />
           {t('complex.showConjugates')}
         </label>
@@ -112,7 +111,7 @@ export function ComplexControls() {
           <input
             type="checkbox"
             checked={showEuler}
-            onChange={(e) => useComplexView.setState({ showEuler: e.currentTarget.checked })}
+            onChange={(e) => setComplexView({ euler: e.currentTarget.checked })}
           />
           {t('complex.showEuler')}
         </label>

@@ -3,9 +3,9 @@ import { formatDegrees, formatNumber } from '../../components/format';
 import { useT } from '../../components/useT';
 import type { Complex } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
-import { setComplex, useStore } from '../../state/store';
+import { setComplex, setComplexView, useStore } from '../../state/store';
 import { MAX_MODULUS } from '../../state/url';
-import { clampModulus, complexPicture, EXTENTS, setZoom, useComplexView } from './complexView';
+import { clampModulus, complexPicture, EXTENTS } from './complexView';
 import { formatComplex } from './formatComplex';
 import { MovablePoint } from './MovablePoint';
 import { PlaneDrawing } from './PlaneDrawing';
@@ -39,7 +39,7 @@ export function ComplexPlane() {
   const helpId = useId();
   const z1 = useStore((s) => s.z1);
   const z2 = useStore((s) => s.z2);
-  const view = useComplexView();
+  const view = useStore((s) => s.complexView);
   const locked = useStore((s) => s.locked);
   const picture = complexPicture(z1, z2);
   const { ref, width, height } = useSize();
@@ -82,8 +82,8 @@ export function ComplexPlane() {
             <PlaneDrawing
               frame={frame}
               picture={picture}
-              showConjugates={view.showConjugates}
-              showEuler={view.showEuler}
+              showConjugates={view.conjugates}
+              showEuler={view.euler}
             />
             {points.map((p) => {
               const at = toPx(frame, p.z);
@@ -119,12 +119,16 @@ export function ComplexPlane() {
       </p>
       <div className="complex-overlay">
         <div className="button-row">
-          <button type="button" onClick={() => setZoom(view.zoom - 1)} disabled={view.zoom === 0}>
+          <button
+            type="button"
+            onClick={() => setComplexView({ zoom: view.zoom - 1 })}
+            disabled={view.zoom === 0}
+          >
             {t('complex.zoomIn')}
           </button>
           <button
             type="button"
-            onClick={() => setZoom(view.zoom + 1)}
+            onClick={() => setComplexView({ zoom: view.zoom + 1 })}
             disabled={view.zoom === EXTENTS.length - 1}
           >
             {t('complex.zoomOut')}

@@ -1,7 +1,6 @@
 /**
- * What the complex-numbers chapter shows, beyond the two factors in the main store: how far
- * the plane reaches, which helpers are drawn, and the angle each factor keeps while its
- * modulus is 0 (z = 0 has no angle, but its slider should not jump).
+ * The complex-numbers chapter's numbers, from the core. Its choices (the factors, the zoom,
+ * the helpers drawn) live in the main store so that the link carries them.
  */
 import { create } from 'zustand';
 import {
@@ -14,28 +13,16 @@ import {
 } from '../../quaternion';
 import { MAX_MODULUS } from '../../state/url';
 
-/** Half-widths of the view, in units of the plane; the product can reach 3 × 3 = 9. */
-export const EXTENTS = [1.5, 2.5, 4, 6, 10] as const;
+export { COMPLEX_EXTENTS as EXTENTS } from '../../state/store';
 
-export interface ComplexView {
-  /** Index into EXTENTS. */
-  readonly zoom: number;
-  readonly showConjugates: boolean;
-  readonly showEuler: boolean;
-  /** The last angle of each factor while its modulus was positive, radians. */
-  readonly keptAngle: { readonly z1: number; readonly z2: number };
-}
-
-export const useComplexView = create<ComplexView>()(() => ({
-  zoom: 1,
-  showConjugates: true,
-  showEuler: false,
-  keptAngle: { z1: 0, z2: 0 },
+/**
+ * The angle each factor keeps while its modulus is 0 (z = 0 has no angle, but its slider
+ * should not jump). Not a choice: a link with r = 0 starts from angle 0.
+ */
+export const useKeptAngle = create<{ readonly z1: number; readonly z2: number }>()(() => ({
+  z1: 0,
+  z2: 0,
 }));
-
-export function setZoom(zoom: number): void {
-  useComplexView.setState({ zoom: Math.min(EXTENTS.length - 1, Math.max(0, zoom)) });
-}
 
 /** z with its modulus clamped into [0, MAX_MODULUS], direction kept. */
 export function clampModulus(z: Complex): Complex {

@@ -20,7 +20,7 @@ const CHOICES: readonly {
 export function ExampleControls() {
   const t = useT();
   const name = useId();
-  const angle = useExampleAngle((s) => s.angle);
+  const angle = useExampleAngle();
   const e = useWorkedExample();
   const hintId = useId();
   return (

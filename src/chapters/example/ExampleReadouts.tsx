@@ -8,7 +8,7 @@ import { useExampleAngle, useWorkedExample } from './exampleState';
 export function ExampleReadouts() {
   const t = useT();
   const e = useWorkedExample();
-  const article = useExampleAngle((s) => s.angle) === 'article';
+  const article = useExampleAngle() === 'article';
   const rows = [
     { id: 'q', name: 'q', text: formatFull(e.q), color: PALETTE.q },
     { id: 'answer', name: 'q⁻¹(pq)', text: formatPure(e.result), color: PALETTE.product },

@@ -39,7 +39,7 @@ function Value({ id, q, pure = false }: { id: string; q: Quat; pure?: boolean })
 export function ExampleSteps() {
   const t = useT();
   const e = useWorkedExample();
-  const article = useExampleAngle((s) => s.angle) === 'article';
+  const article = useExampleAngle() === 'article';
   const phi = texColor(G, texDegrees(e.phi, 0));
   return (
     <section

@@ -1,15 +1,13 @@
 /** Which angle the worked example uses: the article's φ = 70°, or the meant φ = 35°. */
-import { create } from 'zustand';
 import { WORKED_EXAMPLE, type WorkedExample, workedExample } from '../../quaternion';
+import { useStore } from '../../state/store';
 
-export type ExampleAngle = 'article' | 'meant';
+export type { ExampleAngle } from '../../state/store';
+export { setExampleAngle } from '../../state/store';
 
-export const useExampleAngle = create<{ readonly angle: ExampleAngle }>()(() => ({
-  angle: 'article',
-}));
-
-export function setExampleAngle(angle: ExampleAngle): void {
-  useExampleAngle.setState({ angle });
+/** The chosen angle (a choice in the main store, so the link carries it). */
+export function useExampleAngle() {
+  return useStore((s) => s.example);
 }
 
 const ARTICLE = workedExample(WORKED_EXAMPLE.phi);
@@ -17,6 +15,5 @@ const MEANT = workedExample(WORKED_EXAMPLE.meantPhi);
 
 /** The example's numbers for the chosen angle (both computed once, by the core). */
 export function useWorkedExample(): WorkedExample {
-  const angle = useExampleAngle((s) => s.angle);
-  return angle === 'article' ? ARTICLE : MEANT;
+  return useExampleAngle() === 'article' ? ARTICLE : MEANT;
 }
