@@ -6,13 +6,14 @@ import { LanguageSwitch } from './components/LanguageSwitch';
 import { PresenterBar } from './components/PresenterBar';
 import { ShareMenu } from './components/ShareMenu';
 import { ShortcutOverlay } from './components/ShortcutOverlay';
+import { StaticFigure } from './components/StaticFigure';
 import { StatusNotice } from './components/StatusNotice';
 import { UrlNotice } from './components/UrlNotice';
 import { useShortcuts } from './components/useShortcuts';
 import { useT } from './components/useT';
 import type { MessageKey } from './i18n';
 import { usePresenter } from './state/presenter';
-import { useStore } from './state/store';
+import { type ChapterId, useStore } from './state/store';
 
 /**
  * Said in place of the 3D picture when WebGL cannot start; the panel still teaches. Shown by the
@@ -20,15 +21,46 @@ import { useStore } from './state/store';
  * (for a browser without canvas at all); React mounts that on every load, so there it must not
  * mark the page ready before the first frame is drawn.
  */
-function NoWebGL({ markReady = true }: { readonly markReady?: boolean }) {
+/** The 2+2 planes, for a browser without WebGL: loaded only when it is needed. */
+const PlanesFigure = lazy(() =>
+  Promise.all([
+    import('./chapters/planes/PlanesFigure'),
+    import('./chapters/planes/planes.css'),
+  ]).then(([m]) => ({ default: m.PlanesFigure })),
+);
+
+/**
+ * What the figure shows when WebGL cannot start: a message, the same picture drawn flat in
+ * SVG, and the (w, z) and (x, y) planes (where the chapter has no 2D figure of its own). All of
+ * it follows the controls. Inside <canvas> (its fallback content) it is only the message.
+ */
+function NoWebGL({
+  markReady = true,
+  chapter,
+}: {
+  readonly markReady?: boolean;
+  readonly chapter?: { readonly id: ChapterId; readonly alt: string; readonly planes: boolean };
+}) {
   const t = useT();
   useEffect(() => {
     if (markReady) document.documentElement.dataset.ready = 'true';
   }, [markReady]);
-  return (
+  const message = (
     <p className="no-webgl" role="alert">
       {t('app.noWebgl')}
     </p>
+  );
+  if (!chapter) return message;
+  return (
+    <div className="no-webgl-figure">
+      {message}
+      <StaticFigure chapter={chapter.id} alt={chapter.alt} />
+      {chapter.planes && (
+        <Suspense fallback={null}>
+          <PlanesFigure />
+        </Suspense>
+      )}
+    </div>
   );
 }
 
@@ -109,7 +141,17 @@ export function App() {
         >
           <div className="scene-slot" hidden={!Scene}>
             {/* WebGL that cannot start throws from the canvas: this boundary keeps the page. */}
-            <ErrorBoundary fallback={() => <NoWebGL />}>
+            <ErrorBoundary
+              fallback={() => (
+                <NoWebGL
+                  chapter={{
+                    id: chapterId,
+                    alt: chapter ? t(chapter.sceneAlt) : t('app.loading'),
+                    planes: !chapter?.Figure,
+                  }}
+                />
+              )}
+            >
               <Suspense fallback={<p className="hint scene-loading">{t('app.loading')}</p>}>
                 <SceneCanvas
                   label={chapter ? t(chapter.sceneAlt) : t('app.loading')}

@@ -15,6 +15,9 @@ export const commonEn = {
     'Three arrows from the origin: q (green), p (blue) and their product qp (red), with a translucent cylinder about the axis of q and the path of the tip of qp.',
   'app.noWebgl':
     'This browser could not start WebGL, so the 3D picture is not shown. The numbers and explanations below still follow every control.',
+  'app.flatCaption':
+    'The same picture drawn flat, as the starting view sees it: the vector parts as arrows and, dashed, the whole path of the product’s tip.',
+  'app.flatMissing': 'Not drawn, because its vector part is zero: {list}.',
   'app.chapterError': 'This chapter failed to draw: {message}. The other chapters still work.',
   'app.retry': 'Try again',
   'app.urlNotice': 'Ignored from the link: {list}. The rest of the link was applied.',
