@@ -5,9 +5,12 @@
  */
 export function registerOffline(onUpdate: () => void): void {
   if (!import.meta.env.PROD || !('serviceWorker' in navigator)) return;
-  const hadController = navigator.serviceWorker.controller !== null;
+  // The first worker to take over a page loaded without one is not an update; any later one is
+  // (on a first visit, the first worker claims the page, and a deploy after that is news).
+  let controlled = navigator.serviceWorker.controller !== null;
   navigator.serviceWorker.addEventListener('controllerchange', () => {
-    if (hadController) onUpdate();
+    if (controlled) onUpdate();
+    controlled = true;
   });
   window.addEventListener('load', () => {
     navigator.serviceWorker.register('./sw.js').catch(() => {
