@@ -1,12 +1,17 @@
 import { StrictMode } from 'react';
 import { createRoot } from 'react-dom/client';
 import { App } from './App';
+import { loadChapter } from './chapters/registry';
 import { registerOffline } from './offline';
 import { usePageStatus } from './state/status';
+import { useStore } from './state/store';
 import { startUrlSync } from './state/sync';
 import './styles.css';
 
 startUrlSync();
+// The linked chapter's code starts loading now, while React sets the page up, rather than
+// after its first render. A failure is said by the chapter's own slot (useChapter).
+loadChapter(useStore.getState().chapter).catch(() => {});
 registerOffline(() => usePageStatus.setState({ updateReady: true }));
 
 const root = document.getElementById('root');

@@ -1,15 +1,19 @@
 import { useEffect, useMemo, useRef, useState } from 'react';
 import { useStore } from '../state/store';
+import { firstFrame } from './firstFrame';
 
 type Katex = typeof import('katex').default;
 
 let katexPromise: Promise<Katex> | null = null;
 
-/** KaTeX and its stylesheet (with its fonts, bundled) load once, on the first formula shown. */
+/**
+ * KaTeX and its stylesheet (with its fonts, bundled) load once, on the first formula shown,
+ * after the first frame. Until then the formula's TeX source holds its place.
+ */
 function loadKatex(): Promise<Katex> {
-  katexPromise ??= Promise.all([import('katex'), import('katex/dist/katex.min.css')]).then(
-    ([m]) => m.default,
-  );
+  katexPromise ??= firstFrame()
+    .then(() => Promise.all([import('katex'), import('katex/dist/katex.min.css')]))
+    .then(([m]) => m.default);
   return katexPromise;
 }
 

@@ -1,0 +1,31 @@
+/**
+ * Waiting for the page's first frame: <html data-ready="true">, set by the 3D scene after its
+ * first visible frame, by a 2D chapter once painted, or by the no-WebGL figure. Work that can
+ * wait (loading and running KaTeX, about 150 ms of the main thread) waits for it, so that the
+ * figure is drawn first; after FIRST_FRAME_WAIT_MS it goes ahead anyway.
+ */
+export const FIRST_FRAME_WAIT_MS = 1500;
+
+let drawn: Promise<void> | null = null;
+
+const isReady = () =>
+  typeof document !== 'undefined' && document.documentElement.dataset.ready === 'true';
+
+/** Resolves once the first frame has been drawn, or after FIRST_FRAME_WAIT_MS. */
+export function firstFrame(): Promise<void> {
+  if (isReady()) return Promise.resolve();
+  drawn ??= new Promise((resolve) => {
+    const root = document.documentElement;
+    const done = () => {
+      observer.disconnect();
+      clearTimeout(timer);
+      resolve();
+    };
+    const observer = new MutationObserver(() => {
+      if (isReady()) done();
+    });
+    observer.observe(root, { attributes: true, attributeFilter: ['data-ready'] });
+    const timer = setTimeout(done, FIRST_FRAME_WAIT_MS);
+  });
+  return drawn;
+}
