@@ -35,10 +35,13 @@ export function QuatControls({ which, withAxis = true }: QuatControlsProps) {
 function FactorAngle({ which }: { readonly which: 'q' | 'p' }) {
   const t = useT();
   const spec = SPEC[which];
-  // While an angle plays, its slider follows the calm state (10 updates a second, see
+  // While its angle plays, a slider follows the calm state (10 updates a second, see
   // state/calm.ts): re-rendering it on every frame halved the scene's frame rate in software
-  // rendering. The thumb moves in 1° steps anyway; at rest, a drag is followed change for change.
-  const angle = useCalm((s) => s[spec.angle]);
+  // rendering. The thumb moves in 1° steps anyway. An angle that is not playing follows the store
+  // change for change, so a drag of θ while φ plays is shown at once (it changes only when moved).
+  const live = useStore((s) => (s.playing[spec.angle] ? null : s[spec.angle]));
+  const calm = useCalm((s) => s[spec.angle]);
+  const angle = live ?? calm;
   return (
     <AngleSlider
       value={angle}
