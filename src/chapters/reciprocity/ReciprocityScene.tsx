@@ -1,13 +1,6 @@
 import { useT } from '../../components/useT';
-import {
-  type AngleRange,
-  dot,
-  leftActionTraceInto,
-  rightActionTraceInto,
-  traceSampleCount,
-  type Vec3,
-  vectorPart,
-} from '../../quaternion';
+import { dot, type Vec3, vectorPart } from '../../quaternion';
+import { LEFT_ACTION, RIGHT_ACTION, VisitedTrace } from '../../scene/ActionTraces';
 import { Arrow } from '../../scene/Arrow';
 import { AxisHandle } from '../../scene/AxisHandle';
 import { AxisLine } from '../../scene/AxisLine';
@@ -17,21 +10,11 @@ import { FrameGroup } from '../../scene/FrameGroup';
 import { chosenFrame } from '../../scene/framePick';
 import { GreatArc } from '../../scene/GreatArc';
 import { PALETTE } from '../../scene/palette';
-import { TraceLine } from '../../scene/TraceLine';
 import { UnitSphere } from '../../scene/UnitSphere';
 import { useStore } from '../../state/store';
 import { ZERO_RADIUS } from '../right/rightAction';
 import { ARC_COLOR } from './arcColor';
 import { type Corner, triangleOf } from './triangle';
-
-/** Samples of a trace over a full turn. */
-const TRACE_SAMPLES = 256;
-
-/** How many samples a trace over `range` needs, or 0 when it has not moved yet. */
-function traceCount({ from, to }: AngleRange): number {
-  if (to - from < 1e-9) return 0;
-  return traceSampleCount(from, to, TRACE_SAMPLES);
-}
 
 const SIDES: readonly (readonly [Corner, Corner])[] = [
   ['q', 'p'],
@@ -80,30 +63,8 @@ export function ReciprocityScene() {
         pick={(d) => d.rightCylinder}
         ringAt={(d) => dot(vectorPart(d.qp), d.m)}
       />
-      <TraceLine
-        capacity={TRACE_SAMPLES + 1}
-        color={PALETTE.trace}
-        width={3}
-        visible={show.trace}
-        fill={(points, d, s) => {
-          const count = traceCount(s.phiTrace);
-          if (count > 0)
-            leftActionTraceInto(points, d.n, d.p, s.phiTrace.from, s.phiTrace.to, count);
-          return count;
-        }}
-      />
-      <TraceLine
-        capacity={TRACE_SAMPLES + 1}
-        color={PALETTE.trace}
-        width={3}
-        visible={show.trace}
-        fill={(points, d, s) => {
-          const count = traceCount(s.thetaTrace);
-          if (count > 0)
-            rightActionTraceInto(points, d.q, d.m, s.thetaTrace.from, s.thetaTrace.to, count);
-          return count;
-        }}
-      />
+      <VisitedTrace sample={LEFT_ACTION} range={(s) => s.phiTrace} visible={show.trace} />
+      <VisitedTrace sample={RIGHT_ACTION} range={(s) => s.thetaTrace} visible={show.trace} />
       {SIDES.map(([from, to]) => (
         <GreatArc
           key={`${from}-${to}`}

@@ -1,5 +1,6 @@
 import { useT } from '../../components/useT';
-import { dot, rightActionTraceInto, traceSampleCount, vectorPart } from '../../quaternion';
+import { dot, vectorPart } from '../../quaternion';
+import { RIGHT_ACTION, VisitedTrace, WholePath } from '../../scene/ActionTraces';
 import { Arrow } from '../../scene/Arrow';
 import { AxisHandle } from '../../scene/AxisHandle';
 import { AxisLine } from '../../scene/AxisLine';
@@ -8,12 +9,8 @@ import { Cylinder } from '../../scene/Cylinder';
 import { FrameGroup } from '../../scene/FrameGroup';
 import { chosenFrame } from '../../scene/framePick';
 import { PALETTE } from '../../scene/palette';
-import { TraceLine } from '../../scene/TraceLine';
 import { useStore } from '../../state/store';
 import { ZERO_RADIUS } from './rightAction';
-
-/** Samples of the whole ellipse; the visited arc uses as many per full turn. */
-const PATH_SAMPLES = 256;
 
 /**
  * The right action (DESIGN.md geometry 2): as θ runs, vec(qp) runs on the cylinder about m of
@@ -40,30 +37,8 @@ export function RightScene() {
         pick={(d) => d.rightCylinder}
         ringAt={(d) => dot(vectorPart(d.qp), d.m)}
       />
-      <TraceLine
-        capacity={PATH_SAMPLES + 1}
-        color={PALETTE.path}
-        width={1.5}
-        opacity={0.6}
-        visible={show.path}
-        fill={(points, d) => {
-          rightActionTraceInto(points, d.q, d.m, -Math.PI, Math.PI, PATH_SAMPLES + 1);
-          return PATH_SAMPLES + 1;
-        }}
-      />
-      <TraceLine
-        capacity={PATH_SAMPLES + 1}
-        color={PALETTE.trace}
-        width={3}
-        visible={show.trace}
-        fill={(points, d, s) => {
-          const { from, to } = s.thetaTrace;
-          if (to - from < 1e-9) return 0;
-          const count = traceSampleCount(from, to, PATH_SAMPLES);
-          rightActionTraceInto(points, d.q, d.m, from, to, count);
-          return count;
-        }}
-      />
+      <WholePath sample={RIGHT_ACTION} visible={show.path} />
+      <VisitedTrace sample={RIGHT_ACTION} range={(s) => s.thetaTrace} visible={show.trace} />
       <Arrow color={PALETTE.q} label={t('object.q')} pick={(d) => vectorPart(d.q)} />
       <Arrow color={PALETTE.p} label={t('object.p')} pick={(d) => vectorPart(d.p)} />
       <Arrow color={PALETTE.product} label={t('object.qp')} pick={(d) => vectorPart(d.qp)} />
