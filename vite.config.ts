@@ -1,12 +1,11 @@
 import react from '@vitejs/plugin-react';
 import { defineConfig } from 'vitest/config';
 import { contentSecurityPolicy, serviceWorker } from './build/offline.ts';
-import { preloadScene } from './build/preload.ts';
 
 // `base: './'` makes every asset URL relative, so `dist/` works from any sub-path.
 export default defineConfig({
   base: './',
-  plugins: [react(), contentSecurityPolicy(), preloadScene(), serviceWorker()],
+  plugins: [react(), contentSecurityPolicy(), serviceWorker()],
   build: {
     target: 'es2022',
     sourcemap: false,
