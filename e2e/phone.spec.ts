@@ -83,32 +83,24 @@ test('one finger orbits the camera and two fingers pinch to zoom', async ({ page
   expect(turned).toBeGreaterThan(0.3);
 
   // Two fingers spreading apart bring the camera closer; pinching them together moves it away.
-  await touchGesture(
-    page,
-    [
-      { x: c.x - 30, y: c.y },
-      { x: c.x + 30, y: c.y },
-    ],
-    [
-      { x: c.x - 120, y: c.y },
-      { x: c.x + 120, y: c.y },
-    ],
-  );
+  const pinch = (fromGap: number, toGap: number) =>
+    touchGesture(
+      page,
+      [
+        { x: c.x - fromGap / 2, y: c.y },
+        { x: c.x + fromGap / 2, y: c.y },
+      ],
+      [
+        { x: c.x - toGap / 2, y: c.y },
+        { x: c.x + toGap / 2, y: c.y },
+      ],
+    );
+  await pinch(60, 240);
   await expect
     .poll(async () => (await cameraOf(page)).distance, { timeout: 5000 })
     .toBeLessThan(orbited.distance * 0.8);
   const closer = await cameraOf(page);
-  await touchGesture(
-    page,
-    [
-      { x: c.x - 120, y: c.y },
-      { x: c.x + 120, y: c.y },
-    ],
-    [
-      { x: c.x - 30, y: c.y },
-      { x: c.x + 30, y: c.y },
-    ],
-  );
+  await pinch(240, 60);
   await expect
     .poll(async () => (await cameraOf(page)).distance, { timeout: 5000 })
     .toBeGreaterThan(closer.distance * 1.25);

@@ -102,27 +102,22 @@ export function flatPicture(chapter: ChapterId, d: Derived, view = flatView()): 
       ),
     ),
   }));
-  if (chapter === 'rotation') {
-    // q p q⁻¹: vec p turned by 2φ about n; its tip runs on a circle (half a turn of φ is a full one).
-    return {
-      axes,
-      arrows: [
-        arrow(view, 'q', 'q', d.q),
-        arrow(view, 'p', 'p', d.p),
-        arrow(view, 'product', 'qpq⁻¹', d.qpqInv),
-      ],
-      traces: [turn((o) => conjugationTraceInto(o, d.n, d.p, -Math.PI / 2, Math.PI / 2, SAMPLES))],
-    };
-  }
-  const traces =
-    chapter === 'right' ? [right()] : chapter === 'reciprocity' ? [left(), right()] : [left()];
+  const rotation = chapter === 'rotation';
+  const factors = [arrow(view, 'q', 'q', d.q), arrow(view, 'p', 'p', d.p)];
+  // q p q⁻¹: vec p turned by 2φ about n; its tip runs on a circle (half a turn of φ is a full one).
+  const conjugation = () =>
+    turn((o) => conjugationTraceInto(o, d.n, d.p, -Math.PI / 2, Math.PI / 2, SAMPLES));
   return {
     axes,
-    arrows: [
-      arrow(view, 'q', 'q', d.q),
-      arrow(view, 'p', 'p', d.p),
-      arrow(view, 'product', 'qp', d.qp),
-    ],
-    traces,
+    arrows: rotation
+      ? [...factors, arrow(view, 'product', 'qpq⁻¹', d.qpqInv)]
+      : [...factors, arrow(view, 'product', 'qp', d.qp)],
+    traces: rotation
+      ? [conjugation()]
+      : chapter === 'right'
+        ? [right()]
+        : chapter === 'reciprocity'
+          ? [left(), right()]
+          : [left()],
   };
 }
