@@ -57,3 +57,63 @@ test('an embed without controls shows only the figure', async ({ page, baseURL }
   const size = page.viewportSize();
   expect(box?.width).toBeGreaterThan((size?.width ?? 0) * 0.95);
 });
+
+test('five prepared states in one iframe on a slide, stepped through with a clicker', async ({
+  page,
+  baseURL,
+}) => {
+  // Five states across chapters, each with its chapter's own choices, as a lecturer would
+  // prepare them; one iframe carries them all.
+  const steps = [
+    'v=1&ch=left&lang=en&phi=10&n=0,0,1&theta=90&m=1,0,0',
+    'v=1&ch=rotation&lang=en&phi=35&n=-1,1,1&theta=90&m=1,2,3&cstep=1',
+    'v=1&ch=algebra&lang=en&view=basis&cell=kj&turn=25',
+    'v=1&ch=complex&lang=en&z1=1.5,30&z2=2,45&zoom=3&conj=0',
+    'v=1&ch=example&lang=en&ex=meant',
+  ];
+  const src = `${baseURL}?${steps[0]}&embed=1&lock=1&seq=${encodeURIComponent(steps.join('|'))}`;
+  await page.route(`${baseURL}deck.html`, (route) =>
+    route.fulfill({ contentType: 'text/html', body: hostPage(src) }),
+  );
+  await page.goto(`${baseURL}deck.html`);
+  const frame = page.frameLocator('#figure');
+  await expect(frame.locator('html')).toHaveAttribute('data-ready', 'true', { timeout: 30_000 });
+  const title = frame.getByRole('heading', { level: 1 });
+  // The clicker sends Page Down to the figure the presenter clicked into.
+  await frame.locator('canvas').click({ position: { x: 20, y: 20 } });
+  const next = async (chapter: string) => {
+    await page.keyboard.press('PageDown');
+    await expect(title).toHaveText(chapter);
+  };
+
+  await next('Left multiplication');
+  const left = await frame.getByTestId('readout-qp').getAttribute('data-quat');
+  const [w] = (left ?? '').split(',').map(Number);
+  expect(w).toBeCloseTo(0, 6); // cos 10° cos 90° − sin 10° sin 90° (k·i) has no scalar part
+
+  await next('Rotation q p q⁻¹');
+  await expect(frame.getByRole('slider', { name: 'Quaternion angle φ of q' })).toHaveValue('35');
+  await expect(frame.getByRole('button', { name: 'Step 1: p q⁻¹' })).toHaveAttribute(
+    'aria-pressed',
+    'true',
+  );
+
+  await next('Algebra');
+  await expect(
+    frame.getByRole('radio', { name: 'the rotated basis i′, j′, k′ (4.1.7–4.1.10)' }),
+  ).toBeChecked();
+  await expect(frame.getByTestId('algebra-turned-distance')).toContainText('At 25% of the turn');
+
+  await next('Complex numbers');
+  await expect(frame.getByRole('checkbox', { name: 'conjugates z̄₁, z̄₂' })).not.toBeChecked();
+
+  await next('Worked example');
+  await expect(
+    frame.getByRole('radio', { name: 'φ = 35°: the 70° rotation that was meant' }),
+  ).toBeChecked();
+
+  // Page Up goes back a state; the slide itself never scrolled under the clicker.
+  await page.keyboard.press('PageUp');
+  await expect(title).toHaveText('Complex numbers');
+  expect(await page.evaluate(() => window.scrollY)).toBe(0);
+});
