@@ -18,15 +18,14 @@ test('a lost WebGL context is said in words, and the scene comes back by itself'
     (window as unknown as { __ext: { restoreContext(): void } }).__ext.restoreContext(),
   );
   await expect(page.getByRole('status').filter({ hasText: 'interrupted' })).toBeHidden();
-  // It draws again: the picture is back, and it still follows the sliders. A restored context
-  // sometimes draws the scene one pixel lower (about 1.5% of the pixels, all in thin lines, then
-  // differ); a blank canvas or a missing object differs in far more (the cylinder alone covers
-  // a fifth of it).
+  // It draws again: the same picture, and it still follows the sliders. (A restored context once
+  // drew the scene one pixel lower, as three left its viewport at the buffer's size: 1.5% of
+  // the pixels then differed. Colour noise below the threshold of differingPixels is allowed.)
   await expect
     .poll(async () => differingPixels(page, before, await canvas.screenshot()), {
       timeout: 15_000,
     })
-    .toBeLessThan(0.03);
+    .toBe(0);
   const slider = page.getByRole('slider', { name: 'Quaternion angle φ of q' });
   await slider.focus();
   await slider.press('PageUp');

@@ -124,11 +124,18 @@ function RegisterView() {
 function ContextLossWatch() {
   const gl = useThree((s) => s.gl);
   const invalidate = useThree((s) => s.invalidate);
+  const get = useThree((s) => s.get);
   useEffect(() => {
     const canvas = gl.domElement;
     const lost = () => usePageStatus.setState({ contextLost: true });
     const restored = () => {
       usePageStatus.setState({ contextLost: false });
+      // three rebuilds its GL state on restore (its own listener ran first) but not the
+      // viewport, which falls back to the drawing buffer's size. setSize rounds a fractional
+      // CSS size (704.6 px tall, say) where the buffer floors it, so the restored scene was drawn
+      // one pixel lower than before: set the viewport as setSize set it.
+      const { width, height } = get().size;
+      gl.setViewport(0, 0, width, height);
       invalidate();
     };
     canvas.addEventListener('webglcontextlost', lost);
@@ -137,7 +144,7 @@ function ContextLossWatch() {
       canvas.removeEventListener('webglcontextlost', lost);
       canvas.removeEventListener('webglcontextrestored', restored);
     };
-  }, [gl, invalidate]);
+  }, [gl, invalidate, get]);
   return null;
 }
 
