@@ -1,6 +1,7 @@
 import { lazy, Suspense, useCallback, useEffect, useRef, useState } from 'react';
 import { useChapter } from './chapters/registry';
 import { ChapterNav } from './components/ChapterNav';
+import { ChapterPager } from './components/ChapterPager';
 import { ErrorBoundary } from './components/ErrorBoundary';
 import { LanguageSwitch } from './components/LanguageSwitch';
 import { PresenterBar } from './components/PresenterBar';
@@ -190,7 +191,7 @@ export function App() {
             {!chapter && !loadError && <p className="hint">{t('app.loading')}</p>}
             {chapter && (
               <ErrorBoundary key={chapter.id} fallback={chapterFailed}>
-                <h2 id="chapter-title">
+                <h2 id="chapter-title" tabIndex={-1}>
                   {t(chapter.title)} <span className="cite">{t(chapter.cite)}</span>
                 </h2>
                 <fieldset className="controls" disabled={locked} aria-label={t('app.controls')}>
@@ -201,9 +202,12 @@ export function App() {
                   <chapter.Readouts />
                 </section>
                 {!embed && (
-                  <section aria-label={t('app.explanation')}>
-                    <chapter.Text />
-                  </section>
+                  <>
+                    <section aria-label={t('app.explanation')}>
+                      <chapter.Text />
+                    </section>
+                    <ChapterPager chapter={chapter.id} />
+                  </>
                 )}
               </ErrorBoundary>
             )}

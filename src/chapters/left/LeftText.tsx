@@ -33,7 +33,9 @@ export function LeftText() {
       </div>
       <p>{t('left.why')}</p>
       <p>{t('left.frame')}</p>
-      <Formula tex={leftFrameTex(d, phi)} display />
+      {leftFrameTex(d, phi).map((f) => (
+        <Formula key={f.cite} tex={f.tex} display cite={f.cite} />
+      ))}
     </div>
   );
 }

@@ -32,16 +32,38 @@ export function leftInvariantTex(d: Derived): string {
   return `\\lvert ${product('\\overrightarrow{qp}')}_{\\perp ${q('n')}} \\rvert = ${product(texNumber(distanceToAxis(vectorPart(d.qp), d.n)))} = \\lvert ${p('\\vec p')}_{\\perp ${q('n')}} \\rvert = ${p(texNumber(d.leftCylinder.radius))}`;
 }
 
-/** (6.16)–(6.18) in q's special frame: q = e^{kφ}, p = p₀₃ + j p₂, qp turned by φ in both planes. */
-export function leftFrameTex(d: Derived, phi: number): string {
+/**
+ * (6.16)–(6.18) in q's special frame: q = e^{kφ}, p = p₀₃ + j p₂, qp turned by φ in both planes.
+ * Three formulas, one per equation number, each as its polar form over its numbers, so that
+ * each fits the side panel with its number beside it.
+ */
+export function leftFrameTex(d: Derived, phi: number): readonly LeftFrameFormula[] {
   const r = d.qFrame.rotation;
   const pf = turnQuat(r, d.p);
   const qpf = turnQuat(r, d.qp);
+  const p03 = p(texNumber(Math.hypot(pf.w, pf.z)));
+  const p2 = p(texNumber(pf.y));
+  const angle = q(texDegrees(phi));
+  const lines = (first: string, second: string) =>
+    ['\\begin{aligned}', `${first} \\\\`, `&= ${second}`, '\\end{aligned}'].join('\n');
   return [
-    '\\begin{aligned}',
-    `${q('q')} &= e^{k\\,${q(texDegrees(phi))}} = ${q(texQuat(turnQuat(r, d.q)))} && (6.16)\\\\`,
-    `${p('p')} &= ${p(texNumber(Math.hypot(pf.w, pf.z)))}\\,e^{k\\theta_{03}} + j\\,${p(texNumber(pf.y))} = ${p(texQuat(pf))} && (6.17)\\\\`,
-    `${product('qp')} &= ${p(texNumber(Math.hypot(pf.w, pf.z)))}\\,e^{k(\\theta_{03} + ${q(texDegrees(phi))})} + j\\,${p(texNumber(pf.y))}\\,e^{-k\\,${q(texDegrees(phi))}} = ${product(texQuat(qpf))} && (6.18)`,
-    '\\end{aligned}',
-  ].join('\n');
+    { cite: '6.16', tex: lines(`${q('q')} &= e^{k\\,${angle}}`, q(texQuat(turnQuat(r, d.q)))) },
+    {
+      cite: '6.17',
+      tex: lines(`${p('p')} &= ${p03}\\,e^{k\\theta_{03}} + j\\,${p2}`, p(texQuat(pf))),
+    },
+    {
+      cite: '6.18',
+      tex: lines(
+        `${product('qp')} &= ${p03}\\,e^{k(\\theta_{03} + ${angle})} + j\\,${p2}\\,e^{-k\\,${angle}}`,
+        product(texQuat(qpf)),
+      ),
+    },
+  ];
+}
+
+/** One formula of the special frame, with the article's equation number. */
+export interface LeftFrameFormula {
+  readonly cite: string;
+  readonly tex: string;
 }

@@ -1,0 +1,42 @@
+import { dictionaries, LANGS } from '../src/i18n';
+import { CHAPTER_IDS } from '../src/state/store';
+import { expect, gotoApp, test } from './fixtures';
+
+// The issue's "done when": a student who has never met quaternions starts at complex numbers and
+// reaches q p q⁻¹ through the chapters, in either language, then on to the last chapter.
+for (const lang of LANGS) {
+  const words = dictionaries[lang];
+  test(`a reader goes through every chapter in order with “${words['app.nextChapter']}”, and back (${lang})`, async ({
+    page,
+  }) => {
+    await gotoApp(page, `?v=1&ch=${CHAPTER_IDS[0]}&lang=${lang}`);
+    const title = page.locator('#chapter-title');
+    const panel = page.locator('.panel');
+    const next = page.getByRole('button', { name: words['app.nextChapter'] });
+    const previous = page.getByRole('button', { name: words['app.previousChapter'] });
+    await expect(title).toContainText(words['chapter.complex.title']);
+    await expect(previous).toHaveCount(0);
+    for (const id of CHAPTER_IDS.slice(1)) {
+      await expect(next).toContainText(words[`chapter.${id}.title`]);
+      await next.click();
+      await expect(title).toContainText(words[`chapter.${id}.title`]);
+      await expect(page).toHaveURL(new RegExp(`[?&]ch=${id}(&|$)`));
+      // The new chapter is read from its top, with its title focused.
+      await expect(title).toBeFocused();
+      await expect.poll(() => panel.evaluate((el) => el.scrollTop)).toBe(0);
+      // Its words are there, in this language, and no number on screen is broken.
+      await expect(page.locator('.explanation')).not.toBeEmpty();
+      await expect(panel, id).not.toContainText(/NaN|undefined|Infinity/);
+    }
+    await expect(next).toHaveCount(0);
+    const beforeLast = CHAPTER_IDS[CHAPTER_IDS.length - 2] ?? CHAPTER_IDS[0];
+    await previous.click();
+    await expect(title).toContainText(words[`chapter.${beforeLast}.title`]);
+    await expect(page).toHaveURL(new RegExp(`[?&]ch=${beforeLast}(&|$)`));
+  });
+}
+
+test('the way on is a link in the text, not in an embed', async ({ page }) => {
+  await gotoApp(page, '?v=1&ch=left&lang=en&embed=1');
+  await expect(page.getByRole('navigation', { name: 'Chapters in order' })).toHaveCount(0);
+});
