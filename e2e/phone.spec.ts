@@ -18,6 +18,23 @@ for (const chapter of CHAPTER_IDS) {
   });
 }
 
+test('the worked example’s formulas break into lines on a phone rather than run off the side', async ({
+  page,
+}) => {
+  await gotoApp(page, '?v=1&ch=example&lang=ru');
+  const formulas = page.locator('.example-figure .formula.display');
+  await expect(formulas.first().locator('.katex')).toBeVisible();
+  const widths = await formulas.evaluateAll((all) =>
+    all.map((el) => ({ scroll: el.scrollWidth, client: el.clientWidth, lines: el.clientHeight })),
+  );
+  expect(widths.length).toBeGreaterThanOrEqual(9);
+  for (const w of widths) expect(w.scroll).toBeLessThanOrEqual(w.client);
+  // At this width the longer ones take more than one line.
+  const tallest = Math.max(...widths.map((w) => w.lines));
+  const lowest = Math.min(...widths.map((w) => w.lines));
+  expect(tallest).toBeGreaterThan(1.6 * lowest);
+});
+
 test('the controls open in a sheet, and sliders are large enough for a finger', async ({
   page,
 }) => {

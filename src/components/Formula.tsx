@@ -56,6 +56,13 @@ interface FormulaProps {
   readonly display?: boolean;
   /** An equation number of the article, shown beside the formula, e.g. "6.18". */
   readonly cite?: string;
+  /**
+   * A display formula that breaks after =, + and − like a line of text when it is wider than
+   * its place (on a phone), instead of scrolling sideways. For a chain of terms, not for a
+   * matrix or an aligned block, which cannot break. Typeset in text mode with \displaystyle,
+   * where KaTeX allows such breaks; it looks the same as display mode when it fits.
+   */
+  readonly wrap?: boolean;
 }
 
 /**
@@ -63,7 +70,7 @@ interface FormulaProps {
  * the TeX source is shown, so nothing jumps into an empty space. KaTeX writes MathML beside the
  * HTML, which screen readers read.
  */
-export function Formula({ tex, display = false, cite }: FormulaProps) {
+export function Formula({ tex, display = false, cite, wrap = false }: FormulaProps) {
   const [katex, setKatex] = useState<Katex | null>(null);
   useEffect(() => {
     let live = true;
@@ -74,20 +81,24 @@ export function Formula({ tex, display = false, cite }: FormulaProps) {
   }, []);
   const steady = useSteadyTex(tex);
   // Typeset again only when the TeX changes, not whenever a parent renders.
+  const breaks = display && wrap;
   const html = useMemo(
     () =>
-      katex?.renderToString(steady, {
-        displayMode: display,
+      katex?.renderToString(breaks ? `\\displaystyle ${steady}` : steady, {
+        displayMode: display && !breaks,
         throwOnError: false,
         output: 'htmlAndMathml',
       }),
-    [katex, steady, display],
+    [katex, steady, display, breaks],
   );
   const Tag = display ? 'div' : 'span';
   return (
     // A display formula may scroll sideways on a narrow screen: it takes focus so that the
     // keyboard can scroll it too.
-    <Tag className={display ? 'formula display' : 'formula'} tabIndex={display ? 0 : undefined}>
+    <Tag
+      className={display ? (breaks ? 'formula display wrap' : 'formula display') : 'formula'}
+      tabIndex={display ? 0 : undefined}
+    >
       {html ? (
         // biome-ignore lint/security/noDangerouslySetInnerHtml: KaTeX output of our own TeX, with trust off
         <span dangerouslySetInnerHTML={{ __html: html }} />

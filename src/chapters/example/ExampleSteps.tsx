@@ -52,16 +52,19 @@ export function ExampleSteps() {
       <ol className="example-steps">
         <Step n={1} title={t('example.step.normalise')}>
           <Formula
+            wrap
             display
             tex={`\\sqrt{1^2+2^2+3^2} = \\sqrt{14} = ${texNumber(e.pointLength, DIGITS)},\\quad \\vec p = ${texVec6(e.pointUnit, B)}`}
           />
           <Formula
+            wrap
             display
             tex={`\\sqrt{(-1)^2+1^2+1^2} = \\sqrt{3} = ${texNumber(e.axisLength, DIGITS)},\\quad \\vec n = ${texVec6(e.n, G)}`}
           />
         </Step>
         <Step n={2} title={t('example.step.p')}>
           <Formula
+            wrap
             display
             cite="5.1"
             tex={`p = \\cos 90^\\circ + \\vec p \\sin 90^\\circ = ${texPure(e.p, B)}`}
@@ -70,15 +73,17 @@ export function ExampleSteps() {
         </Step>
         <Step n={3} title={t('example.step.q', { phi: formatDegrees(e.phi, 0) })}>
           <Formula
+            wrap
             display
             cite="6.31"
             tex={`q = \\cos ${phi} + \\vec n \\sin ${phi} = ${texColor(G, texNumber(e.q.w, DIGITS))} + ${texVec6(e.n, G)}\\cdot ${texColor(G, texNumber(length(vectorPart(e.q)), DIGITS))}`}
           />
-          <Formula display tex={`q = ${texFull(e.q, G)}`} />
+          <Formula wrap display tex={`q = ${texFull(e.q, G)}`} />
           <Value id="q" q={e.q} />
         </Step>
         <Step n={4} title={t('example.step.qInv')}>
           <Formula
+            wrap
             display
             cite="5.5"
             tex={`q^{-1} = \\bar q / |q|^2 = \\bar q = ${texFull(e.qInv, G)}`}
@@ -86,12 +91,12 @@ export function ExampleSteps() {
           <Value id="qInv" q={e.qInv} />
         </Step>
         <Step n={5} title={t('example.step.pq')}>
-          <Formula display cite="5.2" tex={`p\\,q = ${texFull(e.pq, R)}`} />
+          <Formula wrap display cite="5.2" tex={`p\\,q = ${texFull(e.pq, R)}`} />
           <Value id="pq" q={e.pq} />
           {article && <p className="hint">{t('example.article.pq')}</p>}
         </Step>
         <Step n={6} title={t('example.step.result')}>
-          <Formula display tex={`q^{-1}(p\\,q) = ${texPure(e.result, R)}`} />
+          <Formula wrap display tex={`q^{-1}(p\\,q) = ${texPure(e.result, R)}`} />
           <Value id="result" q={e.result} pure />
           <p className="hint">
             {t('example.scalarZero', {
@@ -108,7 +113,7 @@ export function ExampleSteps() {
               twoPhi: formatDegrees(2 * e.phi),
             })}
           </p>
-          <Formula display cite="6.24" tex={`q\\,p\\,q^{-1} = ${texPure(e.conjugated, R)}`} />
+          <Formula wrap display cite="6.24" tex={`q\\,p\\,q^{-1} = ${texPure(e.conjugated, R)}`} />
           <Value id="conjugated" q={e.conjugated} pure />
           <p>{t('example.turnConjugated', { turn: formatDegrees(e.conjugatedTurn) })}</p>
         </Step>
