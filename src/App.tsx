@@ -1,5 +1,5 @@
 import { lazy, Suspense, useCallback, useEffect, useRef, useState } from 'react';
-import { useChapter } from './chapters/registry';
+import { chapterTitle, useChapter } from './chapters/registry';
 import { ChapterNav } from './components/ChapterNav';
 import { ChapterPager } from './components/ChapterPager';
 import { ErrorBoundary } from './components/ErrorBoundary';
@@ -12,7 +12,6 @@ import { StatusNotice } from './components/StatusNotice';
 import { UrlNotice } from './components/UrlNotice';
 import { useShortcuts } from './components/useShortcuts';
 import { useT } from './components/useT';
-import type { MessageKey } from './i18n';
 import { usePresenter } from './state/presenter';
 import { type ChapterId, useStore } from './state/store';
 
@@ -97,6 +96,12 @@ export function App() {
     </div>
   );
 
+  // The browser's tab and history say the chapter and the app, in the reader's language.
+  const pageTitle = `${t(chapterTitle(chapterId))} — ${t('app.title')}`;
+  useEffect(() => {
+    document.title = pageTitle;
+  }, [pageTitle]);
+
   const Scene = chapter?.Scene;
   // A chapter without a 3D scene is ready as soon as it has painted.
   useEffect(() => {
@@ -129,9 +134,7 @@ export function App() {
           <ChapterNav />
         </header>
       )}
-      {embed && (
-        <h1 className="visually-hidden">{t(`chapter.${chapterId}.title` as MessageKey)}</h1>
-      )}
+      {embed && <h1 className="visually-hidden">{t(chapterTitle(chapterId))}</h1>}
       <UrlNotice />
       <StatusNotice />
       <PresenterBar />

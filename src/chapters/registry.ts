@@ -41,11 +41,13 @@ export function loadChapter(id: ChapterId): Promise<Chapter> {
 }
 
 /** The chapters in the article's order, with the dictionary key of each title. */
+/** The message key of a chapter's title, known before its code has loaded. */
+export function chapterTitle(id: ChapterId): MessageKey {
+  return `chapter.${id}.title` as MessageKey;
+}
+
 export const CHAPTER_LIST: readonly { readonly id: ChapterId; readonly title: MessageKey }[] =
-  CHAPTER_IDS.map((id) => ({
-    id,
-    title: `chapter.${id}.title` as MessageKey,
-  }));
+  CHAPTER_IDS.map((id) => ({ id, title: chapterTitle(id) }));
 
 /**
  * The chapter to show for `id`: the loaded module, or, while it loads, the chapter shown before
