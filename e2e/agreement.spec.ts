@@ -1,0 +1,69 @@
+import { formatQuat } from '../src/components/format';
+import {
+  degToRad,
+  fromPolar,
+  inv,
+  mul,
+  type Quat,
+  specialFrame,
+  turnQuat,
+  vec3,
+} from '../src/quaternion';
+import { CHAPTER_IDS } from '../src/state/store';
+import { expect, gotoApp, test } from './fixtures';
+
+// One state for every chapter; the expected numbers come from the core, not from the page.
+const q = fromPolar(vec3(1, 2, 2), degToRad(40));
+const p = fromPolar(vec3(2, -1, 1), degToRad(65));
+const qp = mul(q, p);
+const qpqInv = mul(qp, inv(q));
+const STATE = 'v=1&lang=en&phi=40&n=1,2,2&theta=65&m=2,-1,1';
+
+/** What each readout shows, by its test id, in the world frame. */
+const EXPECTED: Readonly<Record<string, Quat>> = {
+  'readout-q': q,
+  'readout-p': p,
+  'readout-qp': qp,
+  'readout-qpqInv': qpqInv,
+  'readout-conj': qpqInv,
+};
+
+/** The 2+2 planes are read in q's special frame, which the chapter opens in. */
+const FRAME: Partial<Record<(typeof CHAPTER_IDS)[number], Quat>> = {
+  planes: specialFrame(q, p).rotation,
+};
+
+function readQuat(text: string | null): Quat {
+  const [w = Number.NaN, x = Number.NaN, y = Number.NaN, z = Number.NaN] = (text ?? '')
+    .split(',')
+    .map(Number);
+  return { w, x, y, z };
+}
+
+test('one state, every chapter: each quaternion on screen is the core’s, in its digits and its data', async ({
+  page,
+}) => {
+  let checked = 0;
+  for (const chapter of CHAPTER_IDS) {
+    await gotoApp(page, `?${STATE}&ch=${chapter}`);
+    const readouts = page.locator('[data-testid^="readout-"][data-quat]');
+    for (const readout of await readouts.all()) {
+      const id = (await readout.getAttribute('data-testid')) ?? '';
+      const world = EXPECTED[id];
+      expect(world, `${chapter}: a readout ${id} that this test does not know`).toBeDefined();
+      if (!world) continue;
+      const frame = FRAME[chapter];
+      const expected = frame ? turnQuat(frame, world) : world;
+      const data = readQuat(await readout.getAttribute('data-quat'));
+      for (const key of ['w', 'x', 'y', 'z'] as const) {
+        expect(data[key], `${chapter} ${id}.${key}`).toBeCloseTo(expected[key], 12);
+      }
+      await expect(readout.locator('dd').first(), `${chapter} ${id}`).toHaveText(
+        formatQuat(expected),
+      );
+      checked++;
+    }
+  }
+  // q, p and a product in each of the eight chapters that show them.
+  expect(checked).toBeGreaterThanOrEqual(8 * 3);
+});
