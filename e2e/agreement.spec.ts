@@ -11,6 +11,7 @@ import {
 } from '../src/quaternion';
 import { CHAPTER_IDS } from '../src/state/store';
 import { expect, gotoApp, test } from './fixtures';
+import { readQuat } from './readouts';
 
 // One state for every chapter; the expected numbers come from the core, not from the page.
 const q = fromPolar(vec3(1, 2, 2), degToRad(40));
@@ -33,13 +34,6 @@ const FRAME: Partial<Record<(typeof CHAPTER_IDS)[number], Quat>> = {
   planes: specialFrame(q, p).rotation,
 };
 
-function readQuat(text: string | null): Quat {
-  const [w = Number.NaN, x = Number.NaN, y = Number.NaN, z = Number.NaN] = (text ?? '')
-    .split(',')
-    .map(Number);
-  return { w, x, y, z };
-}
-
 test('one state, every chapter: each quaternion on screen is the core’s, in its digits and its data', async ({
   page,
 }) => {
@@ -54,7 +48,7 @@ test('one state, every chapter: each quaternion on screen is the core’s, in it
       if (!world) continue;
       const frame = FRAME[chapter];
       const expected = frame ? turnQuat(frame, world) : world;
-      const data = readQuat(await readout.getAttribute('data-quat'));
+      const data = await readQuat(readout);
       for (const key of ['w', 'x', 'y', 'z'] as const) {
         expect(data[key], `${chapter} ${id}.${key}`).toBeCloseTo(expected[key], 12);
       }

@@ -1,16 +1,10 @@
 import AxeBuilder from '@axe-core/playwright';
-import { degToRad, fromPolar, mul, type Quat, vec3 } from '../src/quaternion';
+import { degToRad, fromPolar, mul, vec3 } from '../src/quaternion';
 import { expect, gotoApp, test } from './fixtures';
+import { readQuat } from './readouts';
 
 const STATE = '?v=1&ch=algebra&lang=en&phi=40&n=-1,1,1&theta=60&m=1,2,3';
 const MINUS = '\u2212';
-
-function readQuat(text: string | null): Quat {
-  const [w = Number.NaN, x = Number.NaN, y = Number.NaN, z = Number.NaN] = (text ?? '')
-    .split(',')
-    .map(Number);
-  return { w, x, y, z };
-}
 
 test('picking row j and column i from the keyboard shows j · i = −k', async ({ page }) => {
   await gotoApp(page, STATE);
@@ -55,7 +49,7 @@ test('the five terms of (5.2) sum to the product qp of the core', async ({ page 
     fromPolar(vec3(-1, 1, 1), degToRad(40)),
     fromPolar(vec3(1, 2, 3), degToRad(60)),
   );
-  const shown = readQuat(await page.getByTestId('readout-qp').getAttribute('data-quat'));
+  const shown = await readQuat(page.getByTestId('readout-qp'));
   for (const key of ['w', 'x', 'y', 'z'] as const)
     expect(shown[key]).toBeCloseTo(expected[key], 14);
   const phi = page.getByRole('slider', { name: 'Quaternion angle φ of q' });
@@ -67,9 +61,9 @@ test('the five terms of (5.2) sum to the product qp of the core', async ({ page 
     fromPolar(vec3(1, 2, 3), degToRad(60)),
   );
   await expect
-    .poll(async () => readQuat(await page.getByTestId('readout-qp').getAttribute('data-quat')).w)
+    .poll(async () => (await readQuat(page.getByTestId('readout-qp'))).w)
     .toBeCloseTo(moved.w, 14);
-  const after = readQuat(await page.getByTestId('readout-qp').getAttribute('data-quat'));
+  const after = await readQuat(page.getByTestId('readout-qp'));
   for (const key of ['w', 'x', 'y', 'z'] as const) expect(after[key]).toBeCloseTo(moved[key], 14);
 });
 

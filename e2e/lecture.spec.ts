@@ -1,14 +1,8 @@
 import { degToRad, fromPolar, mul, vec3 } from '../src/quaternion';
 import { expect, gotoApp, test } from './fixtures';
+import { readQuat } from './readouts';
 
 const STATE = 'v=1&ch=left&lang=en&phi=40&n=0,0,1&theta=90&m=1,0,0';
-
-function quatOf(text: string | null) {
-  const [w = Number.NaN, x = Number.NaN, y = Number.NaN, z = Number.NaN] = (text ?? '')
-    .split(',')
-    .map(Number);
-  return { w, x, y, z };
-}
 
 test('the state is written to the link without flooding the history, and a reload restores it', async ({
   page,
@@ -81,7 +75,7 @@ test('presenter mode steps through the lecture with a clicker, animating to each
       fromPolar(vec3(1, 0, 0), degToRad(90)),
     );
     await expect
-      .poll(async () => quatOf(await page.getByTestId('readout-qp').getAttribute('data-quat')).w)
+      .poll(async () => (await readQuat(page.getByTestId('readout-qp'))).w)
       .toBeCloseTo(expected.w, 6);
   }
   await page.keyboard.press('Escape');

@@ -1,18 +1,12 @@
 import { formatNumber, formatQuat } from '../src/components/format';
-import { degToRad, fromPolar, mul, normalizeVec3, type Quat, vec3 } from '../src/quaternion';
+import { degToRad, fromPolar, mul, normalizeVec3, vec3 } from '../src/quaternion';
 import { expect, gotoApp, test } from './fixtures';
+import { readQuat } from './readouts';
 
 // A fixed state, so that the expected numbers come from the core and not from the page.
 const N = vec3(-1, 1, 1);
 const M = vec3(1, 2, 3);
 const STATE = '?v=1&ch=left&lang=en&phi=40&n=-1,1,1&theta=60&m=1,2,3';
-
-function readQuat(text: string | null): Quat {
-  const [w = Number.NaN, x = Number.NaN, y = Number.NaN, z = Number.NaN] = (text ?? '')
-    .split(',')
-    .map(Number);
-  return { w, x, y, z };
-}
 
 /** Waits until the canvas has had time to draw the last change (it renders on demand). */
 async function settle(page: import('@playwright/test').Page) {
@@ -31,7 +25,7 @@ test('moving φ from the keyboard sets qp to the product the core predicts', asy
   const expected = mul(fromPolar(N, degToRad(45)), fromPolar(M, degToRad(60)));
   const readout = page.getByTestId('readout-qp');
   await expect(readout.locator('dd')).toHaveText(formatQuat(expected));
-  const shown = readQuat(await readout.getAttribute('data-quat'));
+  const shown = await readQuat(readout);
   for (const key of ['w', 'x', 'y', 'z'] as const)
     expect(shown[key]).toBeCloseTo(expected[key], 12);
 });

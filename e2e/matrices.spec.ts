@@ -1,18 +1,12 @@
 import { texNumber } from '../src/components/tex';
-import { degToRad, fromPolar, mul, type Quat, vec3 } from '../src/quaternion';
+import { degToRad, fromPolar, mul, vec3 } from '../src/quaternion';
 import { expect, gotoApp, test } from './fixtures';
+import { readQuat } from './readouts';
 
 const N = vec3(-1, 1, 1);
 const M = vec3(1, 2, 3);
 const STATE = '?v=1&ch=matrices&lang=en&phi=40&n=-1,1,1&theta=60&m=1,2,3';
 const CHECKS = ['rotation', 'apply', 'complex', 'real'] as const;
-
-function readQuat(text: string | null): Quat {
-  const [w = Number.NaN, x = Number.NaN, y = Number.NaN, z = Number.NaN] = (text ?? '')
-    .split(',')
-    .map(Number);
-  return { w, x, y, z };
-}
 
 async function expectChecksBelow(page: import('@playwright/test').Page, tolerance: number) {
   for (const id of CHECKS) {
@@ -36,7 +30,7 @@ test('every matrix check is below 1e−12, before and after moving φ and θ', a
   await theta.press('End');
   await expectChecksBelow(page, 1e-12);
   const expected = mul(fromPolar(N, degToRad(44)), fromPolar(M, degToRad(180)));
-  const shown = readQuat(await page.getByTestId('readout-qp').getAttribute('data-quat'));
+  const shown = await readQuat(page.getByTestId('readout-qp'));
   for (const key of ['w', 'x', 'y', 'z'] as const)
     expect(shown[key]).toBeCloseTo(expected[key], 12);
 });

@@ -6,11 +6,11 @@ import {
   fromPolar,
   mul,
   normalizeVec3,
-  type Quat,
   vec3,
   vectorPart,
 } from '../src/quaternion';
 import { expect, gotoApp, test } from './fixtures';
+import { readQuat } from './readouts';
 
 // A fixed state, so that the expected numbers come from the core and not from the page.
 const N = vec3(-1, 1, 1);
@@ -18,13 +18,6 @@ const M = vec3(1, 2, 3);
 const STATE = '?v=1&ch=reciprocity&lang=en&phi=40&n=-1,1,1&theta=60&m=1,2,3';
 const PHI_SLIDER = { name: 'Quaternion angle φ of q' } as const;
 const THETA_SLIDER = { name: 'Quaternion angle θ of p' } as const;
-
-function readQuat(text: string | null): Quat {
-  const [w = Number.NaN, x = Number.NaN, y = Number.NaN, z = Number.NaN] = (text ?? '')
-    .split(',')
-    .map(Number);
-  return { w, x, y, z };
-}
 
 async function settle(page: Page) {
   await page.evaluate(
@@ -90,7 +83,7 @@ test('moving both angles sets qp to the product the core predicts', async ({ pag
   const expected = mul(fromPolar(N, degToRad(55)), fromPolar(M, degToRad(57)));
   const readout = page.getByTestId('readout-qp');
   await expect(readout.locator('dd')).toHaveText(formatQuat(expected));
-  const shown = readQuat(await readout.getAttribute('data-quat'));
+  const shown = await readQuat(readout);
   for (const key of ['w', 'x', 'y', 'z'] as const)
     expect(shown[key]).toBeCloseTo(expected[key], 12);
   // Both readings (6.19) and (6.20) end with the same vec(qp).

@@ -6,12 +6,12 @@ import {
   fromPolar,
   mul,
   normalizeVec3,
-  type Quat,
   vec3,
   vectorPart,
   wrapAngle,
 } from '../src/quaternion';
 import { expect, gotoApp, test } from './fixtures';
+import { readQuat } from './readouts';
 
 // A fixed state, so that the expected numbers come from the core and not from the page.
 const N = vec3(-1, 1, 1);
@@ -19,13 +19,6 @@ const M = vec3(1, 2, 3);
 const PHI = degToRad(40);
 const STATE = '?v=1&ch=right&lang=en&phi=40&n=-1,1,1&theta=60&m=1,2,3';
 const THETA_SLIDER = { name: 'Quaternion angle θ of p' } as const;
-
-function readQuat(text: string | null): Quat {
-  const [w = Number.NaN, x = Number.NaN, y = Number.NaN, z = Number.NaN] = (text ?? '')
-    .split(',')
-    .map(Number);
-  return { w, x, y, z };
-}
 
 /** Waits until the canvas has had time to draw the last change (it renders on demand). */
 async function settle(page: Page) {
@@ -52,7 +45,7 @@ test('moving θ from the keyboard sets qp to the product the core predicts', asy
   const expected = mul(fromPolar(N, PHI), fromPolar(M, degToRad(65)));
   const readout = page.getByTestId('readout-qp');
   await expect(readout.locator('dd')).toHaveText(formatQuat(expected));
-  const shown = readQuat(await readout.getAttribute('data-quat'));
+  const shown = await readQuat(readout);
   for (const key of ['w', 'x', 'y', 'z'] as const)
     expect(shown[key]).toBeCloseTo(expected[key], 12);
 });
@@ -125,7 +118,7 @@ test('playing θ moves qp round the cylinder, and it never leaves it', async ({ 
   const theta = await thetaOf(slider);
   await expect(page.getByTestId('readout-distance').locator('dd')).toHaveText(formatNumber(RADIUS));
   // The formulas catch up once playing stops: (6.20) ends with vec(qp), to 3 decimals.
-  const qp = readQuat(await page.getByTestId('readout-qp').getAttribute('data-quat'));
+  const qp = await readQuat(page.getByTestId('readout-qp'));
   const formulas = page.getByTestId('right-formulas');
   for (const c of [qp.x, qp.y, qp.z]) await expect(formulas).toContainText(formatNumber(c, 3));
   // The slider shows whole degrees; the product is that of the angle the store holds.

@@ -14,6 +14,7 @@ import {
   vectorPart,
 } from '../src/quaternion';
 import { expect, gotoApp, test } from './fixtures';
+import { readQuat } from './readouts';
 
 // A fixed state, so that the expected numbers come from the core and not from the page.
 const N = normalizeVec3(vec3(-1, 1, 1));
@@ -28,14 +29,6 @@ function rotated(phiDeg: number, p: Quat = P): Quat {
     p.w,
     applyMatrix3(axisAngleMatrix(N, degToRad(2 * phiDeg)), vectorPart(p)),
   );
-}
-
-async function readQuat(readout: Locator): Promise<Quat> {
-  const text = (await readout.getAttribute('data-quat')) ?? '';
-  const [w = Number.NaN, x = Number.NaN, y = Number.NaN, z = Number.NaN] = text
-    .split(',')
-    .map(Number);
-  return { w, x, y, z };
 }
 
 async function expectQuat(readout: Locator, expected: Quat, digits = 12) {

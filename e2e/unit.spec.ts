@@ -14,20 +14,13 @@ import {
   vectorPart,
 } from '../src/quaternion';
 import { expect, gotoApp, test } from './fixtures';
+import { readQuat } from './readouts';
 
 // A fixed state, so that the expected numbers come from the core and not from the page.
 const N = normalizeVec3(vec3(-1, 1, 1));
 const M = vec3(1, 2, 3);
 const P = fromPolar(M, degToRad(60));
 const STATE = '?v=1&ch=unit&lang=en&phi=40&n=-1,1,1&theta=60&m=1,2,3';
-
-async function readQuat(readout: Locator): Promise<Quat> {
-  const text = (await readout.getAttribute('data-quat')) ?? '';
-  const [w = Number.NaN, x = Number.NaN, y = Number.NaN, z = Number.NaN] = text
-    .split(',')
-    .map(Number);
-  return { w, x, y, z };
-}
 
 async function expectQuat(readout: Locator, expected: Quat, digits = 12) {
   await expect(readout.locator('dd')).toHaveText(formatQuat(expected));

@@ -1,4 +1,4 @@
-import { useEffect } from 'react';
+import { type ReactNode, useEffect } from 'react';
 import { CHAPTER_LIST, loadChapter } from '../chapters/registry';
 import { type ChapterId, setChapter } from '../state/store';
 import { useT } from './useT';
@@ -8,10 +8,9 @@ let arriving: ChapterId | null = null;
 
 /**
  * "Previous" and "Next" at the end of a chapter's text, in the article's order, so that a reader
- * goes from complex numbers to q p q⁻¹ and on without hunting in the navigation. A chapter starts
- * loading when the pointer or the focus reaches its button. After the step the panel is back at
- * its top and the new chapter's title has the focus, so a keyboard or screen-reader user starts
- * reading there.
+ * goes from complex numbers to q p q⁻¹ and on without hunting in the navigation. After the step
+ * the panel is back at its top and the new chapter's title has the focus, so a keyboard or
+ * screen-reader user starts reading there.
  */
 export function ChapterPager({ chapter }: { readonly chapter: ChapterId }) {
   const t = useT();
@@ -30,35 +29,44 @@ export function ChapterPager({ chapter }: { readonly chapter: ChapterId }) {
     arriving = id;
     setChapter(id);
   };
-  const preload = (id: ChapterId) => () => void loadChapter(id).catch(() => {});
   return (
     <nav className="chapter-pager" aria-label={t('app.pager')}>
       {previous && (
-        <button
-          type="button"
-          className="pager-previous"
-          data-testid="pager-previous"
-          onClick={() => go(previous.id)}
-          onPointerEnter={preload(previous.id)}
-          onFocus={preload(previous.id)}
-        >
+        <PagerButton way="previous" to={previous.id} onGo={go}>
           <span className="pager-direction">{t('app.previousChapter')}</span>
           <span className="pager-title">← {t(previous.title)}</span>
-        </button>
+        </PagerButton>
       )}
       {next && (
-        <button
-          type="button"
-          className="pager-next"
-          data-testid="pager-next"
-          onClick={() => go(next.id)}
-          onPointerEnter={preload(next.id)}
-          onFocus={preload(next.id)}
-        >
+        <PagerButton way="next" to={next.id} onGo={go}>
           <span className="pager-direction">{t('app.nextChapter')}</span>
           <span className="pager-title">{t(next.title)} →</span>
-        </button>
+        </PagerButton>
       )}
     </nav>
+  );
+}
+
+interface PagerButtonProps {
+  readonly way: 'previous' | 'next';
+  readonly to: ChapterId;
+  readonly onGo: (id: ChapterId) => void;
+  readonly children: ReactNode;
+}
+
+/** One way on; its chapter starts loading when the pointer or the focus reaches it. */
+function PagerButton({ way, to, onGo, children }: PagerButtonProps) {
+  const preload = () => void loadChapter(to).catch(() => {});
+  return (
+    <button
+      type="button"
+      className={`pager-${way}`}
+      data-testid={`pager-${way}`}
+      onClick={() => onGo(to)}
+      onPointerEnter={preload}
+      onFocus={preload}
+    >
+      {children}
+    </button>
   );
 }
