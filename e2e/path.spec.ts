@@ -36,6 +36,24 @@ for (const lang of LANGS) {
   });
 }
 
+test('the last chapter ends with the article’s four ideas, each a way back to its chapter', async ({
+  page,
+}) => {
+  const last = CHAPTER_IDS[CHAPTER_IDS.length - 1];
+  const { en } = dictionaries;
+  await gotoApp(page, `?v=1&ch=${last}&lang=en`);
+  const recap = page.getByRole('region', { name: en['recap.title'] });
+  await expect(recap.getByRole('listitem')).toHaveCount(4);
+  for (const id of ['frames', 'unit', 'planes', 'reciprocity'] as const) {
+    await gotoApp(page, `?v=1&ch=${last}&lang=en`);
+    await recap.getByRole('button', { name: en[`chapter.${id}.title`] }).click();
+    await expect(page.locator('#chapter-title')).toContainText(en[`chapter.${id}.title`]);
+    await expect(page.locator('#chapter-title')).toBeFocused();
+    // Only the last chapter has it.
+    await expect(page.getByRole('region', { name: en['recap.title'] })).toHaveCount(0);
+  }
+});
+
 test('the way on is a link in the text, not in an embed', async ({ page }) => {
   await gotoApp(page, '?v=1&ch=left&lang=en&embed=1');
   await expect(page.getByRole('navigation', { name: 'Chapters in order' })).toHaveCount(0);

@@ -1,5 +1,6 @@
 import { type ReactNode, useEffect } from 'react';
-import { CHAPTER_LIST, loadChapter } from '../chapters/registry';
+import { CHAPTER_LIST, chapterTitle, loadChapter } from '../chapters/registry';
+import type { MessageKey } from '../i18n';
 import { type ChapterId, setChapter } from '../state/store';
 import { useT } from './useT';
 
@@ -30,20 +31,54 @@ export function ChapterPager({ chapter }: { readonly chapter: ChapterId }) {
     setChapter(id);
   };
   return (
-    <nav className="chapter-pager" aria-label={t('app.pager')}>
-      {previous && (
-        <PagerButton way="previous" to={previous.id} onGo={go}>
-          <span className="pager-direction">{t('app.previousChapter')}</span>
-          <span className="pager-title">← {t(previous.title)}</span>
-        </PagerButton>
-      )}
-      {next && (
-        <PagerButton way="next" to={next.id} onGo={go}>
-          <span className="pager-direction">{t('app.nextChapter')}</span>
-          <span className="pager-title">{t(next.title)} →</span>
-        </PagerButton>
-      )}
-    </nav>
+    <>
+      {!next && <ArticleRecap onGo={go} />}
+      <nav className="chapter-pager" aria-label={t('app.pager')}>
+        {previous && (
+          <PagerButton way="previous" to={previous.id} onGo={go}>
+            <span className="pager-direction">{t('app.previousChapter')}</span>
+            <span className="pager-title">← {t(previous.title)}</span>
+          </PagerButton>
+        )}
+        {next && (
+          <PagerButton way="next" to={next.id} onGo={go}>
+            <span className="pager-direction">{t('app.nextChapter')}</span>
+            <span className="pager-title">{t(next.title)} →</span>
+          </PagerButton>
+        )}
+      </nav>
+    </>
+  );
+}
+
+/** The article's four ideas (§8), each with the chapter where it is seen, in our own words. */
+const RECAP: readonly { readonly id: ChapterId; readonly text: MessageKey }[] = [
+  { id: 'frames', text: 'recap.frames' },
+  { id: 'unit', text: 'recap.unit' },
+  { id: 'planes', text: 'recap.planes' },
+  { id: 'reciprocity', text: 'recap.reciprocity' },
+];
+
+/** At the end of the last chapter: what to take away, and the way back to each idea. */
+function ArticleRecap({ onGo }: { readonly onGo: (id: ChapterId) => void }) {
+  const t = useT();
+  return (
+    <section className="recap" aria-labelledby="recap-title">
+      <h3 id="recap-title">
+        {t('recap.title')} <span className="cite">§8</span>
+      </h3>
+      <p>{t('recap.intro')}</p>
+      <ol>
+        {RECAP.map(({ id, text }) => (
+          <li key={id}>
+            <p>{t(text)}</p>
+            <button type="button" data-testid={`recap-${id}`} onClick={() => onGo(id)}>
+              {t(chapterTitle(id))} →
+            </button>
+          </li>
+        ))}
+      </ol>
+    </section>
   );
 }
 

@@ -24,6 +24,17 @@ export const commonEn = {
   'app.pager': 'Chapters in order',
   'app.previousChapter': 'Previous chapter',
   'app.nextChapter': 'Next chapter',
+  'recap.title': 'What to take away',
+  'recap.intro':
+    'The whole explorer rests on four ideas from the article. Each has a chapter where you can see it again:',
+  'recap.frames':
+    'Pick the frame that suits the pair: with q along z and p in the yz-plane, multiplying p by q turns two planes, (w, z) and (x, y), each by φ.',
+  'recap.unit':
+    'Think of unit quaternions, cos φ + n sin φ: a length is just a factor, and q and −q make the same rotation but different products.',
+  'recap.planes':
+    'Look at two planes, or at 3 + 1 dimensions, rather than all four at once: the (w, z) and (x, y) planes, and the unit ball with its scalar part.',
+  'recap.reciprocity':
+    'Read a product both ways: qp is q acting on p from the left and p acting on q from the right, one point on two cylinders.',
   'app.panel': 'Chapter panel',
   'app.showControls': 'Show controls',
   'app.hideControls': 'Hide controls',
