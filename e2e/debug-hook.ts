@@ -4,6 +4,8 @@ export interface DebugHook {
   render(): { frame: number; calls: number };
   nonFinite(): number;
   pixelRatio(): number;
+  /** The shader programs compiled so far, as `type:cache key`. */
+  programs(): string[];
 }
 
 declare global {

@@ -79,7 +79,7 @@ test.describe('without WebGL', () => {
     await expect(page.getByText('Not drawn, because its vector part is zero: q')).toBeVisible();
 
     // The rotation chapter draws q p q⁻¹ on its circle; its own words are in Russian too.
-    await page.getByRole('navigation').getByRole('button', { name: 'Rotation q p q⁻¹' }).click();
+    await page.locator('nav.chapter-nav').getByRole('button', { name: 'Rotation q p q⁻¹' }).click();
     await expect(flat.getByText('qpq⁻¹')).toBeVisible();
     await page.getByRole('button', { name: 'Русский' }).click();
     await expect(page.getByText('Та же картинка в плоском виде', { exact: false })).toBeVisible();
@@ -106,7 +106,7 @@ test.describe('a chapter that fails', () => {
       }),
     );
     await gotoApp(page, '?v=1&ch=left&lang=en');
-    const nav = page.getByRole('navigation');
+    const nav = page.locator('nav.chapter-nav');
     await nav.getByRole('button', { name: 'Rotation q p q⁻¹' }).click();
     await expect(page.getByRole('alert').filter({ hasText: 'could not be loaded' })).toBeVisible();
     await expect(page.getByRole('heading', { level: 1 })).toBeVisible();

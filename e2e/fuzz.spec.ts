@@ -86,13 +86,20 @@ test('150 random key presses and clicks leave no error, no NaN, and a canvas tha
       await page.locator('body').press(keys[Math.floor(next() * keys.length)] ?? 'c');
     } else {
       const id = CHAPTER_IDS[Math.floor(next() * CHAPTER_IDS.length)] ?? 'left';
-      await page.getByRole('navigation').getByRole('button').nth(CHAPTER_IDS.indexOf(id)).click();
+      await page
+        .locator('nav.chapter-nav')
+        .getByRole('button')
+        .nth(CHAPTER_IDS.indexOf(id))
+        .click();
     }
     if (i % 50 === 49) await expectHealthy(page);
   }
   // Nearly every action found its control: the run exercised the page, not the timeouts.
   expect(missed).toBeLessThan(10);
-  await page.getByRole('navigation').getByRole('button', { name: 'Left multiplication' }).click();
+  await page
+    .locator('nav.chapter-nav')
+    .getByRole('button', { name: 'Left multiplication' })
+    .click();
   await expectHealthy(page);
   // The canvas still draws: a change of φ changes its pixels.
   const canvas = page.locator('canvas');

@@ -35,10 +35,13 @@ test('10 000 slider changes and 50 chapter switches leak no geometry, texture, c
 
   // Warm up once through every chapter so that lazily made things exist before the baseline.
   for (let i = 0; i < CHAPTER_IDS.length; i++) {
-    await page.getByRole('navigation').getByRole('button').nth(i).click();
+    await page.locator('nav.chapter-nav').getByRole('button').nth(i).click();
     await settle();
   }
-  await page.getByRole('navigation').getByRole('button', { name: 'Left multiplication' }).click();
+  await page
+    .locator('nav.chapter-nav')
+    .getByRole('button', { name: 'Left multiplication' })
+    .click();
   await settle();
   const startMemory = await page.evaluate(() => window.__qgDebug?.memory());
   const startContexts = await page.evaluate(() => window.__qgContexts);
@@ -56,12 +59,15 @@ test('10 000 slider changes and 50 chapter switches leak no geometry, texture, c
     }
   });
   // 50 chapter switches, ending where we started.
-  const nav = page.getByRole('navigation').getByRole('button');
+  const nav = page.locator('nav.chapter-nav').getByRole('button');
   for (let i = 0; i < 50; i++) {
     await nav.nth(i % CHAPTER_IDS.length).click();
     await settle();
   }
-  await page.getByRole('navigation').getByRole('button', { name: 'Left multiplication' }).click();
+  await page
+    .locator('nav.chapter-nav')
+    .getByRole('button', { name: 'Left multiplication' })
+    .click();
   await settle();
 
   const endMemory = await page.evaluate(() => window.__qgDebug?.memory());

@@ -1,3 +1,4 @@
+import './debug-hook';
 import { expect, gotoApp, test } from './fixtures';
 
 // The `pageProblems` fixture (automatic) fails these tests on any console error, uncaught page
@@ -19,4 +20,12 @@ test('has a heading and a canvas', async ({ page }) => {
   const box = await canvas.boundingBox();
   expect(box?.width ?? 0).toBeGreaterThan(0);
   expect(box?.height ?? 0).toBeGreaterThan(0);
+});
+
+// Each shader program costs software WebGL 20–25 ms to compile before the first frame can show,
+// so the scene keeps to few: one for every thick line, one per kind of surface.
+test('the first chapter draws its first frame with four shader programs', async ({ page }) => {
+  await gotoApp(page);
+  const programs = await page.evaluate(() => window.__qgDebug?.programs() ?? []);
+  expect(programs, programs.join('\n')).toHaveLength(4);
 });

@@ -5,10 +5,13 @@ import { LineGeometry } from 'three/examples/jsm/lines/LineGeometry.js';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import type { Derived, Vec3 } from '../quaternion';
 import type { AppState } from '../state/store';
+import { overBackground } from './lineColor';
 import { SceneLabel } from './SceneLabel';
 import { useSceneUpdate } from './useSceneUpdate';
 
 const UP = new Vector3(0, 1, 0);
+/** How much of the line's colour shows over the background (see lineColor.ts). */
+const STRENGTH = 0.85;
 const direction = new Vector3();
 const orientation = new Quaternion();
 
@@ -30,11 +33,11 @@ export function AxisLine({ pick, color, label, visible = true }: AxisLineProps) 
   const line = useMemo(() => {
     const geometry = new LineGeometry();
     geometry.setPositions([0, -1, 0, 0, 1, 0]);
-    const material = new LineMaterial({ linewidth: 1.5, transparent: true, opacity: 0.85 });
+    const material = new LineMaterial({ linewidth: 1.5 });
     return new Line2(geometry, material);
   }, []);
   useEffect(() => {
-    line.material.color.set(color);
+    overBackground(color, STRENGTH, line.material.color);
   }, [line, color]);
   useEffect(
     () => () => {

@@ -44,6 +44,10 @@ export function Cone({ pick, color, visible = true }: ConeProps) {
           opacity={0.12}
           depthWrite={false}
           side={DoubleSide}
+          // One colour with no depth writes looks the same whichever face is drawn first, so one
+          // double-sided pass will do: three's default is a back pass and a front pass, with a
+          // shader program for each, both compiled before the first frame.
+          forceSinglePass
         />
       </mesh>
     </group>

@@ -81,6 +81,10 @@ export function Cylinder({ pick, ringAt, color, visible = true }: CylinderProps)
             opacity={0.13}
             depthWrite={false}
             side={DoubleSide}
+            // One colour with no depth writes looks the same whichever face is drawn first, so one
+            // double-sided pass will do: three's default is a back pass and a front pass, with a
+            // shader program for each, both compiled before the first frame.
+            forceSinglePass
           />
         </mesh>
         <lineLoop geometry={circle} position={[0, 1, 0]}>

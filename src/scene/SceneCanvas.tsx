@@ -158,6 +158,8 @@ function ReadyMarker() {
     const hook = {
       memory: () => ({ ...gl.info.memory }),
       render: () => ({ ...gl.info.render }),
+      /** The shader programs compiled so far, each named by its material type. */
+      programs: () => (gl.info.programs ?? []).map((p) => `${p.name}:${p.cacheKey}`),
       /** The canvas's pixel ratio now (it drops while an angle plays on a slow machine). */
       pixelRatio: () => gl.getPixelRatio(),
       /** How many numbers in the scene's vertex buffers and transforms are not finite. */
@@ -219,6 +221,10 @@ export function SceneCanvas({ children, label, fallback }: SceneCanvasProps) {
       gl={{ antialias: false, powerPreference: 'high-performance' }}
       camera={{ position: [3.1, -3.9, 2.4], fov: 38, near: 0.05, far: 100 }}
       fallback={fallback}
+      // R3F measures its box through react-use-measure, whose ResizeObserver calls back through
+      // the 50 ms scroll debounce: the first frame waited 50 ms for its size. Measured at once
+      // instead; page scroll is not tracked, as pointer events use offsets within the canvas.
+      resize={{ scroll: false, debounce: 0 }}
       aria-label={label}
       role="img"
     >

@@ -4,6 +4,7 @@ import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import type { Derived } from '../quaternion';
 import type { AppState } from '../state/store';
 import { FlatLine, FlatSegmentsGeometry } from './flatSegments';
+import { overBackground } from './lineColor';
 import { useSceneUpdate } from './useSceneUpdate';
 
 interface TraceLineProps {
@@ -17,6 +18,7 @@ interface TraceLineProps {
   readonly color: string;
   /** Width in CSS pixels (WebGL ignores lineWidth, so this is drawn with LineMaterial). */
   readonly width: number;
+  /** How much of the colour shows over the background; drawn opaque (see lineColor.ts). */
   readonly opacity?: number;
   readonly visible?: boolean;
 }
@@ -39,21 +41,17 @@ export function TraceLine({
   latestFill.current = fill;
   const { line, points } = useMemo(() => {
     const geometry = new FlatSegmentsGeometry(Math.max(capacity - 1, 0));
-    const material = new LineMaterial({
-      linewidth: width,
-      transparent: opacity < 1,
-      opacity,
-      depthWrite: opacity >= 1,
-    });
+    // Opaque, in the colour it would show over the background (lineColor.ts).
+    const material = new LineMaterial({ linewidth: width });
     const created = new FlatLine(geometry, material);
     created.frustumCulled = false; // its positions are quad corners, not the curve's extent
     return { line: created, points: new Float32Array(capacity * 3) };
-  }, [capacity, width, opacity]);
+  }, [capacity, width]);
 
   useEffect(() => {
-    line.material.color.set(color);
+    overBackground(color, opacity, line.material.color);
     invalidate();
-  }, [line, color, invalidate]);
+  }, [line, color, opacity, invalidate]);
 
   useEffect(
     () => () => {
