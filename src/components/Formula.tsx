@@ -80,8 +80,8 @@ export function Formula({ tex, display = false, cite, wrap = false }: FormulaPro
     };
   }, []);
   const steady = useSteadyTex(tex);
-  // Typeset again only when the TeX changes, not whenever a parent renders.
   const breaks = display && wrap;
+  // Typeset again only when the TeX changes, not whenever a parent renders.
   const html = useMemo(
     () =>
       katex?.renderToString(breaks ? `\\displaystyle ${steady}` : steady, {
