@@ -40,12 +40,12 @@ export function loadChapter(id: ChapterId): Promise<Chapter> {
   return promise;
 }
 
-/** The chapters in the article's order, with the dictionary key of each title. */
 /** The message key of a chapter's title, known before its code has loaded. */
 export function chapterTitle(id: ChapterId): MessageKey {
   return `chapter.${id}.title` as MessageKey;
 }
 
+/** The chapters in the article's order, with the dictionary key of each title. */
 export const CHAPTER_LIST: readonly { readonly id: ChapterId; readonly title: MessageKey }[] =
   CHAPTER_IDS.map((id) => ({ id, title: chapterTitle(id) }));
 

@@ -72,7 +72,7 @@ function ArticleRecap({ onGo }: { readonly onGo: (id: ChapterId) => void }) {
         {RECAP.map(({ id, text }) => (
           <li key={id}>
             <p>{t(text)}</p>
-            <button type="button" data-testid={`recap-${id}`} onClick={() => onGo(id)}>
+            <button type="button" onClick={() => onGo(id)}>
               {t(chapterTitle(id))} →
             </button>
           </li>
@@ -96,7 +96,6 @@ function PagerButton({ way, to, onGo, children }: PagerButtonProps) {
     <button
       type="button"
       className={`pager-${way}`}
-      data-testid={`pager-${way}`}
       onClick={() => onGo(to)}
       onPointerEnter={preload}
       onFocus={preload}

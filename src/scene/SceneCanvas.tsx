@@ -158,7 +158,7 @@ function ReadyMarker() {
     const hook = {
       memory: () => ({ ...gl.info.memory }),
       render: () => ({ ...gl.info.render }),
-      /** The shader programs compiled so far, each named by its material type. */
+      /** The shader programs compiled so far, as `material type:cache key`. */
       programs: () => (gl.info.programs ?? []).map((p) => `${p.name}:${p.cacheKey}`),
       /** The canvas's pixel ratio now (it drops while an angle plays on a slow machine). */
       pixelRatio: () => gl.getPixelRatio(),
