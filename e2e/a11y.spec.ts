@@ -1,5 +1,8 @@
 import AxeBuilder from '@axe-core/playwright';
-import { CHAPTER_IDS } from '../src/state/store';
+import { registry } from '../src/chapters/registry';
+
+const CHAPTER_IDS = registry.ids;
+
 import { expect, gotoApp, test } from './fixtures';
 
 for (const lang of ['en', 'ru'] as const) {

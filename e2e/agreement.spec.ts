@@ -1,3 +1,4 @@
+import { registry } from '../src/chapters/registry';
 import { formatQuat } from '../src/components/format';
 import {
   degToRad,
@@ -9,7 +10,9 @@ import {
   turnQuat,
   vec3,
 } from '../src/quaternion';
-import { CHAPTER_IDS } from '../src/state/store';
+
+const CHAPTER_IDS = registry.ids;
+
 import { expect, gotoApp, test } from './fixtures';
 import { readQuat } from './readouts';
 

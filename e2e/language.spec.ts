@@ -1,6 +1,12 @@
-import { dictionaries, type Lang } from '../src/i18n';
-import { CHAPTER_IDS } from '../src/state/store';
+import { registry } from '../src/chapters/registry';
+import type { Lang } from '../src/i18n';
+import { allMessages } from '../tests/messages';
+
+const CHAPTER_IDS = registry.ids;
+
 import { expect, gotoApp, test } from './fixtures';
+
+const dictionaries = await allMessages();
 
 const { en, ru } = dictionaries;
 

@@ -1,6 +1,12 @@
-import { dictionaries, LANGS } from '../src/i18n';
-import { CHAPTER_IDS } from '../src/state/store';
+import { registry } from '../src/chapters/registry';
+import { LANGS } from '../src/i18n';
+import { allMessages } from '../tests/messages';
+
+const CHAPTER_IDS = registry.ids;
+
 import { expect, gotoApp, test } from './fixtures';
+
+const dictionaries = await allMessages();
 
 // The issue's "done when": a student who has never met quaternions starts at complex numbers and
 // reaches q p q⁻¹ through the chapters, in either language, then on to the last chapter.
@@ -29,7 +35,7 @@ for (const lang of LANGS) {
       await expect(panel, id).not.toContainText(/NaN|undefined|Infinity/);
     }
     await expect(next).toHaveCount(0);
-    const beforeLast = CHAPTER_IDS[CHAPTER_IDS.length - 2] ?? CHAPTER_IDS[0];
+    const beforeLast = CHAPTER_IDS[CHAPTER_IDS.length - 2] ?? 'complex';
     await previous.click();
     await expect(title).toContainText(words[`chapter.${beforeLast}.title`]);
     await expect(page).toHaveURL(new RegExp(`[?&]ch=${beforeLast}(&|$)`));

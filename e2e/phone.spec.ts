@@ -1,4 +1,7 @@
-import { CHAPTER_IDS } from '../src/state/store';
+import { registry } from '../src/chapters/registry';
+
+const CHAPTER_IDS = registry.ids;
+
 import { expect, gotoApp, test } from './fixtures';
 
 test.use({

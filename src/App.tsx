@@ -1,8 +1,10 @@
 import { lazy, Suspense, useCallback, useEffect, useRef, useState } from 'react';
-import { chapterTitle, useChapter } from './chapters/registry';
+import { registry } from './chapters/registry';
+import { useChapter } from './chapters/useChapter';
 import { ChapterNav } from './components/ChapterNav';
 import { ChapterPager } from './components/ChapterPager';
 import { ErrorBoundary } from './components/ErrorBoundary';
+import type { FlatSceneSpec } from './components/flatPicture';
 import { LanguageSwitch } from './components/LanguageSwitch';
 import { PresenterBar } from './components/PresenterBar';
 import { ShareMenu } from './components/ShareMenu';
@@ -12,8 +14,9 @@ import { StatusNotice } from './components/StatusNotice';
 import { UrlNotice } from './components/UrlNotice';
 import { useShortcuts } from './components/useShortcuts';
 import { useT } from './components/useT';
+import type { ChapterId } from './state/chapters';
 import { usePresenter } from './state/presenter';
-import { type ChapterId, useStore } from './state/store';
+import { useStore } from './state/store';
 
 /**
  * Said in place of the 3D picture when WebGL cannot start; the panel still teaches. Shown by the
@@ -23,11 +26,11 @@ import { type ChapterId, useStore } from './state/store';
  */
 /** The 2+2 planes, for a browser without WebGL: loaded only when it is needed. */
 const PlanesFigure = lazy(() =>
-  Promise.all([
-    import('./chapters/planes/PlanesFigure'),
-    import('./chapters/planes/planes.css'),
-  ]).then(([m]) => ({ default: m.PlanesFigure })),
+  registry.loadPlanesFigure().then((Figure) => ({ default: Figure ?? (() => null) })),
 );
+
+/** Starts loading a chapter's code before it is chosen; a failure is said when it is shown. */
+const preload = (id: ChapterId) => void registry.load(id).catch(() => {});
 
 /**
  * What the figure shows when WebGL cannot start: a message, the same picture drawn flat in
@@ -39,7 +42,11 @@ function NoWebGL({
   chapter,
 }: {
   readonly markReady?: boolean;
-  readonly chapter?: { readonly id: ChapterId; readonly alt: string; readonly planes: boolean };
+  readonly chapter?: {
+    readonly flat: FlatSceneSpec | undefined;
+    readonly alt: string;
+    readonly planes: boolean;
+  };
 }) {
   const t = useT();
   useEffect(() => {
@@ -54,7 +61,7 @@ function NoWebGL({
   return (
     <div className="no-webgl-figure">
       {message}
-      <StaticFigure chapter={chapter.id} alt={chapter.alt} />
+      {chapter.flat && <StaticFigure spec={chapter.flat} alt={chapter.alt} />}
       {chapter.planes && (
         <Suspense fallback={null}>
           <PlanesFigure />
@@ -77,7 +84,7 @@ const SceneCanvas = lazy(() =>
 export function App() {
   const t = useT();
   const chapterId = useStore((s) => s.chapter);
-  const { chapter, error: loadError } = useChapter(chapterId);
+  const { chapter, error: loadError } = useChapter(registry, chapterId);
   const embed = useStore((s) => s.embed);
   const embedControls = useStore((s) => s.embedControls);
   const locked = useStore((s) => s.locked);
@@ -97,7 +104,7 @@ export function App() {
   );
 
   // The browser's tab and history say the chapter and the app, in the reader's language.
-  const pageTitle = `${t(chapterTitle(chapterId))} — ${t('app.title')}`;
+  const pageTitle = `${t(registry.title(chapterId))} — ${t('app.title')}`;
   useEffect(() => {
     document.title = pageTitle;
   }, [pageTitle]);
@@ -131,10 +138,10 @@ export function App() {
             </button>
             <LanguageSwitch />
           </div>
-          <ChapterNav />
+          <ChapterNav chapters={registry.list} preload={preload} />
         </header>
       )}
-      {embed && <h1 className="visually-hidden">{t(chapterTitle(chapterId))}</h1>}
+      {embed && <h1 className="visually-hidden">{t(registry.title(chapterId))}</h1>}
       <UrlNotice />
       <StatusNotice />
       <PresenterBar />
@@ -149,7 +156,7 @@ export function App() {
               fallback={() => (
                 <NoWebGL
                   chapter={{
-                    id: chapterId,
+                    flat: registry.flat(chapterId),
                     alt: chapter ? t(chapter.sceneAlt) : t('app.loading'),
                     planes: !chapter?.Figure,
                   }}
@@ -195,7 +202,8 @@ export function App() {
             {chapter && (
               <ErrorBoundary key={chapter.id} fallback={chapterFailed}>
                 <h2 id="chapter-title" tabIndex={-1}>
-                  {t(chapter.title)} <span className="cite">{t(chapter.cite)}</span>
+                  {t(registry.title(chapter.id))}{' '}
+                  <span className="cite">{t(registry.cite(chapter.id))}</span>
                 </h2>
                 <fieldset className="controls" disabled={locked} aria-label={t('app.controls')}>
                   {locked && <p className="hint">{t('app.locked')}</p>}
@@ -209,7 +217,13 @@ export function App() {
                     <section aria-label={t('app.explanation')}>
                       <chapter.Text />
                     </section>
-                    <ChapterPager chapter={chapter.id} />
+                    <ChapterPager
+                      chapter={chapter.id}
+                      {...registry.neighbours(chapter.id)}
+                      recap={registry.pathEnd === chapter.id}
+                      titleOf={registry.title}
+                      preload={preload}
+                    />
                   </>
                 )}
               </ErrorBoundary>

@@ -1,7 +1,8 @@
 import { StrictMode } from 'react';
 import { createRoot } from 'react-dom/client';
 import { App } from './App';
-import { loadChapter } from './chapters/registry';
+import { registry } from './chapters/registry';
+import { loadLanguage } from './i18n';
 import { registerOffline } from './offline';
 import { usePageStatus } from './state/status';
 import { useStore } from './state/store';
@@ -11,13 +12,17 @@ import './styles.css';
 startUrlSync();
 // The linked chapter's code starts loading now, while React sets the page up, rather than
 // after its first render. A failure is said by the chapter's own slot (useChapter).
-loadChapter(useStore.getState().chapter).catch(() => {});
+registry.load(useStore.getState().chapter).catch(() => {});
 registerOffline(() => usePageStatus.setState({ updateReady: true }));
 
 const root = document.getElementById('root');
 if (!root) throw new Error('index.html has no #root element');
-createRoot(root).render(
-  <StrictMode>
-    <App />
-  </StrictMode>,
-);
+const render = () =>
+  createRoot(root).render(
+    <StrictMode>
+      <App />
+    </StrictMode>,
+  );
+// The page's first language is drawn with its own texts, not English first. If they cannot be
+// loaded, the page still starts: every text falls back to English.
+loadLanguage(useStore.getState().lang).then(render, render);

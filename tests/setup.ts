@@ -3,3 +3,7 @@ import { expect } from 'vitest';
 import { quaternionMatchers } from './matchers';
 
 expect.extend(quaternionMatchers);
+
+// The state layer reads chapter ids from the registry, which installs them when it loads (as
+// the page does): every test sees the page's chapters.
+import '../src/chapters/registry';

@@ -1,82 +1,45 @@
 /**
- * The chapters, loaded on demand: each chapter's code is its own chunk, fetched the first time
- * it is shown, so the first load carries one chapter, not eleven. Titles are known at once: they
- * live in the dictionaries under `chapter.<id>.title`.
+ * The one ordered list of chapters. Everything the page knows about its chapters is built from
+ * it: the chapter ids, the titles in the dictionaries, the navigation, the pager and where the
+ * recap stands, the chapters' code and texts (each loaded the first time it is shown), and the
+ * picture drawn without WebGL. Adding a chapter is one folder and one line in CHAPTERS.
  */
-import { useEffect, useState } from 'react';
-import type { MessageKey } from '../i18n';
-import { CHAPTER_IDS, type ChapterId } from '../state/store';
-import type { Chapter } from './types';
+import algebra from './algebra';
+import { buildRegistry } from './buildRegistry';
+import complex from './complex';
+import example from './example';
+import frames from './frames';
+import left from './left';
+import matrices from './matrices';
+import planes from './planes';
+import reciprocity from './reciprocity';
+import right from './right';
+import rotation from './rotation';
+import unit from './unit';
 
-const LOADERS: { readonly [K in ChapterId]: () => Promise<Chapter> } = {
-  complex: () => import('./complex').then((m) => m.complexChapter),
-  algebra: () => import('./algebra').then((m) => m.algebraChapter),
-  left: () => import('./left').then((m) => m.leftChapter),
-  right: () => import('./right').then((m) => m.rightChapter),
-  reciprocity: () => import('./reciprocity').then((m) => m.reciprocityChapter),
-  frames: () => import('./frames').then((m) => m.framesChapter),
-  planes: () => import('./planes').then((m) => m.planesChapter),
-  rotation: () => import('./rotation').then((m) => m.rotationChapter),
-  unit: () => import('./unit').then((m) => m.unitChapter),
-  matrices: () => import('./matrices').then((m) => m.matricesChapter),
-  example: () => import('./example').then((m) => m.exampleChapter),
-};
+/** The chapters in the article's order. */
+export const CHAPTERS = [
+  complex,
+  algebra,
+  left,
+  right,
+  reciprocity,
+  frames,
+  planes,
+  rotation,
+  unit,
+  matrices,
+  example,
+] as const;
 
-const loaded = new Map<ChapterId, Chapter>();
-const loading = new Map<ChapterId, Promise<Chapter>>();
+type RegisteredId = (typeof CHAPTERS)[number]['id'];
 
-/** Loads a chapter's module (once). */
-export function loadChapter(id: ChapterId): Promise<Chapter> {
-  let promise = loading.get(id);
-  if (!promise) {
-    promise = LOADERS[id]().then((chapter) => {
-      loaded.set(id, chapter);
-      return chapter;
-    });
-    // A failed load (offline before it was cached) may be tried again.
-    promise.catch(() => loading.delete(id));
-    loading.set(id, promise);
-  }
-  return promise;
+declare module '../state/chapters' {
+  interface KnownChapters extends Record<RegisteredId, true> {}
 }
-
-/** The message key of a chapter's title, known before its code has loaded. */
-export function chapterTitle(id: ChapterId): MessageKey {
-  return `chapter.${id}.title` as MessageKey;
-}
-
-/** The chapters in the article's order, with the dictionary key of each title. */
-export const CHAPTER_LIST: readonly { readonly id: ChapterId; readonly title: MessageKey }[] =
-  CHAPTER_IDS.map((id) => ({ id, title: chapterTitle(id) }));
 
 /**
- * The chapter to show for `id`: the loaded module, or, while it loads, the chapter shown before
- * (so the canvas and the panel never blank out), or null at the very start.
+ * The page's chapters. A bare link opens on left multiplication. The 2+2 planes lend their
+ * figure to chapters that have none of their own when WebGL cannot start.
  */
-export function useChapter(id: ChapterId): { chapter: Chapter | null; error: Error | null } {
-  const [state, setState] = useState<{ chapter: Chapter | null; error: Error | null }>(() => ({
-    chapter: loaded.get(id) ?? null,
-    error: null,
-  }));
-  useEffect(() => {
-    let live = true;
-    const ready = loaded.get(id);
-    if (ready) {
-      setState({ chapter: ready, error: null });
-      return;
-    }
-    loadChapter(id).then(
-      (chapter) => live && setState({ chapter, error: null }),
-      (error: unknown) =>
-        live &&
-        setState((s) => ({
-          ...s,
-          error: error instanceof Error ? error : new Error(String(error)),
-        })),
-    );
-    return () => {
-      live = false;
-    };
-  }, [id]);
-  return state;
-}
+export const registry = buildRegistry(CHAPTERS, { start: 'left', planesFigure: 'planes' });

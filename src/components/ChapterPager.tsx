@@ -1,7 +1,8 @@
 import { type ReactNode, useEffect } from 'react';
-import { CHAPTER_LIST, chapterTitle, loadChapter } from '../chapters/registry';
 import type { MessageKey } from '../i18n';
-import { type ChapterId, setChapter } from '../state/store';
+import type { ChapterId } from '../state/chapters';
+import { setChapter } from '../state/store';
+import type { ChapterLink } from './ChapterNav';
 import { useT } from './useT';
 
 /** The chapter a pager button was pressed for, until that chapter has been drawn. */
@@ -13,11 +14,26 @@ let arriving: ChapterId | null = null;
  * the panel is back at its top and the new chapter's title has the focus, so a keyboard or
  * screen-reader user starts reading there.
  */
-export function ChapterPager({ chapter }: { readonly chapter: ChapterId }) {
+interface ChapterPagerProps {
+  /** The chapter this pager ends. */
+  readonly chapter: ChapterId;
+  readonly previous?: ChapterLink | undefined;
+  readonly next?: ChapterLink | undefined;
+  /** The article's recap (§8) comes first: this chapter ends the reading path. */
+  readonly recap: boolean;
+  readonly titleOf: (id: ChapterId) => MessageKey;
+  readonly preload: (id: ChapterId) => void;
+}
+
+export function ChapterPager({
+  chapter,
+  previous,
+  next,
+  recap,
+  titleOf,
+  preload,
+}: ChapterPagerProps) {
   const t = useT();
-  const i = CHAPTER_LIST.findIndex((c) => c.id === chapter);
-  const previous = i > 0 ? CHAPTER_LIST[i - 1] : undefined;
-  const next = i >= 0 && i < CHAPTER_LIST.length - 1 ? CHAPTER_LIST[i + 1] : undefined;
   // Runs when the chapter this pager belongs to is drawn, title and all.
   useEffect(() => {
     if (arriving !== chapter) return;
@@ -32,16 +48,16 @@ export function ChapterPager({ chapter }: { readonly chapter: ChapterId }) {
   };
   return (
     <>
-      {!next && <ArticleRecap onGo={go} />}
+      {recap && <ArticleRecap onGo={go} titleOf={titleOf} />}
       <nav className="chapter-pager" aria-label={t('app.pager')}>
         {previous && (
-          <PagerButton way="previous" to={previous.id} onGo={go}>
+          <PagerButton way="previous" to={previous.id} onGo={go} preload={preload}>
             <span className="pager-direction">{t('app.previousChapter')}</span>
             <span className="pager-title">← {t(previous.title)}</span>
           </PagerButton>
         )}
         {next && (
-          <PagerButton way="next" to={next.id} onGo={go}>
+          <PagerButton way="next" to={next.id} onGo={go} preload={preload}>
             <span className="pager-direction">{t('app.nextChapter')}</span>
             <span className="pager-title">{t(next.title)} →</span>
           </PagerButton>
@@ -60,7 +76,13 @@ const RECAP: readonly { readonly id: ChapterId; readonly text: MessageKey }[] = 
 ];
 
 /** At the end of the last chapter: what to take away, and the way back to each idea. */
-function ArticleRecap({ onGo }: { readonly onGo: (id: ChapterId) => void }) {
+function ArticleRecap({
+  onGo,
+  titleOf,
+}: {
+  readonly onGo: (id: ChapterId) => void;
+  readonly titleOf: (id: ChapterId) => MessageKey;
+}) {
   const t = useT();
   return (
     <section className="recap" aria-labelledby="recap-title">
@@ -73,7 +95,7 @@ function ArticleRecap({ onGo }: { readonly onGo: (id: ChapterId) => void }) {
           <li key={id}>
             <p>{t(text)}</p>
             <button type="button" onClick={() => onGo(id)}>
-              {t(chapterTitle(id))} →
+              {t(titleOf(id))} →
             </button>
           </li>
         ))}
@@ -86,19 +108,19 @@ interface PagerButtonProps {
   readonly way: 'previous' | 'next';
   readonly to: ChapterId;
   readonly onGo: (id: ChapterId) => void;
+  readonly preload: (id: ChapterId) => void;
   readonly children: ReactNode;
 }
 
 /** One way on; its chapter starts loading when the pointer or the focus reaches it. */
-function PagerButton({ way, to, onGo, children }: PagerButtonProps) {
-  const preload = () => void loadChapter(to).catch(() => {});
+function PagerButton({ way, to, onGo, preload, children }: PagerButtonProps) {
   return (
     <button
       type="button"
       className={`pager-${way}`}
       onClick={() => onGo(to)}
-      onPointerEnter={preload}
-      onFocus={preload}
+      onPointerEnter={() => preload(to)}
+      onFocus={() => preload(to)}
     >
       {children}
     </button>

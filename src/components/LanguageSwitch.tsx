@@ -1,5 +1,6 @@
 import { LANGS, type Lang } from '../i18n';
-import { setLang, useStore } from '../state/store';
+import { chooseLanguage } from '../state/language';
+import { useStore } from '../state/store';
 import { useT } from './useT';
 
 const NAMES: { readonly [L in Lang]: string } = { en: 'English', ru: 'Русский' };
@@ -17,7 +18,7 @@ export function LanguageSwitch() {
           type="button"
           lang={code}
           aria-pressed={code === lang}
-          onClick={() => setLang(code)}
+          onClick={() => void chooseLanguage(code).catch(() => {})}
         >
           {NAMES[code]}
         </button>

@@ -1,8 +1,7 @@
 import { PALETTE } from '../scene/palette';
 import { useCalm } from '../state/calm';
 import { selectDerived } from '../state/derived';
-import type { ChapterId } from '../state/store';
-import { type FlatPoint, flatPicture } from './flatPicture';
+import { type FlatPoint, type FlatSceneSpec, flatPicture } from './flatPicture';
 import { useT } from './useT';
 
 /** Half-width of the drawing, in units of space. */
@@ -32,16 +31,17 @@ function ArrowHead({ tip, colour }: { readonly tip: FlatPoint; readonly colour: 
  * every control, like the 3D scene.
  */
 export function StaticFigure({
-  chapter,
+  spec,
   alt,
 }: {
-  readonly chapter: ChapterId;
+  /** What the chapter's scene shows, as its manifest declares it. */
+  readonly spec: FlatSceneSpec;
   /** What the 3D scene would show, in words. */
   readonly alt: string;
 }) {
   const t = useT();
   const s = useCalm();
-  const picture = flatPicture(chapter, selectDerived(s));
+  const picture = flatPicture(spec, selectDerived(s));
   const missing = picture.arrows.filter((a) => !a.drawn).map((a) => a.name);
   return (
     <figure className="static-figure">

@@ -16,7 +16,6 @@ import {
   type Vec3,
   vec3,
 } from '../quaternion';
-import type { ChapterId } from '../state/store';
 
 /** Where the 3D scene's camera starts (SceneCanvas), looking at the origin with z up. */
 export const START_CAMERA: Vec3 = vec3(3.1, -3.9, 2.4);
@@ -86,11 +85,29 @@ function arrow(view: FlatView, role: FlatRole, name: string, q: Quat): FlatArrow
   return { role, name, tip: project(view, v), drawn: Math.hypot(v.x, v.y, v.z) > 1e-9 };
 }
 
+/** The traces a chapter's flat picture can draw: the full turn of each. */
+export type FlatTrace = 'left' | 'right' | 'conjugation';
+
+/** What a chapter's 3D scene looks like drawn flat: which product it shows, and its traces. */
+export interface FlatSceneSpec {
+  readonly product: 'qp' | 'qpq⁻¹';
+  readonly traces: readonly FlatTrace[];
+}
+
 /** The flat picture of a chapter's 3D scene for the current q and p. */
-export function flatPicture(chapter: ChapterId, d: Derived, view = flatView()): FlatPicture {
+export function flatPicture(spec: FlatSceneSpec, d: Derived, view = flatView()): FlatPicture {
   const turn = (fill: (out: Float64Array) => Float64Array) => curve(view, fill);
-  const left = () => turn((o) => leftActionTraceInto(o, d.n, d.p, -Math.PI, Math.PI, SAMPLES));
-  const right = () => turn((o) => rightActionTraceInto(o, d.q, d.m, -Math.PI, Math.PI, SAMPLES));
+  const trace = (kind: FlatTrace) => {
+    switch (kind) {
+      case 'left':
+        return turn((o) => leftActionTraceInto(o, d.n, d.p, -Math.PI, Math.PI, SAMPLES));
+      case 'right':
+        return turn((o) => rightActionTraceInto(o, d.q, d.m, -Math.PI, Math.PI, SAMPLES));
+      case 'conjugation':
+        // q p q⁻¹ turns vec p by 2φ about n: half a turn of φ is a whole circle.
+        return turn((o) => conjugationTraceInto(o, d.n, d.p, -Math.PI / 2, Math.PI / 2, SAMPLES));
+    }
+  };
   const axes = (['x', 'y', 'z'] as const).map((name) => ({
     name,
     tip: project(
@@ -102,22 +119,14 @@ export function flatPicture(chapter: ChapterId, d: Derived, view = flatView()): 
       ),
     ),
   }));
-  const rotation = chapter === 'rotation';
-  const factors = [arrow(view, 'q', 'q', d.q), arrow(view, 'p', 'p', d.p)];
-  // q p q⁻¹: vec p turned by 2φ about n; its tip runs on a circle (half a turn of φ is a full one).
-  const conjugation = () =>
-    turn((o) => conjugationTraceInto(o, d.n, d.p, -Math.PI / 2, Math.PI / 2, SAMPLES));
+  const product = spec.product === 'qp' ? d.qp : d.qpqInv;
   return {
     axes,
-    arrows: rotation
-      ? [...factors, arrow(view, 'product', 'qpq⁻¹', d.qpqInv)]
-      : [...factors, arrow(view, 'product', 'qp', d.qp)],
-    traces: rotation
-      ? [conjugation()]
-      : chapter === 'right'
-        ? [right()]
-        : chapter === 'reciprocity'
-          ? [left(), right()]
-          : [left()],
+    arrows: [
+      arrow(view, 'q', 'q', d.q),
+      arrow(view, 'p', 'p', d.p),
+      arrow(view, 'product', spec.product, product),
+    ],
+    traces: spec.traces.map(trace),
   };
 }

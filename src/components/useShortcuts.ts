@@ -1,14 +1,14 @@
 import { useEffect } from 'react';
 import { degToRad } from '../quaternion';
 import { resetView } from '../scene/view';
+import { chapterIds } from '../state/chapters';
+import { chooseLanguage } from '../state/language';
 import { nextStep, previousStep, setPresenting, usePresenter } from '../state/presenter';
 import {
-  CHAPTER_IDS,
   clearTraces,
   resetChoices,
   setAngle,
   setChapter,
-  setLang,
   setPlaying,
   useStore,
 } from '../state/store';
@@ -70,8 +70,9 @@ export function useShortcuts(openHelp: () => void, mainAngle: 'phi' | 'theta'): 
           case ']':
           case '[': {
             if (s.embed) return false;
-            const i = CHAPTER_IDS.indexOf(s.chapter) + (event.key === ']' ? 1 : -1);
-            const next = CHAPTER_IDS[(i + CHAPTER_IDS.length) % CHAPTER_IDS.length];
+            const i = chapterIds().indexOf(s.chapter) + (event.key === ']' ? 1 : -1);
+            const ids = chapterIds();
+            const next = ids[(i + ids.length) % ids.length];
             if (next) setChapter(next);
             return true;
           }
@@ -90,7 +91,7 @@ export function useShortcuts(openHelp: () => void, mainAngle: 'phi' | 'theta'): 
             return true;
           case 'l':
           case 'L':
-            setLang(s.lang === 'en' ? 'ru' : 'en');
+            void chooseLanguage(s.lang === 'en' ? 'ru' : 'en').catch(() => {});
             return true;
           case 'p':
           case 'P':

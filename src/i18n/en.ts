@@ -159,6 +159,8 @@ export const commonEn = {
   'readout.p': 'p = cos θ + m sin θ',
   'readout.qp': 'qp',
   'readout.angles': 'quaternion angle φ = {phi}; rotation angle 2φ = {twoPhi}',
+  'readout.anglesTheta': 'quaternion angle θ = {theta}; rotation angle 2θ = {twoTheta}',
+  'object.cylinderM': 'cylinder about m',
 } as const;
 
 export type CommonKey = keyof typeof commonEn;

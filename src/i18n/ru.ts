@@ -160,4 +160,6 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'readout.p': 'p = cos θ + m sin θ',
   'readout.qp': 'qp',
   'readout.angles': 'угол кватерниона φ = {phi}; угол поворота 2φ = {twoPhi}',
+  'readout.anglesTheta': 'угол кватерниона θ = {theta}; угол поворота 2θ = {twoTheta}',
+  'object.cylinderM': 'цилиндр вокруг m',
 };

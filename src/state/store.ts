@@ -14,6 +14,7 @@ import {
   type Vec3,
   wrapAngle,
 } from '../quaternion';
+import { type ChapterId, startChapter } from './chapters';
 import {
   DEFAULT_M,
   DEFAULT_N,
@@ -27,21 +28,7 @@ import {
 } from './defaults';
 import { checkAxis } from './inputs';
 
-/** The chapters, in the article's order. */
-export const CHAPTER_IDS = [
-  'complex',
-  'algebra',
-  'left',
-  'right',
-  'reciprocity',
-  'frames',
-  'planes',
-  'rotation',
-  'unit',
-  'matrices',
-  'example',
-] as const;
-export type ChapterId = (typeof CHAPTER_IDS)[number];
+export type { ChapterId } from './chapters';
 
 /** Objects a person can show or hide. Each chapter offers the ones it draws. */
 export const TOGGLE_IDS = [
@@ -185,7 +172,7 @@ export const DEFAULT_COMPLEX_VIEW: ComplexViewChoices = {
 
 export function defaultChoices(lang: Lang): Choices {
   return {
-    chapter: 'left',
+    chapter: startChapter(),
     lang,
     n: DEFAULT_N,
     phi: DEFAULT_PHI,

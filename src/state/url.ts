@@ -12,13 +12,13 @@ import {
   type Vec3,
   wrapAngle,
 } from '../quaternion';
+import { isChapterId } from './chapters';
 import { MAX_SPEED, MIN_SPEED } from './defaults';
 import { parseAxis, parseNumber } from './inputs';
 import {
   ALGEBRA_VIEWS,
   ANGLE_IDS,
   type AngleId,
-  CHAPTER_IDS,
   type Choices,
   COMPLEX_EXTENTS,
   DEFAULT_ALGEBRA,
@@ -146,7 +146,7 @@ function readToggles(raw: string, apply: (v: Values, ids: ToggleId[]) => void): 
 const READERS = {
   v: (raw: string) => (raw === URL_VERSION ? ok(() => {}) : bad('url.unknownVersion')),
   ch: (raw: string) =>
-    oneOf(CHAPTER_IDS, raw) ? ok((v) => (v.chapter = raw)) : bad('url.unknownChapter'),
+    isChapterId(raw) ? ok((v) => (v.chapter = raw)) : bad('url.unknownChapter'),
   lang: (raw: string) => (isLang(raw) ? ok((v) => (v.lang = raw)) : bad('url.unknownLanguage')),
   phi: (raw: string) => readAngle(raw, (v, rad) => (v.phi = rad)),
   n: (raw: string) => readAxis(raw, (v, axis) => (v.n = axis)),

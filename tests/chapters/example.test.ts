@@ -1,10 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import { formatFull, formatPure, texPure } from '../../src/chapters/example/exampleFormat';
 import { setExampleAngle } from '../../src/chapters/example/exampleState';
-import { exampleTexts } from '../../src/chapters/example/texts';
+import { texts as exampleEn } from '../../src/chapters/example/texts.en';
+import { texts as exampleRu } from '../../src/chapters/example/texts.ru';
 import { formatSci, texSci } from '../../src/chapters/matrices/formatSci';
 import { quat, WORKED_EXAMPLE, workedExample } from '../../src/quaternion';
 import { useStore } from '../../src/state/store';
+
+const exampleTexts = { en: exampleEn, ru: exampleRu };
 
 const MINUS = '\u2212';
 

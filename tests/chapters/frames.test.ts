@@ -16,7 +16,8 @@ import {
 } from '../../src/chapters/frames/framesModel';
 import { texProductForm, texTurnsSoFar } from '../../src/chapters/frames/framesTex';
 import { TurnListView } from '../../src/chapters/frames/TurnList';
-import { framesTexts } from '../../src/chapters/frames/texts';
+import { texts as framesEn } from '../../src/chapters/frames/texts.en';
+import { texts as framesRu } from '../../src/chapters/frames/texts.ru';
 import { texQuat } from '../../src/components/tex';
 import {
   degToRad,
@@ -34,6 +35,8 @@ import {
   useStore,
 } from '../../src/state/store';
 import { angle, PROPERTY_RUNS, unitVec3 } from '../arbitraries';
+
+const framesTexts = { en: framesEn, ru: framesRu };
 
 beforeEach(() => {
   applyChoices({ ...defaultChoices('en'), chapter: 'frames' });

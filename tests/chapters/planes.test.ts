@@ -5,7 +5,8 @@ import { beforeEach, describe, expect, it } from 'vitest';
 import { PlanePanel } from '../../src/chapters/planes/PlanePanel';
 import { PLANE_IDS, planesView, turnedByPhi } from '../../src/chapters/planes/planesModel';
 import { texPolarForm, texTurns } from '../../src/chapters/planes/planesTex';
-import { planesTexts } from '../../src/chapters/planes/texts';
+import { texts as planesEn } from '../../src/chapters/planes/texts.en';
+import { texts as planesRu } from '../../src/chapters/planes/texts.ru';
 import {
   argComplex,
   complex,
@@ -24,6 +25,8 @@ import {
   useStore,
 } from '../../src/state/store';
 import { angle, PROPERTY_RUNS, unitVec3 } from '../arbitraries';
+
+const planesTexts = { en: planesEn, ru: planesRu };
 
 beforeEach(() => applyChoices({ ...defaultChoices('en'), chapter: 'planes' }));
 

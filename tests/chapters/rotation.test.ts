@@ -11,7 +11,8 @@ import {
   shownInStep,
   TURN_IN_PHI,
 } from '../../src/chapters/rotation/model';
-import { rotationTexts } from '../../src/chapters/rotation/texts';
+import { texts as rotationEn } from '../../src/chapters/rotation/texts.en';
+import { texts as rotationRu } from '../../src/chapters/rotation/texts.ru';
 import {
   CIRCLE_CAPACITY,
   fillCircleTrace,
@@ -38,6 +39,8 @@ import {
   wrapAngle,
 } from '../../src/quaternion';
 import { angle, nonZeroVec3, PROPERTY_RUNS } from '../arbitraries';
+
+const rotationTexts = { en: rotationEn, ru: rotationRu };
 
 const params: fc.Arbitrary<GeometryParams> = fc.record({
   n: nonZeroVec3,

@@ -2,7 +2,8 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { negationFormulas, unitFormulas } from '../../src/chapters/unit/formulas';
 import { signText, unitView } from '../../src/chapters/unit/model';
-import { unitTexts } from '../../src/chapters/unit/texts';
+import { texts as unitEn } from '../../src/chapters/unit/texts.en';
+import { texts as unitRu } from '../../src/chapters/unit/texts.ru';
 import { texQuat } from '../../src/components/tex';
 import {
   applyMatrix3,
@@ -17,6 +18,8 @@ import {
   vectorPart,
 } from '../../src/quaternion';
 import { angle, nonZeroVec3, PROPERTY_RUNS } from '../arbitraries';
+
+const unitTexts = { en: unitEn, ru: unitRu };
 
 const params: fc.Arbitrary<GeometryParams> = fc.record({
   n: nonZeroVec3,

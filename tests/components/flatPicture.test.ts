@@ -1,6 +1,15 @@
 import { describe, expect, it } from 'vitest';
+import { registry } from '../../src/chapters/registry';
 import { flatPicture, flatView, project, START_CAMERA } from '../../src/components/flatPicture';
 import { cross, degToRad, derive, dot, normalizeVec3, scale, vec3 } from '../../src/quaternion';
+import type { ChapterId } from '../../src/state/chapters';
+
+/** The flat picture as the chapter's manifest declares it. */
+function flatOf(id: ChapterId) {
+  const spec = registry.flat(id);
+  if (!spec) throw new Error(`${id} declares no flat picture`);
+  return spec;
+}
 
 const d = derive({
   n: normalizeVec3(vec3(-1, 1, 1)),
@@ -41,7 +50,7 @@ describe('flatView', () => {
 
 describe('flatPicture', () => {
   it('draws q, p and qp where the core puts them, and qp on the trace of φ', () => {
-    const pic = flatPicture('left', d);
+    const pic = flatPicture(flatOf('left'), d);
     const view = flatView();
     const [q, p, qp] = pic.arrows;
     expect(q?.tip).toEqual(project(view, vec3(d.q.x, d.q.y, d.q.z)));
@@ -55,20 +64,20 @@ describe('flatPicture', () => {
   });
 
   it('shows the trace of θ in the right chapter and both in reciprocity', () => {
-    const right = flatPicture('right', d);
+    const right = flatPicture(flatOf('right'), d);
     expect(right.traces).toHaveLength(1);
     const qp = right.arrows[2]?.tip ?? { x: 9, y: 9 };
     const q = right.arrows[0]?.tip ?? { x: 9, y: 9 };
     expect(nearest(right.traces[0] ?? [], qp)).toBeLessThan(0.05);
     // At θ = 0 the product is q.
     expect(nearest(right.traces[0] ?? [], q)).toBeLessThan(0.05);
-    const both = flatPicture('reciprocity', d);
+    const both = flatPicture(flatOf('reciprocity'), d);
     expect(both.traces).toHaveLength(2);
     for (const trace of both.traces) expect(nearest(trace, qp)).toBeLessThan(0.05);
   });
 
   it('draws q p q⁻¹ on its circle in the rotation chapter', () => {
-    const pic = flatPicture('rotation', d);
+    const pic = flatPicture(flatOf('rotation'), d);
     expect(pic.arrows.map((a) => a.name)).toEqual(['q', 'p', 'qpq⁻¹']);
     const tip = pic.arrows[2]?.tip ?? { x: 9, y: 9 };
     expect(tip).toEqual(project(flatView(), vec3(d.qpqInv.x, d.qpqInv.y, d.qpqInv.z)));
@@ -78,7 +87,7 @@ describe('flatPicture', () => {
 
   it('says a zero vector part is not drawn, and never yields NaN (q = 1, p = −1)', () => {
     const degenerate = derive({ n: vec3(0, 0, 1), phi: 0, m: vec3(1, 0, 0), theta: Math.PI });
-    const pic = flatPicture('left', degenerate);
+    const pic = flatPicture(flatOf('left'), degenerate);
     expect(pic.arrows.map((a) => a.drawn)).toEqual([false, false, false]);
     const numbers = [
       ...pic.arrows.flatMap((a) => [a.tip.x, a.tip.y]),

@@ -1,5 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { browserLang, dictionaries, LANGS, translate } from '../../src/i18n';
+import { browserLang, LANGS, type MessageKey, translate } from '../../src/i18n';
+import { allMessages } from '../messages';
+
+const dictionaries = await allMessages();
 
 const placeholders = (text: string) => [...text.matchAll(/\{(\w+)\}/g)].map((m) => m[1]).sort();
 
@@ -23,10 +26,8 @@ describe('the dictionaries', () => {
 
   it('use the same placeholders for a key in every language', () => {
     for (const key of first?.keys ?? []) {
-      const expected = placeholders(dictionaries.en[key as keyof typeof dictionaries.en]);
-      expect(placeholders(dictionaries.ru[key as keyof typeof dictionaries.ru]), key).toEqual(
-        expected,
-      );
+      const expected = placeholders(dictionaries.en[key as MessageKey]);
+      expect(placeholders(dictionaries.ru[key as MessageKey]), key).toEqual(expected);
     }
   });
 

@@ -1,21 +1,17 @@
-import type { Chapter } from '../types';
-import { AlgebraControls } from './AlgebraControls';
-import { AlgebraReadouts } from './AlgebraReadouts';
-import { AlgebraScene } from './AlgebraScene';
-import { AlgebraText } from './AlgebraText';
-import { UnitTable } from './UnitTable';
-import './algebra.css';
+import { defineChapter } from '../manifest';
 
 /** Algebra (§4–5): the table of i, j, k, the rotated basis, and the product formula (5.2). */
-export const algebraChapter: Chapter = {
+export default defineChapter({
   id: 'algebra',
-  title: 'chapter.algebra.title',
-  short: 'chapter.algebra.short',
-  cite: 'chapter.algebra.cite',
+  meta: {
+    en: { title: 'Algebra', short: 'i, j, k and the product formula', cite: '§4–5, (4.1)–(5.6)' },
+    ru: { title: 'Алгебра', short: 'i, j, k и формула произведения', cite: '§4–5, (4.1)–(5.6)' },
+  },
+  texts: {
+    en: () => import('./texts.en').then((m) => m.texts),
+    ru: () => import('./texts.ru').then((m) => m.texts),
+  },
   sceneAlt: 'chapter.algebra.alt',
-  Scene: AlgebraScene,
-  Figure: UnitTable,
-  Controls: AlgebraControls,
-  Readouts: AlgebraReadouts,
-  Text: AlgebraText,
-};
+  parts: () => import('./parts').then((m) => m.parts),
+  flat: { product: 'qp', traces: ['left'] },
+});

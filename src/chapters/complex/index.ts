@@ -1,19 +1,24 @@
-import type { Chapter } from '../types';
-import { ComplexControls } from './ComplexControls';
-import { ComplexPlane } from './ComplexPlane';
-import { ComplexReadouts } from './ComplexReadouts';
-import { ComplexText } from './ComplexText';
-import './complex.css';
+import { defineChapter } from '../manifest';
 
 /** Complex numbers (§2): a 2D chapter; the product of two points is (r₁r₂, φ₁ + φ₂). */
-export const complexChapter: Chapter = {
+export default defineChapter({
   id: 'complex',
-  title: 'chapter.complex.title',
-  short: 'chapter.complex.short',
-  cite: 'chapter.complex.cite',
+  meta: {
+    en: {
+      title: 'Complex numbers',
+      short: 'multiply two points of the plane',
+      cite: '§2, (2.7)–(2.15)',
+    },
+    ru: {
+      title: 'Комплексные числа',
+      short: 'умножение точек плоскости',
+      cite: '§2, (2.7)–(2.15)',
+    },
+  },
+  texts: {
+    en: () => import('./texts.en').then((m) => m.texts),
+    ru: () => import('./texts.ru').then((m) => m.texts),
+  },
   sceneAlt: 'chapter.complex.alt',
-  Figure: ComplexPlane,
-  Controls: ComplexControls,
-  Readouts: ComplexReadouts,
-  Text: ComplexText,
-};
+  parts: () => import('./parts').then((m) => m.parts),
+});

@@ -1,19 +1,17 @@
-import type { Chapter } from '../types';
-import { ExampleControls } from './ExampleControls';
-import { ExampleReadouts } from './ExampleReadouts';
-import { ExampleSteps } from './ExampleSteps';
-import { ExampleText } from './ExampleText';
-import './example.css';
+import { defineChapter } from '../manifest';
 
 /** Worked example (§7): the article's rotation step by step, and the half-angle note. */
-export const exampleChapter: Chapter = {
+export default defineChapter({
   id: 'example',
-  title: 'chapter.example.title',
-  short: 'chapter.example.short',
-  cite: 'chapter.example.cite',
+  meta: {
+    en: { title: 'Worked example', short: 'the article’s rotation, step by step', cite: '§7' },
+    ru: { title: 'Практический пример', short: 'поворот из статьи по шагам', cite: '§7' },
+  },
+  texts: {
+    en: () => import('./texts.en').then((m) => m.texts),
+    ru: () => import('./texts.ru').then((m) => m.texts),
+  },
   sceneAlt: 'chapter.example.alt',
-  Figure: ExampleSteps,
-  Controls: ExampleControls,
-  Readouts: ExampleReadouts,
-  Text: ExampleText,
-};
+  parts: () => import('./parts').then((m) => m.parts),
+  endsPath: true,
+});

@@ -1,24 +1,28 @@
-import type { Chapter } from '../types';
-import { FramesControls } from './FramesControls';
-import { FramesFigure } from './FramesFigure';
-import { FramesReadouts } from './FramesReadouts';
-import { FramesScene } from './FramesScene';
-import { FramesText } from './FramesText';
-import './frames.css';
+import { defineChapter } from '../manifest';
 
 /**
  * Special frames, §6 (6.9)–(6.18): the article's three turns of space, made one at a time,
  * with the table in which the zeros appear and the simple forms the product takes at the end.
  */
-export const framesChapter: Chapter = {
+export default defineChapter({
   id: 'frames',
-  title: 'chapter.frames.title',
-  short: 'chapter.frames.short',
-  cite: 'chapter.frames.cite',
+  meta: {
+    en: {
+      title: 'Special frames',
+      short: 'three turns that simplify everything',
+      cite: '§6, (6.9)–(6.18)',
+    },
+    ru: {
+      title: 'Специальные системы координат',
+      short: 'три поворота, которые всё упрощают',
+      cite: '§6, (6.9)–(6.18)',
+    },
+  },
+  texts: {
+    en: () => import('./texts.en').then((m) => m.texts),
+    ru: () => import('./texts.ru').then((m) => m.texts),
+  },
   sceneAlt: 'chapter.frames.alt',
-  Scene: FramesScene,
-  Figure: FramesFigure,
-  Controls: FramesControls,
-  Readouts: FramesReadouts,
-  Text: FramesText,
-};
+  parts: () => import('./parts').then((m) => m.parts),
+  flat: { product: 'qp', traces: ['left'] },
+});

@@ -1,18 +1,17 @@
-import type { Chapter } from '../types';
-import { LeftControls } from './LeftPanel';
-import { LeftReadouts } from './LeftReadouts';
-import { LeftScene } from './LeftScene';
-import { LeftText } from './LeftText';
+import { defineChapter } from '../manifest';
 
 /** Left multiplication, §6 (6.16)–(6.18): q acts on p, and qp runs on the cylinder about n. */
-export const leftChapter: Chapter = {
+export default defineChapter({
   id: 'left',
-  title: 'chapter.left.title',
-  short: 'chapter.left.short',
-  cite: 'chapter.left.cite',
+  meta: {
+    en: { title: 'Left multiplication', short: 'q acts on p', cite: '§6, (6.16)–(6.18)' },
+    ru: { title: 'Умножение слева', short: 'q действует на p', cite: '§6, (6.16)–(6.18)' },
+  },
+  texts: {
+    en: () => import('./texts.en').then((m) => m.texts),
+    ru: () => import('./texts.ru').then((m) => m.texts),
+  },
   sceneAlt: 'app.sceneAlt',
-  Scene: LeftScene,
-  Controls: LeftControls,
-  Readouts: LeftReadouts,
-  Text: LeftText,
-};
+  parts: () => import('./parts').then((m) => m.parts),
+  flat: { product: 'qp', traces: ['left'] },
+});

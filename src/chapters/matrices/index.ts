@@ -1,19 +1,20 @@
-import type { Chapter } from '../types';
-import { MatricesControls } from './MatricesControls';
-import { MatricesFigure } from './MatricesFigure';
-import { MatricesReadouts } from './MatricesReadouts';
-import { MatricesText } from './MatricesText';
-import './matrices.css';
+import { defineChapter } from '../manifest';
 
 /** Matrices (preamble, (6.4)–(6.6)): three matrix forms of q, live, checked against the product. */
-export const matricesChapter: Chapter = {
+export default defineChapter({
   id: 'matrices',
-  title: 'chapter.matrices.title',
-  short: 'chapter.matrices.short',
-  cite: 'chapter.matrices.cite',
+  meta: {
+    en: { title: 'Matrices', short: 'the same product as matrices', cite: 'preamble, (6.4)–(6.6)' },
+    ru: {
+      title: 'Матрицы',
+      short: 'то же произведение в матрицах',
+      cite: 'преамбула, (6.4)–(6.6)',
+    },
+  },
+  texts: {
+    en: () => import('./texts.en').then((m) => m.texts),
+    ru: () => import('./texts.ru').then((m) => m.texts),
+  },
   sceneAlt: 'chapter.matrices.alt',
-  Figure: MatricesFigure,
-  Controls: MatricesControls,
-  Readouts: MatricesReadouts,
-  Text: MatricesText,
-};
+  parts: () => import('./parts').then((m) => m.parts),
+});

@@ -1,24 +1,28 @@
-import type { Chapter } from '../types';
-import { PlanesControls } from './PlanesControls';
-import { PlanesFigure } from './PlanesFigure';
-import { PlanesReadouts } from './PlanesReadouts';
-import { PlanesScene } from './PlanesScene';
-import { PlanesText } from './PlanesText';
-import './planes.css';
+import { defineChapter } from '../manifest';
 
 /**
  * 2+2 planes, §6 (6.7)–(6.8), (6.18): the (w, z) and (x, y) parts of q, p and qp, drawn flat
  * below the 3D view of the same state. In the q-frame both planes of qp turn by φ.
  */
-export const planesChapter: Chapter = {
+export default defineChapter({
   id: 'planes',
-  title: 'chapter.planes.title',
-  short: 'chapter.planes.short',
-  cite: 'chapter.planes.cite',
+  meta: {
+    en: {
+      title: '2+2 planes',
+      short: 'the (w,z) and (x,y) planes',
+      cite: '§6, (6.7)–(6.8), (6.18)',
+    },
+    ru: {
+      title: 'Плоскости 2+2',
+      short: 'плоскости (w,z) и (x,y)',
+      cite: '§6, (6.7)–(6.8), (6.18)',
+    },
+  },
+  texts: {
+    en: () => import('./texts.en').then((m) => m.texts),
+    ru: () => import('./texts.ru').then((m) => m.texts),
+  },
   sceneAlt: 'chapter.planes.alt',
-  Scene: PlanesScene,
-  Figure: PlanesFigure,
-  Controls: PlanesControls,
-  Readouts: PlanesReadouts,
-  Text: PlanesText,
-};
+  parts: () => import('./parts').then((m) => m.parts),
+  flat: { product: 'qp', traces: ['left'] },
+});

@@ -14,7 +14,7 @@ export function ReciprocityControls() {
       <ToggleList
         items={[
           { id: 'cylinder', label: 'object.cylinder' },
-          { id: 'cylinderM', label: 'right.object.cylinderM' },
+          { id: 'cylinderM', label: 'object.cylinderM' },
           { id: 'trace', label: 'object.trace' },
           { id: 'sphere', label: 'reciprocity.object.sphere' },
           { id: 'arcs', label: 'reciprocity.object.arcs' },

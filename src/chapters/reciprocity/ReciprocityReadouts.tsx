@@ -50,7 +50,10 @@ export function ReciprocityReadouts() {
       <p className="hint">
         {t('readout.angles', { phi: formatDegrees(phi), twoPhi: formatDegrees(2 * phi) })}
         <br />
-        {t('right.angles', { theta: formatDegrees(theta), twoTheta: formatDegrees(2 * theta) })}
+        {t('readout.anglesTheta', {
+          theta: formatDegrees(theta),
+          twoTheta: formatDegrees(2 * theta),
+        })}
       </p>
       <dl className="invariant" aria-describedby="reciprocity-invariant-note">
         <Value id="radius-n" label="readout.radius" value={d.leftCylinder.radius} />

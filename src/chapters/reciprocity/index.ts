@@ -1,19 +1,21 @@
-import type { Chapter } from '../types';
-import { ReciprocityControls } from './ReciprocityPanel';
-import { ReciprocityReadouts } from './ReciprocityReadouts';
-import { ReciprocityScene } from './ReciprocityScene';
-import { ReciprocityText } from './ReciprocityText';
-import './reciprocity.css';
+import { defineChapter } from '../manifest';
 
 /** Reciprocity, §6 (6.19)–(6.23): the one product qp lies on the cylinders about n and m at once. */
-export const reciprocityChapter: Chapter = {
+export default defineChapter({
   id: 'reciprocity',
-  title: 'chapter.reciprocity.title',
-  short: 'chapter.reciprocity.short',
-  cite: 'chapter.reciprocity.cite',
+  meta: {
+    en: { title: 'Reciprocity', short: 'one product, two cylinders', cite: '§6, (6.19)–(6.23)' },
+    ru: {
+      title: 'Взаимность',
+      short: 'одно произведение, два цилиндра',
+      cite: '§6, (6.19)–(6.23)',
+    },
+  },
+  texts: {
+    en: () => import('./texts.en').then((m) => m.texts),
+    ru: () => import('./texts.ru').then((m) => m.texts),
+  },
   sceneAlt: 'chapter.reciprocity.alt',
-  Scene: ReciprocityScene,
-  Controls: ReciprocityControls,
-  Readouts: ReciprocityReadouts,
-  Text: ReciprocityText,
-};
+  parts: () => import('./parts').then((m) => m.parts),
+  flat: { product: 'qp', traces: ['left', 'right'] },
+});

@@ -13,7 +13,7 @@ export function RightControls() {
       <CommonControls />
       <ToggleList
         items={[
-          { id: 'cylinderM', label: 'right.object.cylinderM' },
+          { id: 'cylinderM', label: 'object.cylinderM' },
           { id: 'trace', label: 'object.trace' },
           { id: 'path', label: 'object.path' },
           { id: 'axes', label: 'object.axes' },

@@ -22,7 +22,10 @@ export function RightReadouts() {
         <QuatReadout id="qp" name={t('readout.qp')} value={d.qp} color={PALETTE.product} />
       </dl>
       <p className="hint">
-        {t('right.angles', { theta: formatDegrees(theta), twoTheta: formatDegrees(2 * theta) })}
+        {t('readout.anglesTheta', {
+          theta: formatDegrees(theta),
+          twoTheta: formatDegrees(2 * theta),
+        })}
       </p>
       <dl className="invariant" aria-describedby="right-invariant-note">
         <div className="readout" data-testid="readout-radius" data-value={d.rightCylinder.radius}>

@@ -1,19 +1,17 @@
-import type { Chapter } from '../types';
-import { RightControls } from './RightPanel';
-import { RightReadouts } from './RightReadouts';
-import { RightScene } from './RightScene';
-import { RightText } from './RightText';
-import './right.css';
+import { defineChapter } from '../manifest';
 
 /** Right multiplication, §6 (6.19)–(6.23): p acts on q, and qp runs on the cylinder about m. */
-export const rightChapter: Chapter = {
+export default defineChapter({
   id: 'right',
-  title: 'chapter.right.title',
-  short: 'chapter.right.short',
-  cite: 'chapter.right.cite',
+  meta: {
+    en: { title: 'Right multiplication', short: 'p acts on q', cite: '§6, (6.19)–(6.23)' },
+    ru: { title: 'Умножение справа', short: 'p действует на q', cite: '§6, (6.19)–(6.23)' },
+  },
+  texts: {
+    en: () => import('./texts.en').then((m) => m.texts),
+    ru: () => import('./texts.ru').then((m) => m.texts),
+  },
   sceneAlt: 'chapter.right.alt',
-  Scene: RightScene,
-  Controls: RightControls,
-  Readouts: RightReadouts,
-  Text: RightText,
-};
+  parts: () => import('./parts').then((m) => m.parts),
+  flat: { product: 'qp', traces: ['right'] },
+});

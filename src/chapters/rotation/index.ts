@@ -1,19 +1,21 @@
-import type { Chapter } from '../types';
-import { RotationControls } from './RotationControls';
-import { RotationReadouts } from './RotationReadouts';
-import { RotationScene } from './RotationScene';
-import { RotationText } from './RotationText';
-import './rotation.css';
+import { defineChapter } from '../manifest';
 
 /** Rotation q p q⁻¹, §6 (6.24)–(6.29): the cone, the circle, the two steps and the double angle. */
-export const rotationChapter: Chapter = {
+export default defineChapter({
   id: 'rotation',
-  title: 'chapter.rotation.title',
-  short: 'chapter.rotation.short',
-  cite: 'chapter.rotation.cite',
+  meta: {
+    en: {
+      title: 'Rotation q p q⁻¹',
+      short: 'the cone and the double angle',
+      cite: '§6, (6.24)–(6.29)',
+    },
+    ru: { title: 'Поворот q p q⁻¹', short: 'конус и двойной угол', cite: '§6, (6.24)–(6.29)' },
+  },
+  texts: {
+    en: () => import('./texts.en').then((m) => m.texts),
+    ru: () => import('./texts.ru').then((m) => m.texts),
+  },
   sceneAlt: 'chapter.rotation.alt',
-  Scene: RotationScene,
-  Controls: RotationControls,
-  Readouts: RotationReadouts,
-  Text: RotationText,
-};
+  parts: () => import('./parts').then((m) => m.parts),
+  flat: { product: 'qpq⁻¹', traces: ['conjugation'] },
+});

@@ -1,21 +1,25 @@
-import type { Chapter } from '../types';
-import { UnitControls } from './UnitControls';
-import { UnitFigure } from './UnitFigure';
-import { UnitReadouts } from './UnitReadouts';
-import { UnitScene } from './UnitScene';
-import { UnitText } from './UnitText';
-import './unit.css';
+import { defineChapter } from '../manifest';
 
 /** Unit quaternions, §6 (6.1), (6.31): q as a point of the unit ball (3+1), and q beside −q. */
-export const unitChapter: Chapter = {
+export default defineChapter({
   id: 'unit',
-  title: 'chapter.unit.title',
-  short: 'chapter.unit.short',
-  cite: 'chapter.unit.cite',
+  meta: {
+    en: {
+      title: 'Unit quaternions',
+      short: 'q as a point of the unit ball',
+      cite: '§6, (6.1), (6.31)',
+    },
+    ru: {
+      title: 'Единичные кватернионы',
+      short: 'q как точка единичного шара',
+      cite: '§6, (6.1), (6.31)',
+    },
+  },
+  texts: {
+    en: () => import('./texts.en').then((m) => m.texts),
+    ru: () => import('./texts.ru').then((m) => m.texts),
+  },
   sceneAlt: 'chapter.unit.alt',
-  Scene: UnitScene,
-  Figure: UnitFigure,
-  Controls: UnitControls,
-  Readouts: UnitReadouts,
-  Text: UnitText,
-};
+  parts: () => import('./parts').then((m) => m.parts),
+  flat: { product: 'qp', traces: ['left'] },
+});

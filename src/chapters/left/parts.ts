@@ -1,0 +1,13 @@
+import type { ChapterParts } from '../manifest';
+import { LeftControls } from './LeftPanel';
+import { LeftReadouts } from './LeftReadouts';
+import { LeftScene } from './LeftScene';
+import { LeftText } from './LeftText';
+
+/** The left chapter's figure, controls, readouts and text: loaded the first time it is shown. */
+export const parts: ChapterParts = {
+  Scene: LeftScene,
+  Controls: LeftControls,
+  Readouts: LeftReadouts,
+  Text: LeftText,
+};

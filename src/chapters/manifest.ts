@@ -1,0 +1,57 @@
+/**
+ * What a chapter declares about itself (its folder's index.ts). The registry builds the
+ * navigation, the pager, the dictionaries, the link's chapter ids and the no-WebGL picture from
+ * these manifests; nothing outside a chapter's folder names the chapter.
+ */
+import type { ComponentType } from 'react';
+import type { FlatSceneSpec } from '../components/flatPicture';
+import type { Lang, MessageKey, TextSource } from '../i18n';
+import type { ChapterId } from '../state/chapters';
+import type { AngleId } from '../state/store';
+
+/** The heavy parts of a chapter, loaded with its code the first time it is shown. */
+export interface ChapterParts {
+  /** The 3D scene, drawn inside the page's one canvas (absent for 2D chapters). */
+  readonly Scene?: ComponentType;
+  /** A DOM or SVG figure: beside the 3D scene, or alone when there is no Scene. */
+  readonly Figure?: ComponentType;
+  readonly Controls: ComponentType;
+  readonly Readouts: ComponentType;
+  /** The explanation: what to try, what to notice, why (with formulas). */
+  readonly Text: ComponentType;
+}
+
+/** The words known before a chapter's code has loaded: the navigation shows them. */
+export interface ChapterMeta {
+  readonly title: string;
+  /** A few words for the navigation's tooltip. */
+  readonly short: string;
+  /** Where in the article this chapter comes from, e.g. "§6, (6.16)–(6.18)". */
+  readonly cite: string;
+}
+
+export interface ChapterManifest<Id extends string = string> {
+  readonly id: Id;
+  readonly meta: { readonly [L in Lang]: ChapterMeta };
+  /** The chapter's own texts, in each language (loaded with the chapter). */
+  readonly texts: TextSource;
+  /** The text alternative of the figure: what it shows. */
+  readonly sceneAlt: MessageKey;
+  /** The angle that Space plays and the arrow keys step (φ unless the chapter says otherwise). */
+  readonly mainAngle?: AngleId;
+  readonly parts: () => Promise<ChapterParts>;
+  /** The 3D picture drawn flat for a browser without WebGL (chapters with a scene). */
+  readonly flat?: FlatSceneSpec;
+  /** The reading path ends here: the article's recap (§8) follows this chapter's text. */
+  readonly endsPath?: boolean;
+}
+
+/** Declares a chapter (the default export of its index.ts); keeps the literal id in the type. */
+export function defineChapter<const Id extends string>(
+  manifest: ChapterManifest<Id>,
+): ChapterManifest<Id> {
+  return manifest;
+}
+
+/** A chapter whose code has loaded: its manifest and its parts. */
+export type Chapter = ChapterManifest<ChapterId> & ChapterParts;

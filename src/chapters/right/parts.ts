@@ -1,0 +1,14 @@
+import type { ChapterParts } from '../manifest';
+import { RightControls } from './RightPanel';
+import { RightReadouts } from './RightReadouts';
+import { RightScene } from './RightScene';
+import { RightText } from './RightText';
+import './right.css';
+
+/** The right chapter's figure, controls, readouts and text: loaded the first time it is shown. */
+export const parts: ChapterParts = {
+  Scene: RightScene,
+  Controls: RightControls,
+  Readouts: RightReadouts,
+  Text: RightText,
+};
