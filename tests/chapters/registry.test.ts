@@ -1,0 +1,79 @@
+import { createElement } from 'react';
+import { renderToString } from 'react-dom/server';
+import { describe, expect, it } from 'vitest';
+import { buildRegistry } from '../../src/chapters/buildRegistry';
+import { CHAPTERS, registry } from '../../src/chapters/registry';
+import { ChapterNav } from '../../src/components/ChapterNav';
+import { flatPicture } from '../../src/components/flatPicture';
+import { type MessageKey, translate } from '../../src/i18n';
+import type { ChapterId } from '../../src/state/chapters';
+import { selectDerived } from '../../src/state/derived';
+import { DEFAULT_TOGGLES, defaultChoices, useStore } from '../../src/state/store';
+import { parseUrl, serializeUrl } from '../../src/state/url';
+import fixture from './fixture';
+
+const fixtureId = 'fixture' as ChapterId;
+
+describe('the registry', () => {
+  it('lists the chapters in the article’s order, each with a title in both languages', () => {
+    expect(registry.ids).toEqual(CHAPTERS.map((c) => c.id));
+    expect(registry.ids[0]).toBe('complex');
+    for (const { id, title } of registry.list) {
+      for (const lang of ['en', 'ru'] as const)
+        expect(translate(lang, title)).toBe(CHAPTERS.find((c) => c.id === id)?.meta[lang].title);
+    }
+  });
+
+  it('puts the recap after the chapter that ends the reading path', () => {
+    expect(registry.pathEnd).toBe('example');
+    expect(registry.neighbours('complex').previous).toBeUndefined();
+    expect(registry.neighbours('complex').next?.id).toBe('algebra');
+    expect(registry.neighbours('example').next).toBeUndefined();
+  });
+
+  it('refuses two chapters with one id, and an id a link cannot carry', () => {
+    expect(() => buildRegistry([fixture, fixture], { start: 'fixture' })).toThrow(/Two chapters/);
+    expect(() => buildRegistry([{ ...fixture, id: 'Bad id' }], { start: 'Bad id' })).toThrow(
+      /lower-case/,
+    );
+  });
+});
+
+describe('a twelfth chapter, added by one folder and one line', () => {
+  const withFixture = buildRegistry([...CHAPTERS, fixture], { start: 'left' });
+
+  it('appears in the navigation, after the others', () => {
+    expect(withFixture.list.map((c) => c.id)).toEqual([...registry.ids, 'fixture']);
+    const html = renderToString(
+      createElement(ChapterNav, { chapters: withFixture.list, preload: () => {} }),
+    );
+    expect(html).toContain('Fixture chapter');
+    expect(withFixture.neighbours('example').next?.id).toBe('fixture');
+  });
+
+  it('has its title and its texts in the dictionaries of both languages', async () => {
+    expect(translate('ru', withFixture.title(fixtureId))).toBe('Проверочная глава');
+    const chapter = await withFixture.load(fixtureId);
+    expect(chapter.Controls).toBeTypeOf('function');
+    expect(translate('en', 'fixture.alt' as MessageKey)).toBe('The fixture’s arrows.');
+  });
+
+  it('is read from a link and written to one', () => {
+    const read = parseUrl('v=1&ch=fixture', DEFAULT_TOGGLES);
+    expect(read.issues).toEqual([]);
+    expect(read.values.chapter).toBe('fixture');
+    const link = serializeUrl({ ...defaultChoices('en'), chapter: fixtureId });
+    expect(link).toMatch(/(^|&)ch=fixture(&|$)/);
+  });
+
+  it('is drawn flat without WebGL, as its manifest declares', () => {
+    const spec = withFixture.flat(fixtureId);
+    expect(spec).toEqual({ product: 'qp', traces: ['right'] });
+    const picture = flatPicture(
+      spec ?? { product: 'qp', traces: [] },
+      selectDerived(useStore.getState()),
+    );
+    expect(picture.traces).toHaveLength(1);
+    expect(picture.arrows.map((a) => a.name)).toEqual(['q', 'p', 'qp']);
+  });
+});
