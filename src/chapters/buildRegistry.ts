@@ -1,8 +1,9 @@
 import type { ComponentType } from 'react';
 import type { FlatSceneSpec } from '../components/flatPicture';
 import { addMessages, LANGS, loadTexts, type MessageKey } from '../i18n';
-import { type ChapterId, installChapterIds } from '../state/chapters';
+import { type ChapterId, installChapters } from '../state/chapters';
 import { useStore } from '../state/store';
+import { SHARED_PARAMS } from '../state/url';
 import type { Chapter, ChapterManifest } from './manifest';
 
 export interface RegistryOptions<Id extends string> {
@@ -67,10 +68,19 @@ export function buildRegistry<const M extends readonly ChapterManifest[]>(
       });
     }
   }
+  const names = new Set(SHARED_PARAMS);
+  for (const param of manifests.flatMap((m) => m.state?.params ?? [])) {
+    if (names.has(param.name)) throw new Error(`Two link parameters are named "${param.name}".`);
+    names.add(param.name);
+  }
   const ids = manifests.map((m) => m.id as ChapterId);
   const ends = manifests.filter((m) => m.endsPath);
   if (ends.length > 1) throw new Error('Only one chapter can end the reading path.');
-  installChapterIds(ids, options.start as ChapterId);
+  installChapters(
+    ids,
+    options.start as ChapterId,
+    manifests.flatMap((m) => (m.state ? [m.state] : [])),
+  );
 
   const list: ChapterEntry[] = ids.map((id) => ({
     id,

@@ -1,8 +1,10 @@
 /**
- * The chapter ids, as the chapters' registry installs them: the state layer knows no chapter
- * by name. `ChapterId` is the union of the registered ids (the registry adds them to
- * `KnownChapters` by declaration merging).
+ * The chapters as the state layer knows them, installed by the chapters' registry: their ids and
+ * their slices of the state (./slices.ts). The state layer knows no chapter by name.
+ * `ChapterId` is the union of the registered ids (the registry adds them to `KnownChapters` by
+ * declaration merging).
  */
+import type { AnySlice } from './slices';
 
 // biome-ignore lint/suspicious/noEmptyInterface: filled by declaration merging
 export interface KnownChapters {}
@@ -10,11 +12,25 @@ export type ChapterId = keyof KnownChapters & string;
 
 let ids: readonly ChapterId[] = [];
 let start: ChapterId | undefined;
+let slices: readonly AnySlice[] = [];
 
-/** Called once by the registry, before the link is read: the ids in reading order, and where a bare link opens. */
-export function installChapterIds(list: readonly ChapterId[], startAt: ChapterId): void {
+/**
+ * Called by the registry before the link is read: the ids in reading order, where a bare link
+ * opens, and the chapters' slices.
+ */
+export function installChapters(
+  list: readonly ChapterId[],
+  startAt: ChapterId,
+  chapterSlices: readonly AnySlice[],
+): void {
   ids = list;
   start = startAt;
+  slices = chapterSlices;
+}
+
+/** The installed chapters' slices of the state. */
+export function installedSlices(): readonly AnySlice[] {
+  return slices;
 }
 
 /** The chapter ids in reading order. */

@@ -132,6 +132,8 @@ export interface Choices {
   readonly locked: boolean;
   /** A lecture sequence: states as query strings, stepped through in presenter mode. */
   readonly sequence: readonly string[];
+  /** Each chapter's own choices, by chapter id (./slices.ts); a missing slice has its defaults. */
+  readonly slices: Readonly<Record<string, object>>;
 }
 
 export interface AppState extends Choices {
@@ -195,6 +197,7 @@ export function defaultChoices(lang: Lang): Choices {
     embedControls: true,
     locked: false,
     sequence: [],
+    slices: {},
   };
 }
 

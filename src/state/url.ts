@@ -12,7 +12,7 @@ import {
   type Vec3,
   wrapAngle,
 } from '../quaternion';
-import { isChapterId } from './chapters';
+import { installedSlices, isChapterId } from './chapters';
 import { MAX_SPEED, MIN_SPEED } from './defaults';
 import { parseAxis, parseNumber } from './inputs';
 import {
@@ -47,6 +47,8 @@ const MAX_SEQUENCE = 20;
 const MAX_SEQUENCE_LENGTH = 8000;
 
 type Values = { -readonly [K in keyof Choices]?: Choices[K] } & {
+  /** Each chapter's patch of its slice, merged over its defaults at the end. */
+  slicePatches?: Record<string, object>;
   hide?: ToggleId[];
   reveal?: ToggleId[];
   /** Chapter-local choices, each read on its own and merged over the defaults at the end. */
@@ -218,8 +220,32 @@ const READERS = {
   show: (raw: string) => readToggles(raw, (v, ids) => (v.reveal = ids)),
 } satisfies Record<string, (raw: string) => Reading>;
 
+/** The installed chapter slice that has a parameter `name`, if any. */
+function findSliceParam(name: string) {
+  for (const slice of installedSlices()) {
+    const param = slice.params.find((p) => p.name === name);
+    if (param) return { slice, param };
+  }
+  return undefined;
+}
+
+/** Each slice the link names: its defaults, the link's values over them, clamped. */
+function slicesFrom(patches: Record<string, object>): Record<string, object> {
+  const slices: Record<string, object> = {};
+  for (const slice of installedSlices()) {
+    const patch = patches[slice.id];
+    if (!patch) continue;
+    const merged = { ...slice.defaults, ...patch };
+    slices[slice.id] = slice.clamp ? slice.clamp(merged) : merged;
+  }
+  return slices;
+}
+
 type Known = keyof typeof READERS;
 const KNOWN = Object.keys(READERS) as Known[];
+
+/** The names of the parameters every chapter shares: no chapter's slice may reuse one. */
+export const SHARED_PARAMS: readonly string[] = KNOWN;
 
 export interface ParsedUrl {
   /** The choices the link sets; parameters it lacks or that were ignored are absent. */
@@ -246,7 +272,24 @@ export function parseUrl(search: string, baseShow: Choices['show']): ParsedUrl {
       break;
     }
     const label = name.length > 24 ? `${name.slice(0, 24)}…` : name;
-    if (!oneOf(KNOWN, name)) {
+    const sliceParam = oneOf(KNOWN, name) ? undefined : findSliceParam(name);
+    if (sliceParam && !seen.has(name) && raw.length <= MAX_VALUE_LENGTH) {
+      seen.add(name);
+      const reading = sliceParam.param.read(raw);
+      if (reading.ok) {
+        values.slicePatches ??= {};
+        const id = sliceParam.slice.id;
+        values.slicePatches[id] = { ...values.slicePatches[id], ...reading.value };
+      } else
+        issues.push({
+          param: name,
+          reason: reading.reason,
+          ...(reading.vars ? { vars: reading.vars } : {}),
+        });
+    } else if (sliceParam) {
+      issues.push({ param: name, reason: seen.has(name) ? 'url.duplicate' : 'url.tooLong' });
+      seen.add(name);
+    } else if (!oneOf(KNOWN, name)) {
       issues.push({ param: label, reason: 'url.unknownParam' });
     } else if (seen.has(name)) {
       issues.push({ param: name, reason: 'url.duplicate' });
@@ -265,9 +308,10 @@ export function parseUrl(search: string, baseShow: Choices['show']): ParsedUrl {
         });
     }
   }
-  const { hide, reveal, algebraPatch, complexPatch, ...chosen } = values;
+  const { hide, reveal, algebraPatch, complexPatch, slicePatches, ...chosen } = values;
   const rest: Partial<Choices> = {
     ...chosen,
+    ...(slicePatches ? { slices: slicesFrom(slicePatches) } : {}),
     ...(algebraPatch ? { algebra: { ...DEFAULT_ALGEBRA, ...algebraPatch } } : {}),
     ...(complexPatch ? { complexView: { ...DEFAULT_COMPLEX_VIEW, ...complexPatch } } : {}),
   };
@@ -336,6 +380,13 @@ export function serializeUrl(c: Choices): string {
     if (a.scale !== DEFAULT_ALGEBRA.scale) params.set('inv', formatNumber(a.scale, 4));
   }
   if (c.chapter === 'example' && c.example !== 'article') params.set('ex', c.example);
+  const slice = installedSlices().find((sl) => sl.id === c.chapter);
+  if (slice) {
+    for (const param of slice.params) {
+      const value = param.write(c.slices[slice.id] ?? slice.defaults);
+      if (value !== undefined) params.set(param.name, value);
+    }
+  }
   // Objects are written relative to the defaults: hidden ones that are shown by default, and
   // shown ones that are hidden by default.
   if (c.camera) params.set('cam', formatAxis(c.camera));

@@ -2,12 +2,15 @@ import { createElement } from 'react';
 import { renderToString } from 'react-dom/server';
 import { describe, expect, it } from 'vitest';
 import { buildRegistry } from '../../src/chapters/buildRegistry';
+import { defineChapter } from '../../src/chapters/manifest';
 import { CHAPTERS, registry } from '../../src/chapters/registry';
 import { ChapterNav } from '../../src/components/ChapterNav';
 import { flatPicture } from '../../src/components/flatPicture';
 import { type MessageKey, translate } from '../../src/i18n';
 import type { ChapterId } from '../../src/state/chapters';
 import { selectDerived } from '../../src/state/derived';
+import { ok } from '../../src/state/params';
+import { defineSlice } from '../../src/state/slices';
 import { DEFAULT_TOGGLES, defaultChoices, useStore } from '../../src/state/store';
 import { parseUrl, serializeUrl } from '../../src/state/url';
 import fixture from './fixture';
@@ -58,12 +61,39 @@ describe('a twelfth chapter, added by one folder and one line', () => {
     expect(translate('en', 'fixture.alt' as MessageKey)).toBe('The fixture’s arrows.');
   });
 
-  it('is read from a link and written to one', () => {
-    const read = parseUrl('v=1&ch=fixture', DEFAULT_TOGGLES);
+  it('is read from a link and written to one, with its own parameter', () => {
+    const read = parseUrl('v=1&ch=fixture&fx=7', DEFAULT_TOGGLES);
     expect(read.issues).toEqual([]);
     expect(read.values.chapter).toBe('fixture');
-    const link = serializeUrl({ ...defaultChoices('en'), chapter: fixtureId });
-    expect(link).toMatch(/(^|&)ch=fixture(&|$)/);
+    // Read, then clamped by the slice's own rule.
+    expect(read.values.slices).toEqual({ fixture: { turns: 5 } });
+    const choices = {
+      ...defaultChoices('en'),
+      chapter: fixtureId,
+      slices: { fixture: { turns: 3 } },
+    };
+    expect(serializeUrl(choices)).toMatch(/(^|&)ch=fixture&.*fx=3(&|$)/);
+    // The default is not written, and no other chapter writes the fixture's parameter.
+    expect(serializeUrl({ ...choices, slices: {} })).not.toContain('fx=');
+    expect(serializeUrl({ ...choices, chapter: 'left' })).not.toContain('fx=');
+    expect(parseUrl('fx=x', DEFAULT_TOGGLES).issues).toEqual([
+      { param: 'fx', reason: 'url.outOfRange', vars: { min: '0', max: '9' } },
+    ]);
+  });
+
+  it('may not take a link parameter that another chapter or the page uses', () => {
+    const clash = defineChapter({ ...fixture, id: 'clash' });
+    expect(() => buildRegistry([fixture, clash], { start: 'fixture' })).toThrow(
+      /Two link parameters are named "fx"/,
+    );
+    const shared = defineChapter({
+      ...fixture,
+      state: defineSlice('fixture', {
+        defaults: {},
+        params: [{ name: 'phi', read: () => ok({}), write: () => undefined }],
+      }),
+    });
+    expect(() => buildRegistry([shared], { start: 'fixture' })).toThrow(/"phi"/);
   });
 
   it('is drawn flat without WebGL, as its manifest declares', () => {
