@@ -15,7 +15,9 @@ export default defineConfig({
         // A chapter's chunks are named for the chapter (rotation-….js, rotation-texts.ru-….js),
         // not for the file that starts them (parts.ts, texts.ru.ts), which every chapter shares.
         chunkFileNames: (chunk) => {
-          const inChapter = chunk.facadeModuleId?.match(/\/src\/chapters\/(\w+)\/(\w+(?:\.\w+)?)\.tsx?$/);
+          const inChapter = chunk.facadeModuleId?.match(
+            /\/src\/chapters\/(\w+)\/(\w+(?:\.\w+)?)\.tsx?$/,
+          );
           if (!inChapter) return 'assets/[name]-[hash].js';
           const [, id, file] = inChapter;
           return file === 'parts' ? `assets/${id}-[hash].js` : `assets/${id}-${file}-[hash].js`;
