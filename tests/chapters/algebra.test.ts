@@ -5,7 +5,7 @@ import {
   BASIS_ROTATION,
   termsOf,
   turnedBasis,
-} from '../../src/chapters/algebra/algebraModel';
+} from '../../src/chapters/algebra/model';
 import { formatSignedUnit, formatUnitProduct, signRule } from '../../src/chapters/algebra/unitText';
 import { BASIS_UNITS, degToRad, derive, mul, unitProduct, vec3 } from '../../src/quaternion';
 import { PROPERTY_RUNS, unitVec3 } from '../arbitraries';

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { clampModulus, complexPicture, EXTENTS } from '../../src/chapters/complex/complexView';
-import { formatComplex, texComplex } from '../../src/chapters/complex/formatComplex';
+import { formatComplex, texComplex } from '../../src/chapters/complex/formulas';
+import { clampModulus, complexPicture, EXTENTS } from '../../src/chapters/complex/model';
 import {
   arcPath,
   fromPx,

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { formatFull, formatPure, texPure } from '../../src/chapters/example/exampleFormat';
 import { setExampleAngle } from '../../src/chapters/example/exampleState';
+import { formatFull, formatPure, texPure } from '../../src/chapters/example/formulas';
 import { exampleTexts } from '../../src/chapters/example/texts';
 import { formatSci, texSci } from '../../src/chapters/matrices/formatSci';
 import { quat, WORKED_EXAMPLE, workedExample } from '../../src/quaternion';

@@ -3,6 +3,7 @@ import { createElement } from 'react';
 import { renderToStaticMarkup } from 'react-dom/server';
 import { beforeEach, describe, expect, it } from 'vitest';
 import { ComponentTableView } from '../../src/chapters/frames/ComponentTable';
+import { texProductForm, texTurnsSoFar } from '../../src/chapters/frames/formulas';
 import {
   componentRows,
   framesNotes,
@@ -13,8 +14,7 @@ import {
   normaliseFrameState,
   targetOf,
   ZERO_TOLERANCE,
-} from '../../src/chapters/frames/framesModel';
-import { texProductForm, texTurnsSoFar } from '../../src/chapters/frames/framesTex';
+} from '../../src/chapters/frames/model';
 import { TurnListView } from '../../src/chapters/frames/TurnList';
 import { framesTexts } from '../../src/chapters/frames/texts';
 import { texQuat } from '../../src/components/tex';

@@ -1,6 +1,6 @@
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
-import { leftActionTex, leftFrameTex, leftInvariantTex } from '../../src/chapters/left/leftTex';
+import { leftActionTex, leftFrameTex, leftInvariantTex } from '../../src/chapters/left/formulas';
 import { texQuat, texVec } from '../../src/components/tex';
 import {
   degToRad,

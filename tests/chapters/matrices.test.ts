@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { matrixForms } from '../../src/chapters/matrices/matrixForms';
-import { texComplexMatrix, texRealMatrix } from '../../src/chapters/matrices/texMatrix';
+import { texComplexMatrix, texRealMatrix } from '../../src/chapters/matrices/formulas';
+import { matrixForms } from '../../src/chapters/matrices/model';
 import { complex, derive, vec3 } from '../../src/quaternion';
 import { PROPERTY_RUNS, unitVec3 } from '../arbitraries';
 
@@ -41,7 +41,7 @@ describe('the matrices chapter’s checks', () => {
   });
 });
 
-describe('texMatrix', () => {
+describe('the matrices’ formulas (formulas.ts)', () => {
   it('writes a coloured pmatrix with rows and columns in order', () => {
     expect(
       texRealMatrix(

@@ -2,9 +2,9 @@ import fc from 'fast-check';
 import { createElement } from 'react';
 import { renderToStaticMarkup } from 'react-dom/server';
 import { beforeEach, describe, expect, it } from 'vitest';
+import { texPolarForm, texTurns } from '../../src/chapters/planes/formulas';
+import { PLANE_IDS, planesView, turnedByPhi } from '../../src/chapters/planes/model';
 import { PlanePanel } from '../../src/chapters/planes/PlanePanel';
-import { PLANE_IDS, planesView, turnedByPhi } from '../../src/chapters/planes/planesModel';
-import { texPolarForm, texTurns } from '../../src/chapters/planes/planesTex';
 import { planesTexts } from '../../src/chapters/planes/texts';
 import {
   argComplex,

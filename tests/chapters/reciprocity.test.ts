@@ -2,12 +2,8 @@ import fc from 'fast-check';
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import { leftActionTerms, leftDegeneracy } from '../../src/chapters/reciprocity/leftAction';
+import { NO_DIRECTION, sphericalTriangle, triangleOf } from '../../src/chapters/reciprocity/model';
 import { leftActionTex, leftInvariantTex } from '../../src/chapters/reciprocity/reciprocityTex';
-import {
-  NO_DIRECTION,
-  sphericalTriangle,
-  triangleOf,
-} from '../../src/chapters/reciprocity/triangle';
 import { rightActionTerms } from '../../src/chapters/right/rightAction';
 import { texNumber, texVec } from '../../src/components/tex';
 import {

@@ -6,9 +6,9 @@ import { vectorPart } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
-import { termsOf } from './algebraModel';
-import { texSigned, texTerm } from './algebraTex';
 import { ALGEBRA_COLORS as C } from './colors';
+import { texSigned, texTerm } from './formulas';
+import { termsOf } from './model';
 import { ScalarLine } from './ScalarLine';
 
 const GENERAL = String.raw`uv = u_0v_0 - (\vec u, \vec v) + u_0\vec v + v_0\vec u + [\vec u, \vec v]`;

@@ -11,7 +11,7 @@ import {
 import { PALETTE } from '../../scene/palette';
 import { resetChoices, setComplex, setComplexView, useStore } from '../../state/store';
 import { MAX_MODULUS } from '../../state/url';
-import { useKeptAngle } from './complexView';
+import { useKeptAngle } from './model';
 import { NumberSlider } from './NumberSlider';
 
 type Which = 'z1' | 'z2';

@@ -4,8 +4,8 @@ import { texColor, texDegrees, texNumber } from '../../components/tex';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
 import { useCalm } from '../../state/calm';
-import { type ComplexPicture, complexPicture } from './complexView';
-import { formatComplex, texComplex } from './formatComplex';
+import { formatComplex, texComplex } from './formulas';
+import { type ComplexPicture, complexPicture } from './model';
 
 const G = (s: string) => texColor(PALETTE.q, s);
 const B = (s: string) => texColor(PALETTE.p, s);

@@ -1,6 +1,6 @@
 import type { Complex } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
-import type { ComplexPicture } from './complexView';
+import type { ComplexPicture } from './model';
 import { arcLabelAt, arcPath, arcRadius, insideView, type PlaneFrame, toPx } from './planeGeometry';
 
 /** Arc radii as fractions of the unit: φ₁ inside, φ₂ next, the sum φ₁ + φ₂ outermost. */

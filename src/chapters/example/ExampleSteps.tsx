@@ -6,8 +6,8 @@ import { useT } from '../../components/useT';
 import { length, type Quat, vectorPart } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { formatSci } from '../matrices/formatSci';
-import { DIGITS, formatFull, formatPure, texFull, texPure, texVec6 } from './exampleFormat';
 import { useExampleAngle, useWorkedExample } from './exampleState';
+import { DIGITS, formatFull, formatPure, texFull, texPure, texVec6 } from './formulas';
 
 const { q: G, p: B, product: R } = PALETTE;
 

@@ -3,7 +3,7 @@ import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
 import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
-import { type ComponentRow, componentRows, isZero } from './framesModel';
+import { type ComponentRow, componentRows, isZero } from './model';
 
 const KEYS = ['w', 'x', 'y', 'z'] as const;
 const COLORS = { q: PALETTE.q, p: PALETTE.p, qp: PALETTE.product } as const;

@@ -3,7 +3,7 @@ import { CommonControls } from '../../components/CommonControls';
 import { QuatControls } from '../../components/QuatControls';
 import { ToggleList } from '../../components/ToggleList';
 import { FramesSwitch } from './FramesSwitch';
-import { normaliseFrameState } from './framesModel';
+import { normaliseFrameState } from './model';
 
 /** The controls of the special-frames chapter (the steps themselves are below the 3D view). */
 export function FramesControls() {

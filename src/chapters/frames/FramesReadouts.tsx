@@ -2,8 +2,8 @@ import { Formula } from '../../components/Formula';
 import { useT } from '../../components/useT';
 import { specialFormOfProduct, turnQuat } from '../../quaternion';
 import { selectDerived } from '../../state/derived';
-import { framesNotes, targetFrame } from './framesModel';
-import { texPForm, texProductForm, texQForm, texTurnsSoFar } from './framesTex';
+import { texPForm, texProductForm, texQForm, texTurnsSoFar } from './formulas';
+import { framesNotes, targetFrame } from './model';
 import { useCalmState } from './useCalmState';
 
 const AXIS_OF = { q: 'n', p: 'm' } as const;

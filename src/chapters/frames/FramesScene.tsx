@@ -8,13 +8,7 @@ import { FrameGroup } from '../../scene/FrameGroup';
 import { PALETTE } from '../../scene/palette';
 import { UnitSphere } from '../../scene/UnitSphere';
 import { useStore } from '../../state/store';
-import {
-  framesRotation,
-  highlightedTurn,
-  TURN_AXES,
-  TURN_AXIS_VECTORS,
-  TURN_COLOR,
-} from './framesModel';
+import { framesRotation, highlightedTurn, TURN_AXES, TURN_AXIS_VECTORS, TURN_COLOR } from './model';
 
 /**
  * The three alignment turns of §6. The coordinate axes (and the sphere's grid) stay still: they

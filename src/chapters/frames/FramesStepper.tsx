@@ -3,7 +3,7 @@ import { PlayButton } from '../../components/PlayButton';
 import { useT } from '../../components/useT';
 import { FRAME_STEP_COUNT } from '../../quaternion';
 import { useStore } from '../../state/store';
-import { goToStep, targetOf } from './framesModel';
+import { goToStep, targetOf } from './model';
 
 /** While the turns play, the pause between one turn and the next (a turn takes under 0.8 s). */
 const PAUSE_MS = 1600;

@@ -1,6 +1,6 @@
 import { useT } from '../../components/useT';
 import { FRAME_IDS, useStore } from '../../state/store';
-import { goToFrame } from './framesModel';
+import { goToFrame } from './model';
 
 const LABELS = { world: 'frame.world', q: 'frame.q', p: 'frame.p' } as const;
 

@@ -1,7 +1,7 @@
 import { useState } from 'react';
 import { Formula } from '../../components/Formula';
 import { useT } from '../../components/useT';
-import { TEX_KEEPS_PRODUCT } from './framesTex';
+import { TEX_KEEPS_PRODUCT } from './formulas';
 
 /** What to try, what to notice and why; with a predict-then-reveal prompt. */
 export function FramesText() {

@@ -3,7 +3,7 @@ import { useT } from '../../components/useT';
 import type { FrameStep } from '../../quaternion';
 import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
-import { type FrameTarget, targetFrame, targetOf, turnState } from './framesModel';
+import { type FrameTarget, targetFrame, targetOf, turnState } from './model';
 
 const GOALS = ['frames.goal1', 'frames.goal2', 'frames.goal3'] as const;
 

@@ -3,7 +3,7 @@ import { Formula } from '../../components/Formula';
 import { useCalmDerived } from '../../components/useCalmDerived';
 import { useT } from '../../components/useT';
 import { dot, vectorPart } from '../../quaternion';
-import { leftActionTex, leftFrameTex, leftInvariantTex } from './leftTex';
+import { leftActionTex, leftFrameTex, leftInvariantTex } from './formulas';
 
 /** What to try, what to notice and why, with the live formulas and a predict-then-reveal prompt. */
 export function LeftText() {

@@ -1,5 +1,5 @@
 import type { Chapter } from '../types';
-import { LeftControls } from './LeftPanel';
+import { LeftControls } from './LeftControls';
 import { LeftReadouts } from './LeftReadouts';
 import { LeftScene } from './LeftScene';
 import { LeftText } from './LeftText';

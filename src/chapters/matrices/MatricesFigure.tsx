@@ -7,8 +7,8 @@ import { PALETTE } from '../../scene/palette';
 import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
 import { texSci } from './formatSci';
-import { matrixForms } from './matrixForms';
-import { texColumn, texComplexEntry, texComplexMatrix, texRealMatrix } from './texMatrix';
+import { texColumn, texComplexEntry, texComplexMatrix, texRealMatrix } from './formulas';
+import { matrixForms } from './model';
 
 const { q: G, p: B, product: R } = PALETTE;
 

@@ -6,7 +6,7 @@ import { PALETTE } from '../../scene/palette';
 import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
 import { formatSci } from './formatSci';
-import { matrixForms } from './matrixForms';
+import { matrixForms } from './model';
 
 /** q, p, qp, and the four checks in words: each is a rounding error, never more. */
 export function MatricesReadouts() {

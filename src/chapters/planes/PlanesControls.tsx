@@ -3,7 +3,7 @@ import { FrameSwitch } from '../../components/FrameSwitch';
 import { QuatControls } from '../../components/QuatControls';
 import { ToggleList } from '../../components/ToggleList';
 import { useT } from '../../components/useT';
-import { useOpenInQFrame } from './planesModel';
+import { useOpenInQFrame } from './model';
 
 /** The controls of the 2+2 chapter: the same q, p, frame and toggles as the 3D chapters. */
 export function PlanesControls() {

@@ -3,8 +3,8 @@ import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
 import { useCalm, useFigureState } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { PLANE_IDS, type PlaneId, type PlanePart, planesView } from './model';
 import { PlanePanel } from './PlanePanel';
-import { PLANE_IDS, type PlaneId, type PlanePart, planesView } from './planesModel';
 import { usePlaneCurves } from './usePlaneCurves';
 
 export const FRAME_NAMES = {

@@ -4,8 +4,8 @@ import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
 import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { PLANE_IDS, planesView, turnedByPhi } from './model';
 import { FRAME_NAMES } from './PlanesFigure';
-import { PLANE_IDS, planesView, turnedByPhi } from './planesModel';
 
 const PLANE_NAMES = { wz: '(w, z)', xy: '(x, y)' } as const;
 

@@ -3,8 +3,8 @@ import { Formula } from '../../components/Formula';
 import { useT } from '../../components/useT';
 import { selectDerived } from '../../state/derived';
 import { useCalmState } from '../frames/useCalmState';
-import { planesView } from './planesModel';
-import { TEX_LAW, TEX_SPLIT, texPolarForm, texTurns } from './planesTex';
+import { TEX_LAW, TEX_SPLIT, texPolarForm, texTurns } from './formulas';
+import { planesView } from './model';
 
 /** What to try, what to notice and why, with live formulas and a predict-then-reveal prompt. */
 export function PlanesText() {

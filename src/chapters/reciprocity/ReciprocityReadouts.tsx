@@ -6,10 +6,10 @@ import { PALETTE } from '../../scene/palette';
 import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
 import { rightDegeneracy } from '../right/rightAction';
-import { ARC_COLOR } from './arcColor';
+import { ARC_COLOR } from './colors';
 import { leftDegeneracy } from './leftAction';
+import { triangleOf } from './model';
 import { TriangleNotes } from './TriangleNotes';
-import { triangleOf } from './triangle';
 
 const LEFT_NOTE = {
   pIsScalar: 'reciprocity.degenerateNScalar',

@@ -13,8 +13,8 @@ import { PALETTE } from '../../scene/palette';
 import { UnitSphere } from '../../scene/UnitSphere';
 import { useStore } from '../../state/store';
 import { ZERO_RADIUS } from '../right/rightAction';
-import { ARC_COLOR } from './arcColor';
-import { type Corner, triangleOf } from './triangle';
+import { ARC_COLOR } from './colors';
+import { type Corner, triangleOf } from './model';
 
 const SIDES: readonly (readonly [Corner, Corner])[] = [
   ['q', 'p'],

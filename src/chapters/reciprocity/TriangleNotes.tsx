@@ -1,6 +1,6 @@
 import { useT } from '../../components/useT';
 import type { Derived } from '../../quaternion';
-import { triangleOf } from './triangle';
+import { triangleOf } from './model';
 
 /** Says in words what the drawing of a degenerate spherical triangle cannot. */
 export function TriangleNotes({ d }: { readonly d: Derived }) {

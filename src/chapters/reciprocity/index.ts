@@ -1,5 +1,5 @@
 import type { Chapter } from '../types';
-import { ReciprocityControls } from './ReciprocityPanel';
+import { ReciprocityControls } from './ReciprocityControls';
 import { ReciprocityReadouts } from './ReciprocityReadouts';
 import { ReciprocityScene } from './ReciprocityScene';
 import { ReciprocityText } from './ReciprocityText';

@@ -1,5 +1,5 @@
 import type { Chapter } from '../types';
-import { RightControls } from './RightPanel';
+import { RightControls } from './RightControls';
 import { RightReadouts } from './RightReadouts';
 import { RightScene } from './RightScene';
 import { RightText } from './RightText';

@@ -1,7 +1,7 @@
 /** The live TeX of the 2+2 chapter: numbers from the core, coloured by their owner. */
 import { texColor, texDegrees, texNumber } from '../../components/tex';
 import { PALETTE } from '../../scene/palette';
-import type { PlanePart, PlanesView } from './planesModel';
+import type { PlanePart, PlanesView } from './model';
 
 /** (6.7): the split into the (w, z) and (x, y) planes, the xy part to the left of i. */
 export const TEX_SPLIT =

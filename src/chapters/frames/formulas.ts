@@ -2,7 +2,7 @@
 import { texColor, texDegrees, texNumber, texQuat } from '../../components/tex';
 import type { Quat, SpecialForm, SpecialFrame } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
-import { TURN_COLOR } from './framesModel';
+import { TURN_COLOR } from './model';
 
 /** R = R_x(b) R_y(a): the turns made so far, the latest on the left; R = 1 before any. */
 export function texTurnsSoFar(frame: SpecialFrame, made: number): string {
