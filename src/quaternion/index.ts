@@ -2,6 +2,7 @@
  * The quaternion core: pure functions over readonly records, no React and no three.js.
  * Convention: Hamilton (ij = k), w-first, mul(a, b) = ab. See DESIGN.md, Conventions.
  */
+export * from './actions';
 export * from './angles';
 export * from './arcs';
 export * from './basis';
@@ -10,6 +11,7 @@ export * from './conjugation';
 export * from './derive';
 export * from './frameSteps';
 export * from './frames';
+export * from './inFrame';
 export * from './matrices';
 export * from './matrixCompare';
 export * from './planes';
@@ -18,6 +20,7 @@ export * from './polar';
 export * from './productTerms';
 export * from './quat';
 export * from './rotation';
+export * from './tolerances';
 export * from './traces';
 export * from './unitBall';
 export * from './vec3';

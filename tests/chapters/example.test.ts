@@ -2,7 +2,6 @@ import { describe, expect, it } from 'vitest';
 import { setExampleAngle } from '../../src/chapters/example/exampleState';
 import { formatFull, formatPure, texPure } from '../../src/chapters/example/formulas';
 import { exampleTexts } from '../../src/chapters/example/texts';
-import { formatSci, texSci } from '../../src/chapters/matrices/formatSci';
 import { quat, WORKED_EXAMPLE, workedExample } from '../../src/quaternion';
 import { useStore } from '../../src/state/store';
 
@@ -50,16 +49,6 @@ describe('the 35° switch', () => {
     expect(formatPure(meant.result)).not.toBe(formatPure(workedExample(WORKED_EXAMPLE.phi).result));
     // cos 35° = 0.819152 and sin 35°/√3 = 0.331155, computed by hand.
     expect(formatFull(meant.q)).toBe(`0.819152 ${MINUS} 0.331155i + 0.331155j + 0.331155k`);
-  });
-});
-
-describe('formatSci', () => {
-  it('writes rounding errors as powers of ten, and exact zero as 0', () => {
-    expect(formatSci(2.220446049250313e-16)).toBe('2.2 × 10⁻¹⁶');
-    expect(formatSci(-5.54e-17)).toBe(`${MINUS}5.5 × 10⁻¹⁷`);
-    expect(formatSci(0)).toBe('0');
-    expect(formatSci(Number.NaN)).toBe('—');
-    expect(texSci(1.5e-5)).toBe('1.5 \\times 10^{-5}');
   });
 });
 

@@ -12,6 +12,7 @@ import {
   goToStep,
   isZero,
   normaliseFrameState,
+  qFrameForms,
   targetOf,
   ZERO_TOLERANCE,
 } from '../../src/chapters/frames/model';
@@ -21,10 +22,12 @@ import { texQuat } from '../../src/components/tex';
 import {
   degToRad,
   derive,
+  fromPolar,
   partialFrameRotation,
   specialFormOfProduct,
   turnQuat,
   vec3,
+  Z_AXIS,
 } from '../../src/quaternion';
 import {
   applyChoices,
@@ -191,10 +194,13 @@ describe('the formulas', () => {
 
   it('end (6.18) with the product the table shows in the q-frame', () => {
     const d = derive(GENERIC);
-    const form = specialFormOfProduct(GENERIC.phi, turnQuat(d.qFrame.rotation, d.p));
+    const { q, form } = qFrameForms(d, GENERIC.phi);
     const qp = turnQuat(d.qFrame.rotation, d.qp);
     expect(form.product).toEqualQuat(qp, 1e-12);
     expect(texProductForm(GENERIC.phi, form)).toContain(texQuat(qp));
+    // (6.16): q in its own frame is e^{kφ}, and p there gives (6.17)'s pieces.
+    expect(q).toEqualQuat(fromPolar(Z_AXIS, GENERIC.phi), 1e-12);
+    expect(form).toEqual(specialFormOfProduct(GENERIC.phi, turnQuat(d.qFrame.rotation, d.p)));
   });
 });
 

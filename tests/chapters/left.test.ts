@@ -1,16 +1,8 @@
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
-import { leftActionTex, leftFrameTex, leftInvariantTex } from '../../src/chapters/left/formulas';
-import { texQuat, texVec } from '../../src/components/tex';
-import {
-  degToRad,
-  derive,
-  normalizeVec3,
-  quat,
-  turnQuat,
-  vec3,
-  vectorPart,
-} from '../../src/quaternion';
+import { leftFrameTex } from '../../src/chapters/left/formulas';
+import { texQuat } from '../../src/components/tex';
+import { degToRad, derive, normalizeVec3, quat, turnQuat, vec3 } from '../../src/quaternion';
 
 const params = {
   n: normalizeVec3(vec3(-1, 1, 1)),
@@ -22,24 +14,11 @@ const params = {
 describe('the left chapter’s formulas', () => {
   const d = derive(params);
   it('typeset without a KaTeX error', () => {
-    for (const tex of [
-      leftActionTex(d, params.phi),
-      leftInvariantTex(d),
-      ...leftFrameTex(d, params.phi).map((f) => f.tex),
-    ]) {
+    for (const tex of leftFrameTex(d, params.phi).map((f) => f.tex)) {
       expect(() =>
         katex.renderToString(tex, { throwOnError: true, displayMode: true }),
       ).not.toThrow();
     }
-  });
-  it('end with the product the core computes', () => {
-    expect(leftActionTex(d, params.phi)).toContain(texVec(vectorPart(d.qp)));
-  });
-  it('show both distances of the invariant equal', () => {
-    const tex = leftInvariantTex(d);
-    const numbers = [...tex.matchAll(/\{(\d\.\d{4})\}/g)].map((m) => m[1]);
-    expect(numbers).toHaveLength(2);
-    expect(numbers[0]).toBe(numbers[1]);
   });
   it('cite (6.16)–(6.18) in q’s frame, with qp = |p₀₃| e^{k(θ₀₃+φ)} + j p₂ e^{−kφ} worked out', () => {
     const formulas = leftFrameTex(d, params.phi);

@@ -2,32 +2,15 @@ import fc from 'fast-check';
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import {
-  rightActionTerms,
-  rightDegeneracy,
-  rightFrameForm,
-} from '../../src/chapters/right/rightAction';
-import {
   pInPFrameTex,
   qInPFrameTex,
   qpInPFrameTex,
-  rightActionTex,
-  rightInvariantTex,
   rightTurnTex,
-  signed,
   signFlipTex,
-} from '../../src/chapters/right/rightTex';
-import { texDegrees, texNumber, texQuat, texVec } from '../../src/components/tex';
-import {
-  add,
-  cross,
-  degToRad,
-  derive,
-  quat,
-  scale,
-  vec3,
-  vectorPart,
-  wrapAngle,
-} from '../../src/quaternion';
+} from '../../src/chapters/right/formulas';
+import { rightFrameForm } from '../../src/chapters/right/model';
+import { texDegrees, texNumber, texQuat } from '../../src/components/tex';
+import { degToRad, derive, quat, scale, vec3, wrapAngle } from '../../src/quaternion';
 import { angle, PROPERTY_RUNS, unitVec3 } from '../arbitraries';
 
 const state = fc.record({ n: unitVec3, phi: angle, m: unitVec3, theta: angle });
@@ -52,32 +35,6 @@ function typesets(tex: string): boolean {
   katex.renderToString(tex, { displayMode: true, throwOnError: true });
   return true;
 }
-
-describe('rightActionTerms: vec(qp) = cos θ·vec q + sin θ·(vec q × m) + q₀ sin θ·m', () => {
-  it('its three terms add up to the vector part of the product, for every q and p', () => {
-    fc.assert(
-      fc.property(state, (s) => {
-        const t = rightActionTerms(derive(s));
-        const sum = add(
-          add(scale(t.vq, t.cosTheta), scale(t.vqCrossM, t.sinTheta)),
-          scale(t.m, t.q0SinTheta),
-        );
-        expect(sum).toBeVec3CloseTo(t.vqp, 1e-12);
-        expect(t.cosTheta).toBeCloseTo(Math.cos(s.theta), 12);
-        expect(t.sinTheta).toBeCloseTo(Math.sin(s.theta), 12);
-      }),
-      PROPERTY_RUNS,
-    );
-  });
-
-  it('has a cross term that is perpendicular to both vec q and m', () => {
-    const t = rightActionTerms(derive(DEFAULT));
-    expect(
-      Math.abs(t.vqCrossM.x * t.m.x + t.vqCrossM.y * t.m.y + t.vqCrossM.z * t.m.z),
-    ).toBeLessThan(1e-15);
-    expect(t.vqCrossM).toBeVec3CloseTo(cross(t.vq, t.m), 0);
-  });
-});
 
 describe('rightFrameForm: the product in p’s special frame (6.21)–(6.23)', () => {
   it('puts p along k and q in the (w, y, z) space: p = e^{kθ}, q = |q₀₃| e^{kφ₀₃} + j q₂', () => {
@@ -142,22 +99,7 @@ describe('rightFrameForm: the product in p’s special frame (6.21)–(6.23)', (
   });
 });
 
-describe('rightDegeneracy: when the cylinder about m is only its axis line', () => {
-  it('is none in general, qIsScalar for q = ±1 and qAlongM for parallel or antiparallel axes', () => {
-    expect(rightDegeneracy(derive(DEFAULT))).toBe('none');
-    expect(rightDegeneracy(derive({ ...DEFAULT, phi: 0 }))).toBe('qIsScalar');
-    expect(rightDegeneracy(derive({ ...DEFAULT, phi: Math.PI }))).toBe('qIsScalar');
-    expect(rightDegeneracy(derive({ ...DEFAULT, n: DEFAULT.m }))).toBe('qAlongM');
-    expect(rightDegeneracy(derive({ ...DEFAULT, n: scale(DEFAULT.m, -1) }))).toBe('qAlongM');
-  });
-
-  it('ignores θ: p = ±1 leaves the cylinder about m as it was', () => {
-    expect(rightDegeneracy(derive({ ...DEFAULT, theta: 0 }))).toBe('none');
-    expect(rightDegeneracy(derive({ ...DEFAULT, theta: Math.PI }))).toBe('none');
-  });
-});
-
-describe('the TeX of the right-multiplication formulas', () => {
+describe('the TeX of the right action in p’s frame', () => {
   it('typesets in KaTeX for every state, the degenerate ones included', () => {
     const cases = [
       DEFAULT,
@@ -169,8 +111,6 @@ describe('the TeX of the right-multiplication formulas', () => {
       const d = derive(s);
       const f = rightFrameForm(d);
       for (const tex of [
-        rightActionTex(rightActionTerms(d)),
-        rightInvariantTex(d),
         rightTurnTex(f),
         qInPFrameTex(f),
         pInPFrameTex(f),
@@ -181,16 +121,8 @@ describe('the TeX of the right-multiplication formulas', () => {
     }
   });
 
-  it('substitutes the current numbers: the terms, the product and the radius', () => {
-    const d = derive(DEFAULT);
-    const t = rightActionTerms(d);
-    const f = rightFrameForm(d);
-    const action = rightActionTex(t);
-    expect(action).toContain(texNumber(t.cosTheta, 3));
-    expect(action).toContain(texVec(t.vq));
-    expect(action).toContain(texVec(t.vqCrossM));
-    expect(action).toContain(texVec(vectorPart(d.qp)));
-    expect(rightInvariantTex(d)).toContain(texNumber(d.rightCylinder.radius));
+  it('substitutes the current numbers: the turn, the product and q’s parts', () => {
+    const f = rightFrameForm(derive(DEFAULT));
     expect(rightTurnTex(f)).toContain(texDegrees(degToRad(-60)));
     expect(qpInPFrameTex(f)).toContain(texQuat(f.qp));
     expect(qInPFrameTex(f)).toContain(texNumber(f.q03Modulus));
@@ -201,14 +133,6 @@ describe('the TeX of the right-multiplication formulas', () => {
     const tex = qpInPFrameTex(f);
     expect(tex).not.toMatch(/\+\s*\\textcolor\{[^}]+\}\{-/);
     expect(tex).toContain('- \\textcolor');
-  });
-
-  it('signs a coefficient once, and never shows −0', () => {
-    const plain = (b: string) => b;
-    expect(signed(0.5, plain)).toBe('+ 0.500');
-    expect(signed(-0.5, plain)).toBe('- 0.500');
-    expect(signed(-0.00001, plain)).toBe('+ 0.000');
-    expect(signed(-0.12345, plain, 4)).toBe('- 0.1235');
   });
 
   it('says there is no turn when vec q⊥m is zero', () => {

@@ -1,15 +1,18 @@
 import { describe, expect, it } from 'vitest';
 import * as core from '../../src/quaternion';
+import * as actionsModule from '../../src/quaternion/actions';
 import * as anglesModule from '../../src/quaternion/angles';
 import * as arcsModule from '../../src/quaternion/arcs';
 import * as complexModule from '../../src/quaternion/complex';
 import * as deriveModule from '../../src/quaternion/derive';
 import * as framesModule from '../../src/quaternion/frames';
+import * as inFrameModule from '../../src/quaternion/inFrame';
 import * as matricesModule from '../../src/quaternion/matrices';
 import * as planesModule from '../../src/quaternion/planes';
 import * as polarModule from '../../src/quaternion/polar';
 import * as quatModule from '../../src/quaternion/quat';
 import * as rotationModule from '../../src/quaternion/rotation';
+import * as tolerancesModule from '../../src/quaternion/tolerances';
 import * as tracesModule from '../../src/quaternion/traces';
 import * as vec3Module from '../../src/quaternion/vec3';
 
@@ -18,6 +21,11 @@ import * as vec3Module from '../../src/quaternion/vec3';
  * A module that gains an export fails here until the export is listed, and tested, too.
  */
 const TESTED_MODULES: [string, Record<string, unknown>, string[]][] = [
+  [
+    'actions',
+    actionsModule,
+    ['leftActionTerms', 'leftDegeneracy', 'rightActionTerms', 'rightDegeneracy'],
+  ],
   ['angles', anglesModule, ['degToRad', 'radToDeg', 'wrapAngle']],
   ['arcs', arcsModule, ['greatArcInto']],
   [
@@ -36,6 +44,7 @@ const TESTED_MODULES: [string, Record<string, unknown>, string[]][] = [
   ],
   ['derive', deriveModule, ['derive']],
   ['frames', framesModule, ['WORLD_FRAME', 'specialFrame', 'turnQuat']],
+  ['inFrame', inFrameModule, ['inFrame']],
   [
     'matrices',
     matricesModule,
@@ -77,6 +86,7 @@ const TESTED_MODULES: [string, Record<string, unknown>, string[]][] = [
     ],
   ],
   ['rotation', rotationModule, ['applyMatrix3', 'axisAngleMatrix', 'rotate', 'toMatrix3']],
+  ['tolerances', tolerancesModule, ['ZERO_RADIUS']],
   [
     'traces',
     tracesModule,

@@ -1,10 +1,10 @@
 import { useId } from 'react';
 import { CommonControls } from '../../components/CommonControls';
+import { NumberSlider } from '../../components/NumberSlider';
 import { QuatControls } from '../../components/QuatControls';
 import { ToggleList } from '../../components/ToggleList';
 import { useT } from '../../components/useT';
 import { INVERSE_SCALE } from '../../state/store';
-import { NumberSlider } from '../complex/NumberSlider';
 import { type AlgebraView, setAlgebra, useAlgebra } from './algebraState';
 
 const VIEWS: readonly { id: AlgebraView; label: 'algebra.view.product' | 'algebra.view.basis' }[] =

@@ -1,9 +1,9 @@
 import { Formula } from '../../components/Formula';
 import { formatDegrees, formatNumber } from '../../components/format';
+import { formatSci, texSci } from '../../components/scientificNotation';
 import { useT } from '../../components/useT';
 import { ROTATED_BASIS, vectorPart } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
-import { formatSci, texSci } from '../matrices/formatSci';
 import { useAlgebra } from './algebraState';
 import { ALGEBRA_COLORS as C } from './colors';
 import { texImaginary } from './formulas';

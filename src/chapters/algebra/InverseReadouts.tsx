@@ -1,11 +1,11 @@
 import { Formula } from '../../components/Formula';
+import { formatSci } from '../../components/scientificNotation';
 import { texColor, texNumber, texQuat } from '../../components/tex';
 import { useT } from '../../components/useT';
 import { conj, IDENTITY, inv, mul, normSquared, type Quat, scaleQuat } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
-import { formatSci } from '../matrices/formatSci';
 import { useAlgebra } from './algebraState';
 
 /** The largest component of a − b. */

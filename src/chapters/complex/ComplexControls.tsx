@@ -1,4 +1,5 @@
 import { useEffect } from 'react';
+import { NumberSlider } from '../../components/NumberSlider';
 import { useT } from '../../components/useT';
 import {
   absComplex,
@@ -12,7 +13,6 @@ import { PALETTE } from '../../scene/palette';
 import { resetChoices, setComplex, setComplexView, useStore } from '../../state/store';
 import { MAX_MODULUS } from '../../state/url';
 import { useKeptAngle } from './model';
-import { NumberSlider } from './NumberSlider';
 
 type Which = 'z1' | 'z2';
 

@@ -1,11 +1,11 @@
 import type { ReactNode } from 'react';
 import { Formula } from '../../components/Formula';
 import { formatDegrees, formatNumber } from '../../components/format';
+import { formatSci } from '../../components/scientificNotation';
 import { texColor, texDegrees, texNumber } from '../../components/tex';
 import { useT } from '../../components/useT';
 import { length, type Quat, vectorPart } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
-import { formatSci } from '../matrices/formatSci';
 import { useExampleAngle, useWorkedExample } from './exampleState';
 import { DIGITS, formatFull, formatPure, texFull, texPure, texVec6 } from './formulas';
 

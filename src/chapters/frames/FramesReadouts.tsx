@@ -1,9 +1,8 @@
 import { Formula } from '../../components/Formula';
 import { useT } from '../../components/useT';
-import { specialFormOfProduct, turnQuat } from '../../quaternion';
 import { selectDerived } from '../../state/derived';
 import { texPForm, texProductForm, texQForm, texTurnsSoFar } from './formulas';
-import { framesNotes, targetFrame } from './model';
+import { framesNotes, qFrameForms, targetFrame } from './model';
 import { useCalmState } from './useCalmState';
 
 const AXIS_OF = { q: 'n', p: 'm' } as const;
@@ -17,15 +16,14 @@ export function FramesReadouts() {
   const s = useCalmState();
   const d = selectDerived(s);
   const notes = framesNotes(d, s.frame);
-  // qFrame is built from the axes, so its own .p is the turned axis m: turn p itself.
-  const form = specialFormOfProduct(s.phi, turnQuat(d.qFrame.rotation, d.p));
+  const { q, form } = qFrameForms(d, s.phi);
   const names = { a: notes.first, b: notes.second };
   return (
     <div className="frames-readouts">
       <p className="hint">{t('frames.turnsSoFar')}</p>
       <Formula tex={texTurnsSoFar(targetFrame(d, s.frame), s.frameStep)} display />
       <h3 className="frames-heading">{t('frames.formHeading')}</h3>
-      <Formula tex={texQForm(s.phi, turnQuat(d.qFrame.rotation, d.q))} display cite="6.16" />
+      <Formula tex={texQForm(s.phi, q)} display cite="6.16" />
       <Formula tex={texPForm(form)} display cite="6.17" />
       <Formula tex={texProductForm(s.phi, form)} display cite="6.18" />
       <p className="hint">{t('frames.formNote')}</p>

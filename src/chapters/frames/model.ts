@@ -10,11 +10,13 @@
 import {
   type Derived,
   FRAME_STEP_COUNT,
+  inFrame,
   length,
   partialFrameRotation,
   type Quat,
+  type SpecialForm,
   type SpecialFrame,
-  turnQuat,
+  specialFormOfProduct,
   vec3,
 } from '../../quaternion';
 import { type AppState, type FrameId, setFrame, setFrameStep, useStore } from '../../state/store';
@@ -53,12 +55,29 @@ export interface ComponentRow {
 
 /** q, p and qp in the current partial frame (R a R⁻¹ for each). */
 export function componentRows(d: Derived, s: FrameState): readonly ComponentRow[] {
-  const r = framesRotation(d, s);
+  const { q, p, qp } = inFrame(d, framesRotation(d, s));
   return [
-    { id: 'q', value: turnQuat(r, d.q) },
-    { id: 'p', value: turnQuat(r, d.p) },
-    { id: 'qp', value: turnQuat(r, d.qp) },
+    { id: 'q', value: q },
+    { id: 'p', value: p },
+    { id: 'qp', value: qp },
   ];
+}
+
+/** q in its special frame, and the pieces of (6.16)–(6.18) worked out from p there. */
+export interface QFrameForms {
+  /** q in the q-frame: e^{kφ}, only w and z non-zero. */
+  readonly q: Quat;
+  readonly form: SpecialForm;
+}
+
+/**
+ * The simple forms (6.16)–(6.18) of the current q and p in the q-frame, for quaternion angle
+ * `phi` (the φ that `d` was derived from). The q-frame is built from the axes, so its own .p is
+ * the turned axis m; p itself is turned here.
+ */
+export function qFrameForms(d: Derived, phi: number): QFrameForms {
+  const { q, p } = inFrame(d, d.qFrame.rotation);
+  return { q, form: specialFormOfProduct(phi, p) };
 }
 
 /** True for a table entry shown as zero. */

@@ -1,9 +1,10 @@
 import { useRef, useState } from 'react';
+import { leftActionTex, leftInvariantTex } from '../../components/actionTex';
 import { Formula } from '../../components/Formula';
 import { useCalmDerived } from '../../components/useCalmDerived';
 import { useT } from '../../components/useT';
-import { dot, vectorPart } from '../../quaternion';
-import { leftActionTex, leftFrameTex, leftInvariantTex } from './formulas';
+import { leftActionTerms } from '../../quaternion';
+import { leftFrameTex } from './formulas';
 
 /** What to try, what to notice and why, with the live formulas and a predict-then-reveal prompt. */
 export function LeftText() {
@@ -11,8 +12,8 @@ export function LeftText() {
   const [revealed, setRevealed] = useState(false);
   const formulas = useRef<HTMLDivElement>(null);
   const d = useCalmDerived(formulas);
-  // φ of the same moment as `d` (which may lag while playing): q = cos φ + n sin φ.
-  const phi = Math.atan2(dot(vectorPart(d.q), d.n), d.q.w);
+  // The terms carry φ of the same moment as `d` (which may lag while playing).
+  const terms = leftActionTerms(d);
   return (
     <div className="explanation">
       <p>{t('left.try')}</p>
@@ -28,12 +29,12 @@ export function LeftText() {
       </div>
       <p>{t('left.notice')}</p>
       <div ref={formulas}>
-        <Formula tex={leftActionTex(d, phi)} display cite="5.2" />
+        <Formula tex={leftActionTex(terms)} display cite="5.2" />
         <Formula tex={leftInvariantTex(d)} display />
       </div>
       <p>{t('left.why')}</p>
       <p>{t('left.frame')}</p>
-      {leftFrameTex(d, phi).map((f) => (
+      {leftFrameTex(d, terms.phi).map((f) => (
         <Formula key={f.cite} tex={f.tex} display cite={f.cite} />
       ))}
     </div>

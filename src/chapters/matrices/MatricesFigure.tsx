@@ -1,12 +1,12 @@
 import type { ReactNode } from 'react';
 import { Formula } from '../../components/Formula';
+import { texSci } from '../../components/scientificNotation';
 import { texColor, texDegrees, texVec } from '../../components/tex';
 import { useT } from '../../components/useT';
 import { vectorPart } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
-import { texSci } from './formatSci';
 import { texColumn, texComplexEntry, texComplexMatrix, texRealMatrix } from './formulas';
 import { matrixForms } from './model';
 

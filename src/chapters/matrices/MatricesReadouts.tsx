@@ -1,11 +1,11 @@
 import { formatDegrees } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
+import { formatSci } from '../../components/scientificNotation';
 import { useT } from '../../components/useT';
 import type { MessageKey } from '../../i18n';
 import { PALETTE } from '../../scene/palette';
 import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
-import { formatSci } from './formatSci';
 import { matrixForms } from './model';
 
 /** q, p, qp, and the four checks in words: each is a rounding error, never more. */

@@ -9,12 +9,12 @@ import {
   argComplex,
   type Complex,
   type Derived,
+  inFrame,
   PLANE_PART_EPSILON,
   type PlaneTurn,
   planeTurn,
   type Quat,
   splitTwoPlusTwo,
-  turnQuat,
 } from '../../quaternion';
 import { chosenFrame } from '../../scene/framePick';
 import { type AppState, setFrame, useStore } from '../../state/store';
@@ -55,9 +55,7 @@ function partOf(value: Complex): PlanePart {
 /** q, p and qp in the chosen frame, with their 2+2 parts and the turn of each plane. */
 export function planesView(d: Derived, s: AppState): PlanesView {
   const rotation = chosenFrame(d, s);
-  const q = turnQuat(rotation, d.q);
-  const p = turnQuat(rotation, d.p);
-  const qp = turnQuat(rotation, d.qp);
+  const { q, p, qp } = inFrame(d, rotation);
   const sq = splitTwoPlusTwo(q);
   const sp = splitTwoPlusTwo(p);
   const sqp = splitTwoPlusTwo(qp);

@@ -2,12 +2,11 @@ import { formatDegrees, formatNumber } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import type { MessageKey } from '../../i18n';
+import { leftDegeneracy, rightDegeneracy } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
-import { rightDegeneracy } from '../right/rightAction';
 import { ARC_COLOR } from './colors';
-import { leftDegeneracy } from './leftAction';
 import { triangleOf } from './model';
 import { TriangleNotes } from './TriangleNotes';
 

@@ -1,5 +1,5 @@
 import { useT } from '../../components/useT';
-import { dot, type Vec3, vectorPart } from '../../quaternion';
+import { dot, type Vec3, vectorPart, ZERO_RADIUS } from '../../quaternion';
 import { LEFT_ACTION, RIGHT_ACTION, VisitedTrace } from '../../scene/ActionTraces';
 import { Arrow } from '../../scene/Arrow';
 import { AxisHandle } from '../../scene/AxisHandle';
@@ -12,7 +12,6 @@ import { GreatArc } from '../../scene/GreatArc';
 import { PALETTE } from '../../scene/palette';
 import { UnitSphere } from '../../scene/UnitSphere';
 import { useStore } from '../../state/store';
-import { ZERO_RADIUS } from '../right/rightAction';
 import { ARC_COLOR } from './colors';
 import { type Corner, triangleOf } from './model';
 

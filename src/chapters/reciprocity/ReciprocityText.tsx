@@ -1,11 +1,14 @@
 import { useRef, useState } from 'react';
+import {
+  leftActionTex,
+  leftInvariantTex,
+  rightActionTex,
+  rightInvariantTex,
+} from '../../components/actionTex';
 import { Formula } from '../../components/Formula';
 import { useCalmDerived } from '../../components/useCalmDerived';
 import { useT } from '../../components/useT';
-import { rightActionTerms } from '../right/rightAction';
-import { rightActionTex, rightInvariantTex } from '../right/rightTex';
-import { leftActionTerms } from './leftAction';
-import { leftActionTex, leftInvariantTex } from './reciprocityTex';
+import { leftActionTerms, rightActionTerms } from '../../quaternion';
 
 /** What to try, a predict-then-reveal prompt, what to notice, why, and both readings live. */
 export function ReciprocityText() {

@@ -1,11 +1,11 @@
 import { formatDegrees, formatNumber } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
-import { wrapAngle } from '../../quaternion';
+import { rightDegeneracy, wrapAngle } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
-import { rightDegeneracy, rightFrameForm } from './rightAction';
+import { rightFrameForm } from './model';
 
 /** q, p and qp; the two distances whose equality is the cylinder invariant; the turn, −θ. */
 export function RightReadouts() {

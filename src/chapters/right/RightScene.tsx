@@ -1,5 +1,5 @@
 import { useT } from '../../components/useT';
-import { dot, vectorPart } from '../../quaternion';
+import { dot, vectorPart, ZERO_RADIUS } from '../../quaternion';
 import { RIGHT_ACTION, VisitedTrace, WholePath } from '../../scene/ActionTraces';
 import { Arrow } from '../../scene/Arrow';
 import { AxisHandle } from '../../scene/AxisHandle';
@@ -10,7 +10,6 @@ import { FrameGroup } from '../../scene/FrameGroup';
 import { chosenFrame } from '../../scene/framePick';
 import { PALETTE } from '../../scene/palette';
 import { useStore } from '../../state/store';
-import { ZERO_RADIUS } from './rightAction';
 
 /**
  * The right action (DESIGN.md geometry 2): as θ runs, vec(qp) runs on the cylinder about m of

@@ -1,17 +1,11 @@
 import { useRef, useState } from 'react';
+import { rightActionTex, rightInvariantTex } from '../../components/actionTex';
 import { Formula } from '../../components/Formula';
 import { useCalmDerived } from '../../components/useCalmDerived';
 import { useT } from '../../components/useT';
-import { rightActionTerms, rightFrameForm } from './rightAction';
-import {
-  pInPFrameTex,
-  qInPFrameTex,
-  qpInPFrameTex,
-  rightActionTex,
-  rightInvariantTex,
-  rightTurnTex,
-  signFlipTex,
-} from './rightTex';
+import { rightActionTerms } from '../../quaternion';
+import { pInPFrameTex, qInPFrameTex, qpInPFrameTex, rightTurnTex, signFlipTex } from './formulas';
+import { rightFrameForm } from './model';
 
 /** What to try, a predict-then-reveal prompt, what to notice, why, and the live formulas. */
 export function RightText() {

@@ -1,49 +1,22 @@
 /**
- * The TeX of the right-multiplication formulas, with the current numbers substituted and
- * coloured by the object they belong to (q green, p blue, the product red).
+ * The TeX of the right-multiplication formulas in p's special frame, (6.21)–(6.23), with the
+ * current numbers substituted and coloured by the object they belong to (q green, p blue, the
+ * product red). The action's terms and invariant are src/components/actionTex.ts.
  */
-import { texColor, texDegrees, texNumber, texQuat, texVec } from '../../components/tex';
-import type { Derived } from '../../quaternion';
+import { signed } from '../../components/actionTex';
+import { texColor, texDegrees, texNumber, texQuat } from '../../components/tex';
 import { PALETTE } from '../../scene/palette';
-import type { RightActionTerms, RightFrameForm } from './rightAction';
+import type { RightFrameForm } from './model';
 
 const q = (body: string) => texColor(PALETTE.q, body);
 const p = (body: string) => texColor(PALETTE.p, body);
 const product = (body: string) => texColor(PALETTE.product, body);
-
-/** "+ 0.500" or "- 0.500": a coefficient that follows another term. */
-export function signed(value: number, paint: (body: string) => string, digits = 3): string {
-  const text = texNumber(Math.abs(value), digits);
-  const sign = value < 0 && Number(text) !== 0 ? '-' : '+';
-  return `${sign} ${paint(text)}`;
-}
 
 /** "+ 65.0°" or "− 65.0°": an angle that follows another. */
 function signedDegrees(rad: number, paint: (body: string) => string): string {
   const text = texDegrees(Math.abs(rad));
   const sign = rad < 0 && !/^0(\.0+)?\^/.test(text) ? '-' : '+';
   return `${sign} ${paint(text)}`;
-}
-
-/** vec(qp) = cos θ·vec q + sin θ·(vec q × m) + q₀ sin θ·m, symbols first, then numbers. */
-export function rightActionTex(t: RightActionTerms): string {
-  return [
-    '\\begin{aligned}',
-    `\\overrightarrow{qp} &= ${p('\\cos\\theta')}\\,${q('\\vec q')} + ${p('\\sin\\theta')}\\,(${q('\\vec q')}\\times ${p('m')}) + ${q('q_0')}${p('\\sin\\theta')}\\,${p('m')} \\\\`,
-    `&= ${p(texNumber(t.cosTheta, 3))}\\,${q(texVec(t.vq))} \\\\`,
-    `&\\quad ${signed(t.sinTheta, p)}\\,${texVec(t.vqCrossM)} \\\\`,
-    `&\\quad ${signed(t.q0SinTheta, (b) => b)}\\,${p(texVec(t.m))} \\\\`,
-    `&= ${product(texVec(t.vqp))}`,
-    '\\end{aligned}',
-  ].join('\n');
-}
-
-/** The cylinder invariant: |vec(qp)⊥m| = |vec q⊥m|. */
-export function rightInvariantTex(d: Derived): string {
-  return (
-    `|\\overrightarrow{qp}_{\\perp ${p('m')}}| = ${product(texNumber(d.qpDistanceToM))}` +
-    ` = |${q('\\vec q')}_{\\perp ${p('m')}}| = ${q(texNumber(d.rightCylinder.radius))}`
-  );
 }
 
 /** The sense of the turn: vec q⊥m turned about m by −θ gives vec(qp)⊥m. */

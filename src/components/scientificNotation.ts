@@ -1,6 +1,6 @@
 /**
- * Tiny numbers for people, such as a difference of rounding: "2.2 × 10⁻¹⁶", or "0" when exact.
- * (It belongs beside formatNumber in src/components/format.ts; it lives here until it moves.)
+ * Tiny numbers in scientific notation, such as a difference of rounding: "2.2 × 10⁻¹⁶" for
+ * people and "2.2 \times 10^{-16}" for TeX, or "0" when exact.
  */
 const SUPERSCRIPT: Record<string, string> = {
   '-': '⁻',

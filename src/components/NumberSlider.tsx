@@ -1,7 +1,7 @@
 import { type FormEvent, useId, useState } from 'react';
-import { formatNumber } from '../../components/format';
-import { useT } from '../../components/useT';
-import { parseNumber } from '../../state/inputs';
+import { parseNumber } from '../state/inputs';
+import { formatNumber } from './format';
+import { useT } from './useT';
 
 interface NumberSliderProps {
   /** The accessible name of the slider; the typed box is named by `inputLabel`. */

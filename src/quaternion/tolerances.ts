@@ -1,0 +1,12 @@
+/**
+ * The sizes below which a number counts as zero, one per decision, each named for what it
+ * decides. Products of unit quaternions carry rounding of about 1e−16; the inputs a person
+ * makes with a slider or a link differ from a degenerate case by far more (a 0.1° step moves a
+ * sine by 1.7e−3). Each threshold sits between the two, at the size its decision needs.
+ */
+
+/**
+ * A cylinder or cone radius below this is zero: the surface is drawn as its axis line and the
+ * readouts name the degenerate case. The readouts show 4 decimals, so such a radius reads 0.0000.
+ */
+export const ZERO_RADIUS = 1e-4;
