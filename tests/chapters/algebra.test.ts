@@ -3,12 +3,22 @@ import { describe, expect, it } from 'vitest';
 import {
   ARTICLE_CHECK,
   BASIS_ROTATION,
+  inverseCheck,
   termsOf,
   turnedBasis,
 } from '../../src/chapters/algebra/model';
 import { formatSignedUnit, formatUnitProduct, signRule } from '../../src/chapters/algebra/unitText';
-import { BASIS_UNITS, degToRad, derive, mul, unitProduct, vec3 } from '../../src/quaternion';
-import { PROPERTY_RUNS, unitVec3 } from '../arbitraries';
+import {
+  BASIS_UNITS,
+  conj,
+  degToRad,
+  derive,
+  mul,
+  scaleQuat,
+  unitProduct,
+  vec3,
+} from '../../src/quaternion';
+import { angle, PROPERTY_RUNS, unitVec3 } from '../arbitraries';
 
 const MINUS = '\u2212';
 
@@ -82,5 +92,32 @@ describe('the rotated basis (4.1.7–4.1.10)', () => {
     );
     expect(turnedBasis(0).i).toBeVec3CloseTo(vec3(1, 0, 0), 1e-15);
     expect(turnedBasis(1).k).toBeVec3CloseTo(vec3(-0.588012, 0.694097, 0.415274), 1e-4);
+  });
+});
+
+describe('the inverse of a = s·q (5.3)–(5.6)', () => {
+  const scale = fc.double({ noNaN: true, min: 0.25, max: 2 });
+
+  it('has a ā = |a|² = s², a⁻¹ = ā / |a|², and a a⁻¹ = 1 to rounding', () => {
+    fc.assert(
+      fc.property(unitVec3, angle, scale, (n, phi, s) => {
+        const q = derive({ n, phi, m: vec3(1, 2, 3), theta: 0 }).q;
+        const c = inverseCheck(q, s);
+        expect(c.a).toEqualQuat(scaleQuat(q, s), 0);
+        expect(c.conjugate).toEqualQuat(conj(c.a), 0);
+        expect(c.normSquared).toBeCloseTo(s * s, 12);
+        expect(mul(c.a, c.conjugate).w).toBeCloseTo(c.normSquared, 12);
+        expect(c.inverse).toEqualQuat(scaleQuat(c.conjugate, 1 / c.normSquared), 1e-12);
+        expect(c.product).toEqualQuat({ w: 1, x: 0, y: 0, z: 0 }, 1e-12);
+        expect(c.miss).toBeLessThan(1e-12);
+      }),
+      PROPERTY_RUNS,
+    );
+  });
+
+  it('measures the miss as the largest component of a a⁻¹ − 1', () => {
+    const c = inverseCheck({ w: 0.6, x: 0, y: 0.8, z: 0 }, 2);
+    const p = c.product;
+    expect(c.miss).toBe(Math.max(Math.abs(p.w - 1), Math.abs(p.x), Math.abs(p.y), Math.abs(p.z)));
   });
 });

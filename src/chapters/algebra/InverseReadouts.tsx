@@ -2,33 +2,18 @@ import { Formula } from '../../components/Formula';
 import { formatSci } from '../../components/scientificNotation';
 import { texColor, texNumber, texQuat } from '../../components/tex';
 import { useT } from '../../components/useT';
-import { conj, IDENTITY, inv, mul, normSquared, type Quat, scaleQuat } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
 import { useAlgebra } from './algebraState';
-
-/** The largest component of a − b. */
-function largestDifference(a: Quat, b: Quat): number {
-  return Math.max(
-    Math.abs(a.w - b.w),
-    Math.abs(a.x - b.x),
-    Math.abs(a.y - b.y),
-    Math.abs(a.z - b.z),
-  );
-}
+import { inverseCheck } from './model';
 
 /** (5.3)–(5.6) for a = s·q: the conjugate, the norm, the inverse, and a a⁻¹ = 1. */
 export function InverseReadouts() {
   const t = useT();
   const d = useCalm(selectDerived);
   const s = useAlgebra((st) => st.scale);
-  const a = scaleQuat(d.q, s);
-  const aBar = conj(a);
-  const n2 = normSquared(a);
-  const aInv = inv(a);
-  const one = mul(a, aInv);
-  const miss = largestDifference(one, IDENTITY);
+  const { a, conjugate, normSquared, inverse, product, miss } = inverseCheck(d.q, s);
   const green = (tex: string) => texColor(PALETTE.q, tex);
   return (
     <section className="algebra-inverse" aria-labelledby="algebra-inverse-title">
@@ -36,17 +21,21 @@ export function InverseReadouts() {
       <p className="hint">{t('algebra.inverse.intro', { s: texNumber(s, 2) })}</p>
       <div className="algebra-formulas">
         <Formula display tex={`a = ${green(texQuat(a))}`} />
-        <Formula display cite="5.3" tex={`\\bar a = ${green(texQuat(aBar))}`} />
-        <Formula display cite="5.4" tex={`a\\,\\bar a = |a|^2 = ${green(texNumber(n2))}`} />
+        <Formula display cite="5.3" tex={`\\bar a = ${green(texQuat(conjugate))}`} />
+        <Formula
+          display
+          cite="5.4"
+          tex={`a\\,\\bar a = |a|^2 = ${green(texNumber(normSquared))}`}
+        />
         <Formula
           display
           cite="5.5"
-          tex={`\\begin{aligned} a^{-1} &= \\bar a / |a|^2 \\\\ &= ${green(texQuat(aInv))} \\end{aligned}`}
+          tex={`\\begin{aligned} a^{-1} &= \\bar a / |a|^2 \\\\ &= ${green(texQuat(inverse))} \\end{aligned}`}
         />
         <Formula
           display
           cite="5.6"
-          tex={`\\begin{aligned} a\\,a^{-1} &= 1 \\\\ &= ${texColor(PALETTE.product, texQuat(one))} \\end{aligned}`}
+          tex={`\\begin{aligned} a\\,a^{-1} &= 1 \\\\ &= ${texColor(PALETTE.product, texQuat(product))} \\end{aligned}`}
         />
       </div>
       <p className="algebra-check" data-testid="algebra-inverse-check" data-value={miss}>

@@ -1,16 +1,21 @@
 /** The numbers of the algebra chapter, from the core, computed once per change. */
 import {
+  conj,
   type Derived,
   fromAxisAngle,
   fromVector,
+  IDENTITY,
+  inv,
   length,
   mul,
+  normSquared,
   type ProductTerms,
   productTerms,
   type Quat,
   ROTATED_BASIS,
   rotate,
   rotationFromBasis,
+  scaleQuat,
   sub,
   type Vec3,
   vectorPart,
@@ -74,4 +79,44 @@ export function turnedBasis(turn: number): TurnedBasis {
     distance: Math.hypot(product.w, length(sub(vectorPart(product), k))),
   };
   return lastTurned;
+}
+
+/** (5.3)–(5.6) for a = s·q: the conjugate, the norm, the inverse, and a a⁻¹ = 1. */
+export interface InverseCheck {
+  readonly a: Quat;
+  /** ā (5.3). */
+  readonly conjugate: Quat;
+  /** a ā = |a|² (5.4). */
+  readonly normSquared: number;
+  /** a⁻¹ = ā / |a|² (5.5). */
+  readonly inverse: Quat;
+  /** a a⁻¹ (5.6): 1 up to rounding. */
+  readonly product: Quat;
+  /** The largest component of a a⁻¹ − 1: how far rounding took the product from 1. */
+  readonly miss: number;
+}
+
+/** The largest component of a − b. */
+function largestDifference(a: Quat, b: Quat): number {
+  return Math.max(
+    Math.abs(a.w - b.w),
+    Math.abs(a.x - b.x),
+    Math.abs(a.y - b.y),
+    Math.abs(a.z - b.z),
+  );
+}
+
+/** (5.3)–(5.6) for a = s·q. Precondition: s ≠ 0 (q is a unit quaternion); else a RangeError. */
+export function inverseCheck(q: Quat, s: number): InverseCheck {
+  const a = scaleQuat(q, s);
+  const inverse = inv(a);
+  const product = mul(a, inverse);
+  return {
+    a,
+    conjugate: conj(a),
+    normSquared: normSquared(a),
+    inverse,
+    product,
+    miss: largestDifference(product, IDENTITY),
+  };
 }
