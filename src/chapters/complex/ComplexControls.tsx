@@ -1,4 +1,5 @@
 import { useEffect } from 'react';
+import { NumberSlider } from '../../components/NumberSlider';
 import { useT } from '../../components/useT';
 import {
   absComplex,
@@ -11,8 +12,7 @@ import {
 import { PALETTE } from '../../scene/palette';
 import { resetChoices, setComplex, setComplexView, useStore } from '../../state/store';
 import { MAX_MODULUS } from '../../state/url';
-import { useKeptAngle } from './complexView';
-import { NumberSlider } from './NumberSlider';
+import { useKeptAngle } from './model';
 
 type Which = 'z1' | 'z2';
 

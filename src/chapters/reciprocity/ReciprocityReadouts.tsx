@@ -2,14 +2,13 @@ import { formatDegrees, formatNumber } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import type { MessageKey } from '../../i18n';
+import { leftDegeneracy, rightDegeneracy } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
-import { rightDegeneracy } from '../right/rightAction';
-import { ARC_COLOR } from './arcColor';
-import { leftDegeneracy } from './leftAction';
+import { ARC_COLOR } from './colors';
+import { triangleOf } from './model';
 import { TriangleNotes } from './TriangleNotes';
-import { triangleOf } from './triangle';
 
 const LEFT_NOTE = {
   pIsScalar: 'reciprocity.degenerateNScalar',
