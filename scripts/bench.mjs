@@ -3,13 +3,16 @@
  * `npm run bench`: runs each bench step in its own process and fails if any misses a budget.
  *
  * Usage: node scripts/bench.mjs [--only NAME[,NAME…]] [--list]
+ *   NAME is a step (core, js-fetched, first-frame, phone, programs, fps, latency) or a group of
+ *   them (load: every measurement of loading, without the frame rate or latency).
  *
  * A step is a command that prints its figures against its budgets, writes them to
  * bench-results/<name>.json, and exits 0 when every budget is met, 1 when one is missed, and
  * anything else when it could not measure. Each runs in a fresh process so that one step's JIT
- * state, heap or browser cannot skew the next. To add a step (say, browser benchmarks), append
- * it to STEPS below. The browser steps (all but core) launch headless Chromium with software
- * WebGL; they build the app into bench-results/app-dist/ when it is older than its sources.
+ * state, heap or browser cannot skew the next. To add a step, append it to STEPS below. The
+ * browser steps (all but core) launch headless Chromium with software WebGL; they serve the
+ * instrumented build in dist-test/ and make it first (VITE_QG_DEBUG=1 vite build) when it is
+ * missing or older than its sources. docs/benchmarks.md describes every step and its options.
  */
 import { spawnSync } from 'node:child_process';
 import { dirname, resolve } from 'node:path';
@@ -28,14 +31,24 @@ const STEPS = [
     command: typescript('scripts/bench/core.ts'),
   },
   {
-    name: 'bundle',
-    what: 'first-load JavaScript ≤ 350 KiB gzip, with a breakdown by chunk (builds the app)',
-    command: typescript('scripts/bench/bundle.ts'),
+    name: 'js-fetched',
+    what: 'JS a first visit fetches, gzip: before the first frame, in all, by chunk; index.html ≤ 350 KiB',
+    command: typescript('scripts/bench/js-fetched.ts'),
   },
   {
     name: 'first-frame',
     what: 'navigation start to first WebGL frame ≤ 1000 ms, median of 5, headless Chromium',
     command: typescript('scripts/bench/first-frame.ts'),
+  },
+  {
+    name: 'phone',
+    what: 'first frame at 1.6 Mbit/s, 150 ms, CPU ÷4: ≤ 1.25× an empty R3F canvas, medians of 5',
+    command: typescript('scripts/bench/phone.ts'),
+  },
+  {
+    name: 'programs',
+    what: "shader programs after the left chapter's first frame ≤ 4",
+    command: typescript('scripts/bench/programs.ts'),
   },
   {
     name: 'fps',
@@ -48,6 +61,11 @@ const STEPS = [
     command: typescript('scripts/bench/latency.ts'),
   },
 ];
+
+/** Names that stand for several steps in --only. */
+const GROUPS = {
+  load: ['js-fetched', 'first-frame', 'phone', 'programs'],
+};
 
 function parseArgs(argv) {
   const options = { only: null, list: false };
@@ -67,14 +85,16 @@ function parseArgs(argv) {
   return options;
 }
 
+/** The steps `--only` names, groups expanded, in the order of STEPS. */
 function selectSteps(only) {
   if (only === null) return STEPS;
-  const unknown = only.filter((name) => !STEPS.some((s) => s.name === name));
+  const names = only.flatMap((name) => GROUPS[name] ?? [name]);
+  const unknown = names.filter((name) => !STEPS.some((s) => s.name === name));
   if (unknown.length > 0) {
-    const known = STEPS.map((s) => s.name).join(', ');
-    throw new Error(`Unknown bench step ${unknown.join(', ')}; the steps are: ${known}`);
+    const known = [...STEPS.map((s) => s.name), ...Object.keys(GROUPS)].join(', ');
+    throw new Error(`Unknown bench step ${unknown.join(', ')}; the steps and groups are: ${known}`);
   }
-  return STEPS.filter((s) => only.includes(s.name));
+  return STEPS.filter((s) => names.includes(s.name));
 }
 
 /** What a step's exit status means for the summary. */
@@ -91,6 +111,8 @@ function main() {
   const options = parseArgs(process.argv.slice(2));
   if (options.list) {
     for (const step of STEPS) console.log(`${step.name.padEnd(NAME_WIDTH)} ${step.what}`);
+    for (const [group, names] of Object.entries(GROUPS))
+      console.log(`${group.padEnd(NAME_WIDTH)} group: ${names.join(', ')}`);
     return 0;
   }
   const summary = [];

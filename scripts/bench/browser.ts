@@ -1,11 +1,13 @@
 /**
- * What the browser benchmarks (first-frame, fps, latency) share: a private build of the app,
- * a local server for it, Debian's Chromium with software WebGL, and the list of chapters.
+ * What the browser benchmarks share: the instrumented build of the app and the empty canvas,
+ * a local server for them, Debian's Chromium with software WebGL, and the list of chapters.
  */
 import { spawnSync } from 'node:child_process';
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { type Browser, type BrowserContext, chromium, type Page } from '@playwright/test';
+import react from '@vitejs/plugin-react';
+import { build } from 'vite';
 import { CHROMIUM_ARGS, findChromium } from '../../e2e/browser.mjs';
 import { startServer } from '../serve-dist.mjs';
 import { ROOT } from './harness';
@@ -26,10 +28,11 @@ export const NO_GPU_ARGS = ['--disable-gpu-compositing'] as const;
 export const UNCAPPED_ARGS = ['--disable-gpu-vsync', '--disable-frame-rate-limit'] as const;
 
 /**
- * The app is built into a directory of its own, not dist/: `vite build` empties its outDir
- * first, and other people's e2e runs serve dist/ while this runs.
+ * The build the browser steps serve: instrumented, so that window.__qgDebug (three's counters,
+ * the shader programs) exists; the app exposes it only in builds made with VITE_QG_DEBUG=1.
+ * It is the directory `npm run build:test` writes for the e2e tests, so one build serves both.
  */
-export const APP_DIST = resolve(ROOT, 'bench-results', 'app-dist');
+export const APP_DIST = resolve(ROOT, 'dist-test');
 
 /** A sub-path, as the site is deployed, so that the relative base is exercised too. */
 const BASE_PATH = '/quaternion-geometry/';
@@ -48,21 +51,48 @@ function newestMtime(path: string): number {
 }
 
 /**
- * Builds the app into APP_DIST with the project's own vite.config.ts. Unless `always`, only
- * when the build is missing or older than its sources, so `--only fps` never measures stale code.
- * Type checking is left to `npm run build`: a benchmark measures what the bundler makes.
+ * Builds the instrumented app into APP_DIST (`VITE_QG_DEBUG=1 vite build --outDir dist-test`)
+ * with the project's own vite.config.ts, when it is missing or older than its sources, so that
+ * no step measures stale code. Type checking is left to `npm run build`: a benchmark measures
+ * what the bundler makes.
  */
-export function buildApp(always = false): string {
-  const sources = ['src', 'index.html', 'vite.config.ts', 'package.json', 'package-lock.json'];
+export function buildApp(): string {
+  const sources = [
+    'src',
+    'index.html',
+    'vite.config.ts',
+    'build',
+    'package.json',
+    'package-lock.json',
+  ];
   const built = statSync(join(APP_DIST, 'index.html'), { throwIfNoEntry: false })?.mtimeMs ?? 0;
-  const stale = sources.some((s) => newestMtime(resolve(ROOT, s)) > built);
-  if (!always && !stale) return APP_DIST;
+  if (!sources.some((s) => newestMtime(resolve(ROOT, s)) > built)) return APP_DIST;
   const vite = resolve(ROOT, 'node_modules/vite/bin/vite.js');
   const args = [vite, 'build', '--outDir', APP_DIST, '--emptyOutDir', '--logLevel', 'warn'];
-  console.log(`building the app: vite build --outDir ${APP_DIST}`);
-  const result = spawnSync(process.execPath, args, { cwd: ROOT, stdio: 'inherit' });
+  console.log(`building the app: VITE_QG_DEBUG=1 vite build --outDir ${APP_DIST}`);
+  const env = { ...process.env, VITE_QG_DEBUG: '1' };
+  const result = spawnSync(process.execPath, args, { cwd: ROOT, stdio: 'inherit', env });
   if (result.status !== 0) throw new CannotMeasure(`vite build failed (exit ${result.status})`);
   return APP_DIST;
+}
+
+/**
+ * Builds scripts/bench/empty-canvas/ (an R3F canvas with nothing in it) with Vite's JS API,
+ * from the same node_modules but without the app's vite.config.ts: the baseline that the fps
+ * and phone steps measure the app against.
+ */
+export async function buildEmptyCanvas(): Promise<string> {
+  const outDir = resolve(ROOT, 'bench-results', 'empty-dist');
+  await build({
+    root: resolve(ROOT, 'scripts/bench/empty-canvas'),
+    base: './',
+    configFile: false,
+    plugins: [react()],
+    // three and R3F make one chunk of about 1 MB; that is the point of the page.
+    build: { outDir, emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 2000 },
+    logLevel: 'warn',
+  });
+  return outDir;
 }
 
 export interface Served {
@@ -114,7 +144,7 @@ export async function newContext(browser: Browser): Promise<BrowserContext> {
 export async function openReady(page: Page, url: string, timeoutMs = 30_000): Promise<void> {
   const errors: string[] = [];
   page.on('pageerror', (error) => errors.push(error.message));
-  await page.goto(url, { waitUntil: 'load' });
+  await page.goto(url, { waitUntil: 'load', timeout: timeoutMs });
   try {
     await page.waitForFunction(() => document.documentElement.dataset.ready === 'true', null, {
       timeout: timeoutMs,

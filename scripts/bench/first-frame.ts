@@ -4,17 +4,14 @@
  * headless Chromium. Median of 5 loads, each in a fresh browser context (empty cache, no
  * storage, no service worker), so every load is a first visit.
  *
- * The app sets <html data-ready="true"> right after its first WebGL frame. A MutationObserver,
- * installed by an init script before any page script runs, stamps performance.now() the moment
- * that attribute flips; performance.now() counts from the navigation's time origin, so the stamp
- * is the time from navigation start. Navigation Timing figures are printed beside it to show
- * where the time goes (network, parsing, scripts, first paint).
+ * The first frame is the moment <html data-ready="true"> is set (see ./ready-stamp.ts).
+ * Navigation Timing figures are printed beside it to show where the time goes (network,
+ * parsing, scripts, first paint).
  * Exits 1 when the budget is missed, 2 when it could not measure.
  */
 import { loadavg } from 'node:os';
 import {
   buildApp,
-  CannotMeasure,
   launchChromium,
   newContext,
   openReady,
@@ -23,6 +20,7 @@ import {
   VIEWPORT,
 } from './browser';
 import { median, printTable, writeResults } from './harness';
+import { readReady, stampReady } from './ready-stamp';
 
 const BUDGET_MS = 1000;
 const RUNS = 5;
@@ -36,23 +34,11 @@ interface Load {
   readonly firstContentfulPaintMs: number | null;
 }
 
-/** Runs in the page before its own scripts: stamps the moment data-ready becomes "true". */
-function stampReady(): void {
-  const observer = new MutationObserver(() => {
-    if (document.documentElement?.dataset.ready !== 'true') return;
-    (window as unknown as { __benchReadyAt: number }).__benchReadyAt = performance.now();
-    observer.disconnect();
-  });
-  // Init scripts run before <html> exists, so the document is watched (subtree) instead.
-  observer.observe(document, { attributes: true, attributeFilter: ['data-ready'], subtree: true });
-}
-
-/** Reads the stamp and the Navigation Timing entry once the page is ready. */
+/** Reads the Navigation Timing entry once the page is ready. */
 function readTimings() {
   const nav = performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming;
   const fcp = performance.getEntriesByName('first-contentful-paint')[0];
   return {
-    readyMs: (window as unknown as { __benchReadyAt?: number }).__benchReadyAt ?? Number.NaN,
     responseEndMs: nav.responseEnd,
     domContentLoadedMs: nav.domContentLoadedEventEnd,
     loadEventEndMs: nav.loadEventEnd,
@@ -72,9 +58,8 @@ async function main(): Promise<boolean> {
       await openReady(page, site.url);
       // `load` may come after the first frame; wait for it so that loadEventEnd is filled in.
       await page.waitForFunction(() => performance.getEntriesByType('navigation')[0]?.duration);
-      const load = await page.evaluate(readTimings);
-      if (!Number.isFinite(load.readyMs)) throw new CannotMeasure('data-ready was never stamped');
-      loads.push(load);
+      const { readyMs } = await readReady(page);
+      loads.push({ readyMs, ...(await page.evaluate(readTimings)) });
       await context.close();
     }
   } finally {

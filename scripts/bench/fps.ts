@@ -17,12 +17,10 @@
  * Exits 1 when the budget is missed, 2 when it could not measure.
  */
 import { loadavg } from 'node:os';
-import { resolve } from 'node:path';
-import react from '@vitejs/plugin-react';
-import { build } from 'vite';
 import {
   appUrl,
   buildApp,
+  buildEmptyCanvas,
   CannotMeasure,
   chapterIds,
   launchChromium,
@@ -33,7 +31,7 @@ import {
   serve,
   VIEWPORT,
 } from './browser';
-import { printTable, ROOT, writeResults } from './harness';
+import { printTable, writeResults } from './harness';
 
 const BUDGET_FPS = 55;
 /**
@@ -53,20 +51,6 @@ interface Rate {
   readonly longestFrameMs: number;
   /** The canvas's pixel ratio at the end (the app lowers it while playing on a slow machine). */
   readonly pixelRatio: number | null;
-}
-
-/** Builds the empty-canvas page with Vite's JS API, without the app's vite.config.ts. */
-async function buildEmptyCanvas(): Promise<string> {
-  const outDir = resolve(ROOT, 'bench-results', 'empty-dist');
-  await build({
-    root: resolve(ROOT, 'scripts/bench/empty-canvas'),
-    base: './',
-    configFile: false,
-    plugins: [react()],
-    build: { outDir, emptyOutDir: true, target: 'es2022' },
-    logLevel: 'warn',
-  });
-  return outDir;
 }
 
 /** In the page: waits, then counts rAF callbacks and three's rendered frames over a window. */
