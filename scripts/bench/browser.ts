@@ -9,8 +9,8 @@ import { type Browser, type BrowserContext, chromium, type Page } from '@playwri
 import react from '@vitejs/plugin-react';
 import { build } from 'vite';
 import { CHROMIUM_ARGS, findChromium } from '../../e2e/browser.mjs';
-import { startServer } from '../serve-dist.mjs';
 import { ROOT } from './harness';
+import { type Served, serveCompressed } from './static-host';
 
 /** DESIGN.md, Budgets: frame rate is judged at 1280×800, one device pixel per CSS pixel. */
 export const VIEWPORT = { width: 1280, height: 800 } as const;
@@ -95,15 +95,14 @@ export async function buildEmptyCanvas(): Promise<string> {
   return outDir;
 }
 
-export interface Served {
-  /** The site's root URL, ending in '/'. */
-  readonly url: string;
-  readonly close: () => Promise<void>;
-}
+export type { Served };
 
-/** Serves a built directory on a free local port, under BASE_PATH. */
+/**
+ * Serves a built directory on a free local port, under BASE_PATH, gzipped as a static host
+ * serves it (./static-host.ts).
+ */
 export async function serve(dir: string): Promise<Served> {
-  return startServer({ port: 0, base: BASE_PATH, dir, quiet: true });
+  return serveCompressed(dir, BASE_PATH);
 }
 
 /** URL of the app with the given query, e.g. appUrl(site, { ch: 'left', play: '1' }). */

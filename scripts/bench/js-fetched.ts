@@ -8,10 +8,11 @@
  * every request of the page and of its service worker recorded. "Before the first frame" is
  * every script that finished arriving before <html data-ready="true"> was set; "the whole first
  * visit" waits until the network has been idle for IDLE_MS after it (KaTeX and any other lazy
- * chunk come after the first frame). The local server does not compress, so sizes are the gzip
- * (level 9, what static hosts serve) of each fetched file in the build; a response that did
- * come compressed is counted as it came. The service worker then precaches the whole build for
- * offline use: the JavaScript only it fetched is reported apart. KiB are 1024 bytes.
+ * chunk come after the first frame). Sizes are the encoded bodies as they crossed the network:
+ * the bench serves the build gzipped (level 9) as a static host does (./static-host.ts); a
+ * response that came uncompressed is counted as the gzip of its file. The service worker then
+ * precaches the whole build for offline use: the JavaScript only it fetched is reported apart.
+ * KiB are 1024 bytes.
  * Exits 1 when the budget is missed, 2 when it could not measure.
  */
 import { readFileSync } from 'node:fs';
@@ -43,15 +44,15 @@ const sum = (chunks: readonly Chunk[]) => chunks.reduce((s, c) => s + c.gzipByte
 const kib = (bytes: number) => (bytes / KIB).toFixed(1);
 const kB = (bytes: number) => (bytes / 1000).toFixed(1);
 
-/** Gzip size of a fetched script: as it came if the server compressed it, else of its file. */
+/** Gzip size of a fetched script: as it came if it came compressed, else that of its file. */
 async function measureChunk(request: Request, dir: string, base: string): Promise<Chunk> {
   const path = new URL(request.url()).pathname.slice(base.length);
   const response = await request.response();
   const encoded = await response?.headerValue('content-encoding');
   const data = readFileSync(join(dir, path));
-  const gzipBytes = encoded
-    ? (await request.sizes()).responseBodySize
-    : gzipSync(data, { level: 9 }).length;
+  // The worker's own script is fetched by the browser, which reports no size for it (0).
+  const sent = encoded ? (await request.sizes()).responseBodySize : 0;
+  const gzipBytes = sent > 0 ? sent : gzipSync(data, { level: 9 }).length;
   return { file: path, rawBytes: data.length, gzipBytes, contents: contents(data.toString()) };
 }
 
@@ -158,7 +159,10 @@ function report({ before, after, workerOnly, dir, readyMs, url }: Fetched): bool
     chunks: all.map((c) => ({ ...c, fetched: when(c.file) })),
     pass: met,
   });
-  console.log(`\nWrote ${file}`);
+  const load = loadavg()
+    .map((l) => l.toFixed(2))
+    .join(' ');
+  console.log(`\nWrote ${file} (load average ${load})`);
   return met;
 }
 

@@ -15,7 +15,7 @@
  * the ratio is that of the medians. Exits 1 when the budget is missed, 2 when it could not
  * measure.
  */
-import { loadavg } from 'node:os';
+import { availableParallelism, loadavg } from 'node:os';
 import type { Browser } from '@playwright/test';
 import {
   buildApp,
@@ -146,11 +146,14 @@ async function main(): Promise<boolean> {
     budgetRatio: BUDGET_RATIO,
     pass: met,
   });
-  console.log(
-    `\nWrote ${file} (load average ${loadavg()
-      .map((l) => l.toFixed(2))
-      .join(' ')})`,
-  );
+  const load = loadavg();
+  console.log(`\nWrote ${file} (load average ${load.map((l) => l.toFixed(2)).join(' ')})`);
+  if ((load[0] ?? 0) > availableParallelism()) {
+    console.log(
+      `NOTE: more runnable work than the ${availableParallelism()} cores; the throttled CPU ` +
+        'of each load is slowed further by it, so these figures are rough.',
+    );
+  }
   return met;
 }
 
