@@ -46,7 +46,7 @@ const LOAD_TIMEOUT_MS = 120_000;
 interface PhoneLoad {
   /** Navigation start → data-ready, ms. */
   readonly readyMs: number;
-  /** Navigation start → the last script that arrived before data-ready, ms: the network's part. */
+  /** Navigation start → the last script to arrive before data-ready, ms (the network's part). */
   readonly scriptsInMs: number;
 }
 
