@@ -1,7 +1,8 @@
 import { useId, useRef, useState } from 'react';
 import { LANGS, type Lang } from '../i18n';
+import { useLiveState } from '../state/live';
 import { stateLink } from '../state/presenter';
-import { choicesOf, useStore } from '../state/store';
+import { choicesOf } from '../state/store';
 import { copyText } from './clipboard';
 import { useT } from './useT';
 
@@ -21,7 +22,7 @@ interface EmbedDialogProps {
  * Builds an <iframe> snippet for the current chapter and state, with options: controls shown or
  * hidden, parameters locked, language, autoplay. A native <dialog>: focus is trapped and
  * Escape closes it. Its content follows the whole state, so it is rendered only while the
- * dialog is open: closed, it must not re-render on every frame of a playing angle.
+ * dialog is open: closed, it must not re-render with every change of the state.
  */
 export function EmbedDialog({ dialog, open, onClose }: EmbedDialogProps) {
   const t = useT();
@@ -36,7 +37,7 @@ export function EmbedDialog({ dialog, open, onClose }: EmbedDialogProps) {
 
 function EmbedOptions({ id, close }: { readonly id: string; readonly close: () => void }) {
   const t = useT();
-  const state = useStore();
+  const state = useLiveState();
   const [controls, setControls] = useState(true);
   const [lock, setLock] = useState(false);
   const [autoplay, setAutoplay] = useState(false);

@@ -1,6 +1,7 @@
-import { useEffect, useMemo, useRef, useState } from 'react';
+import { type RefObject, useEffect, useRef, useState } from 'react';
 import { useStore } from '../state/store';
 import { firstFrame } from './firstFrame';
+import { useOnScreen } from './useOnScreen';
 
 type Katex = typeof import('katex').default;
 
@@ -17,36 +18,28 @@ function loadKatex(): Promise<Katex> {
   return katexPromise;
 }
 
-/** While an angle plays, a formula is typeset again at most this often. */
-export const FORMULA_INTERVAL_MS = 500;
-
 /**
- * The TeX to show: `tex` itself at rest, and while an angle plays its latest value at most every
- * FORMULA_INTERVAL_MS. Typesetting one formula costs KaTeX 1–5 ms plus a relayout of its DOM;
- * on every frame that would eat the scene's frame-rate budget.
+ * KaTeX's HTML for the TeX sources typeset last, by layout and source: a formula rendered
+ * again with the same TeX, shown in two places or mounted again costs no typesetting
+ * (1–5 ms each). A few dozen, oldest dropped first, so that a playing angle's ever new
+ * numbers do not pile up.
  */
-function useSteadyTex(tex: string): string {
-  const playing = useStore((s) => s.playing.phi || s.playing.theta);
-  const [shown, setShown] = useState(tex);
-  const [wasPlaying, setWasPlaying] = useState(playing);
-  const last = useRef(0);
-  // At rest nothing is stored: the formula is the TeX it is given. When playback starts, the
-  // TeX of that moment is taken during the render (React's pattern for state that follows a
-  // prop), so no stale formula is ever shown and no effect updates state at rest.
-  if (playing !== wasPlaying) {
-    setWasPlaying(playing);
-    if (playing) setShown(tex);
-  }
-  useEffect(() => {
-    if (!playing || tex === shown) return;
-    const wait = Math.max(0, FORMULA_INTERVAL_MS - (performance.now() - last.current));
-    const id = setTimeout(() => {
-      last.current = performance.now();
-      setShown(tex);
-    }, wait);
-    return () => clearTimeout(id);
-  }, [tex, shown, playing]);
-  return playing ? shown : tex;
+const typeset = new Map<string, string>();
+const TYPESET_KEPT = 64;
+
+function typesetHtml(katex: Katex, tex: string, display: boolean, breaks: boolean): string {
+  const key = `${breaks ? 'wrap' : display ? 'display' : 'inline'}:${tex}`;
+  let html = typeset.get(key);
+  if (html === undefined) {
+    html = katex.renderToString(breaks ? `\\displaystyle ${tex}` : tex, {
+      displayMode: display && !breaks,
+      throwOnError: false,
+      output: 'htmlAndMathml',
+    });
+    if (typeset.size >= TYPESET_KEPT) typeset.delete(typeset.keys().next().value ?? '');
+  } else typeset.delete(key);
+  typeset.set(key, html);
+  return html;
 }
 
 interface FormulaProps {
@@ -68,7 +61,9 @@ interface FormulaProps {
 /**
  * A formula typeset by KaTeX. Until KaTeX has loaded (it is split from the first-load bundle),
  * the TeX source is shown, so nothing jumps into an empty space. KaTeX writes MathML beside the
- * HTML, which screen readers read.
+ * HTML, which screen readers read. A formula scrolled out of view while an angle plays keeps
+ * what it shows, and catches up when it comes into view or the angles stop: no one reads it
+ * there, and typesetting it would take time from the scene's frames.
  */
 export function Formula({ tex, display = false, cite, wrap = false }: FormulaProps) {
   const [katex, setKatex] = useState<Katex | null>(null);
@@ -79,23 +74,24 @@ export function Formula({ tex, display = false, cite, wrap = false }: FormulaPro
       live = false;
     };
   }, []);
-  const steady = useSteadyTex(tex);
+  const box = useRef<HTMLElement>(null);
+  const onScreen = useOnScreen(box);
+  const playing = useStore((s) => s.playing.phi || s.playing.theta);
+  // The TeX held while out of view in play (React's pattern for state that follows a prop:
+  // set during the render, so nothing stale is ever shown and no effect runs at rest).
+  const hold = playing && !onScreen;
+  const [held, setHeld] = useState<string | null>(null);
+  if (hold && held === null) setHeld(tex);
+  if (!hold && held !== null) setHeld(null);
+  const shown = hold ? (held ?? tex) : tex;
   const breaks = display && wrap;
-  // Typeset again only when the TeX changes, not whenever a parent renders.
-  const html = useMemo(
-    () =>
-      katex?.renderToString(breaks ? `\\displaystyle ${steady}` : steady, {
-        displayMode: display && !breaks,
-        throwOnError: false,
-        output: 'htmlAndMathml',
-      }),
-    [katex, steady, display, breaks],
-  );
+  const html = katex ? typesetHtml(katex, shown, display, breaks) : null;
   const Tag = display ? 'div' : 'span';
   return (
     // A display formula may scroll sideways on a narrow screen: it takes focus so that the
     // keyboard can scroll it too.
     <Tag
+      ref={box as RefObject<HTMLDivElement>}
       className={display ? (breaks ? 'formula display wrap' : 'formula display') : 'formula'}
       tabIndex={display ? 0 : undefined}
     >
@@ -103,7 +99,7 @@ export function Formula({ tex, display = false, cite, wrap = false }: FormulaPro
         // biome-ignore lint/security/noDangerouslySetInnerHtml: KaTeX output of our own TeX, with trust off
         <span dangerouslySetInnerHTML={{ __html: html }} />
       ) : (
-        <code className="tex-source">{steady}</code>
+        <code className="tex-source">{shown}</code>
       )}
       {cite && <span className="eq-number">({cite})</span>}
     </Tag>

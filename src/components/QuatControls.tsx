@@ -1,5 +1,5 @@
 import { PALETTE } from '../scene/palette';
-import { useCalm } from '../state/calm';
+import { useLiveState } from '../state/live';
 import { type AngleId, setAngle, setAxis, setPlaying, useStore } from '../state/store';
 import { AngleSlider } from './AngleSlider';
 import { AxisControl } from './AxisControl';
@@ -35,13 +35,10 @@ export function QuatControls({ which, withAxis = true }: QuatControlsProps) {
 function FactorAngle({ which }: { readonly which: 'q' | 'p' }) {
   const t = useT();
   const spec = SPEC[which];
-  // While its angle plays, a slider follows the calm state (10 updates a second, see
-  // state/calm.ts): re-rendering it on every frame halved the scene's frame rate in software
-  // rendering. The thumb moves in 1° steps anyway. An angle that is not playing follows the store
-  // change for change, so a drag of θ while φ plays is shown at once (it changes only when moved).
-  const live = useStore((s) => (s.playing[spec.angle] ? null : s[spec.angle]));
-  const calm = useCalm((s) => s[spec.angle]);
-  const angle = live ?? calm;
+  // While its angle plays, a slider follows the live state at its calm rate (state/live.ts):
+  // re-rendering it on every frame halved the scene's frame rate in software rendering. A drag
+  // of θ while φ plays writes the store, and so is shown at once.
+  const angle = useLiveState((s) => s[spec.angle]);
   return (
     <AngleSlider
       value={angle}

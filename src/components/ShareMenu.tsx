@@ -2,6 +2,7 @@ import { useRef, useState } from 'react';
 import { exportPng } from '../scene/view';
 import { addCurrentToSequence, clearSequence, setPresenting } from '../state/presenter';
 import { useStore } from '../state/store';
+import { currentLink } from '../state/sync';
 import { copyText } from './clipboard';
 import { EmbedDialog } from './EmbedDialog';
 import { useT } from './useT';
@@ -44,11 +45,7 @@ export function ShareMenu() {
           <button
             type="button"
             onClick={async () =>
-              say(
-                (await copyText(window.location.href))
-                  ? t('share.linkCopied')
-                  : t('share.copyFailed'),
-              )
+              say((await copyText(currentLink())) ? t('share.linkCopied') : t('share.copyFailed'))
             }
           >
             {t('share.copyLink')}

@@ -1,6 +1,6 @@
 import { PALETTE } from '../scene/palette';
-import { useCalm } from '../state/calm';
 import { selectDerived } from '../state/derived';
+import { useLiveState } from '../state/live';
 import type { ChapterId } from '../state/store';
 import { type FlatPoint, flatPicture } from './flatPicture';
 import { useT } from './useT';
@@ -40,7 +40,7 @@ export function StaticFigure({
   readonly alt: string;
 }) {
   const t = useT();
-  const s = useCalm();
+  const s = useLiveState();
   const picture = flatPicture(chapter, selectDerived(s));
   const missing = picture.arrows.filter((a) => !a.drawn).map((a) => a.name);
   return (

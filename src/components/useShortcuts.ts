@@ -6,10 +6,10 @@ import {
   CHAPTER_IDS,
   clearTraces,
   resetChoices,
-  setAngle,
   setChapter,
   setLang,
   setPlaying,
+  stepAngle,
   useStore,
 } from '../state/store';
 
@@ -58,7 +58,7 @@ export function useShortcuts(openHelp: () => void, mainAngle: 'phi' | 'theta'): 
               return true;
             }
             if (locked) return false;
-            setAngle(mainAngle, s[mainAngle] + degToRad(forward ? 1 : -1));
+            stepAngle(mainAngle, degToRad(forward ? 1 : -1));
             return true;
           }
           case 'PageDown':

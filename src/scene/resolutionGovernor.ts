@@ -6,7 +6,7 @@
  * in software WebGL the cost of a frame is mostly its pixels. The governor steps the scale down
  * while the rate is below the budget with a margin (TARGET_FPS), and tries one step up when the rate is near the display's
  * refresh. If a step up costs the budget again, it goes back down and stays there: it never
- * oscillates. Pure and framework-free, so its policy is unit-tested; SceneCanvas feeds it.
+ * oscillates. Pure and framework-free, so its policy is unit-tested; AdaptiveResolution feeds it.
  *
  * drei's PerformanceMonitor was tried first: it counts one frame too many per window (at
  * 200 ms windows a 51 frames/s scene reads as 56), so it never stepped down where it mattered.

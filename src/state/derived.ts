@@ -8,9 +8,10 @@ import type { AppState } from './store';
 type Input = Pick<AppState, 'n' | 'phi' | 'm' | 'theta'>;
 
 /**
- * The last few inputs and their results: the scene follows the store, the readouts and the 2D
- * figures follow the calm copies of it (./calm.ts), and the three lag one another while an
- * angle plays; with an entry for each, none evicts another's result.
+ * The last few inputs and their results. While an angle plays, the scene follows the playhead
+ * (./playhead.ts) in every frame, the DOM follows the live state at its calm rate (./live.ts),
+ * and the store holds the value last committed: three states that differ, with an entry for
+ * each, so that none evicts another's result.
  */
 const CACHE_SIZE = 3;
 const cache: { input: Input; derived: Derived }[] = [];

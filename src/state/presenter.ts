@@ -7,6 +7,7 @@ import { create } from 'zustand';
 import {
   type Choices,
   choicesOf,
+  commitPlayhead,
   DEFAULT_TOGGLES,
   defaultChoices,
   setSequence,
@@ -30,6 +31,7 @@ export function stateLink(c: Choices): string {
 
 /** Adds the current state to the end of the sequence. */
 export function addCurrentToSequence(): void {
+  commitPlayhead();
   const s = useStore.getState();
   setSequence([...s.sequence, stateLink(choicesOf(s))]);
 }

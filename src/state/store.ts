@@ -26,6 +26,7 @@ import {
   MIN_SPEED,
 } from './defaults';
 import { checkAxis } from './inputs';
+import { followStore, playheadValues, withPlayhead } from './playhead';
 
 /** The chapters, in the article's order. */
 export const CHAPTER_IDS = [
@@ -226,8 +227,28 @@ export const useStore = create<AppState>()(() => ({
   urlIssues: [],
 }));
 
+// The playhead (playhead.ts) follows every write. Subscribed first, so whatever else hears of a
+// write finds the playhead in step with it.
+followStore(useStore.getState());
+useStore.subscribe(followStore);
+
 const set = useStore.setState;
 const get = useStore.getState;
+/** The state as it is now: while an angle plays, its live value and trace over the store's. */
+const current = () => withPlayhead(get());
+
+/**
+ * Writes `patch` over the playhead's live angles and traces, in one write: an action taken
+ * while an angle plays goes on from where the angle is, and the store holds that value.
+ */
+function setFromNow(patch: Partial<AppState>): void {
+  set({ ...playheadValues(), ...patch });
+}
+
+/** Writes the playing angles and their traces as they are now into the store (at rest, nothing). */
+export function commitPlayhead(): void {
+  if (playheadValues()) setFromNow({});
+}
 
 /** Fresh traces for the current angles. */
 function freshTraces(s: Pick<Choices, 'phi' | 'theta'>) {
@@ -241,16 +262,16 @@ export function applyChoices(choices: Choices, urlIssues: readonly UrlIssue[] = 
 
 /** Applies some choices over the current ones (a preset, the worked example). */
 export function patchChoices(patch: Partial<Choices>): void {
-  const next = { ...get(), ...patch };
-  set({ ...patch, ...freshTraces(next) });
+  const next = { ...current(), ...patch };
+  setFromNow({ ...patch, ...freshTraces(next) });
 }
 
 /** Sets φ (any finite angle; it wraps into (−π, π]); the θ trace depends on q and restarts. */
 export function setPhi(phi: number): void {
   if (!Number.isFinite(phi)) return;
   const wrapped = wrapAngle(phi);
-  const s = get();
-  set({
+  const s = current();
+  setFromNow({
     phi: wrapped,
     phiTrace: extendRange(s.phiTrace, wrapped),
     thetaTrace: startRange(s.theta),
@@ -261,8 +282,8 @@ export function setPhi(phi: number): void {
 export function setTheta(theta: number): void {
   if (!Number.isFinite(theta)) return;
   const wrapped = wrapAngle(theta);
-  const s = get();
-  set({
+  const s = current();
+  setFromNow({
     theta: wrapped,
     thetaTrace: extendRange(s.thetaTrace, wrapped),
     phiTrace: startRange(s.phi),
@@ -275,36 +296,22 @@ export function setAngle(id: AngleId, value: number): void {
   else setTheta(value);
 }
 
-/** Advances both playing angles by speed × dt in one store update. */
-export function advancePlaying(dt: number): void {
-  const s = get();
-  // The canvas passes at most 0.1 s; anything else (a bad clock) is no step at all.
-  if (!(dt > 0) || dt > 1) return;
-  const step = s.speed * dt;
-  if (s.playing.phi && s.playing.theta) {
-    const phi = wrapAngle(s.phi + step);
-    const theta = wrapAngle(s.theta + step);
-    // Both move: each trace is a curve of one angle only, so both restart.
-    set({ phi, theta, phiTrace: startRange(phi), thetaTrace: startRange(theta) });
-  } else if (s.playing.phi) setPhi(s.phi + step);
-  else if (s.playing.theta) setTheta(s.theta + step);
+/** Turns an angle by `by` radians from where it is now (while it plays, from its live value). */
+export function stepAngle(id: AngleId, by: number): void {
+  setAngle(id, current()[id] + by);
 }
 
 /** Sets an axis. A zero or non-finite vector is refused (returns false) and changes nothing. */
 export function setAxis(which: 'n' | 'm', axis: Vec3): boolean {
   const checked = checkAxis(axis);
   if (!checked.ok) return false;
-  set({ [which]: checked.value, ...freshTraces(get()) });
+  setFromNow({ [which]: checked.value, ...freshTraces(current()) });
   return true;
 }
 
+/** Plays or pauses an angle; what the playhead has reached is written in the same write. */
 export function setPlaying(id: AngleId, on: boolean): void {
-  set({ playing: { ...get().playing, [id]: on } });
-}
-
-/** Stops every angle. */
-export function stopAll(): void {
-  set({ playing: { phi: false, theta: false } });
+  setFromNow({ playing: { ...get().playing, [id]: on } });
 }
 
 export function setSpeed(speed: number): void {
@@ -399,7 +406,7 @@ export function setSequence(sequence: readonly string[]): void {
 }
 
 export function clearTraces(): void {
-  set(freshTraces(get()));
+  setFromNow(freshTraces(current()));
 }
 
 export function dismissUrlIssues(): void {

@@ -1,16 +1,36 @@
 /**
  * Keeps the store and the address bar in step: reads the link once at start, then writes the
  * state back with history.replaceState (never pushState, so the history is not flooded),
- * at most four times a second (once a second while an angle plays). The language is also remembered across visits.
+ * at most four times a second. A playing angle does not write the store (playhead.ts), so the
+ * link holds where it was when playback started, and where it got to once playback pauses.
+ * The language is also remembered across visits.
  */
 import { browserLang, isLang, type Lang } from '../i18n';
-import { applyChoices, choicesOf, DEFAULT_TOGGLES, defaultChoices, useStore } from './store';
+import {
+  applyChoices,
+  choicesOf,
+  commitPlayhead,
+  DEFAULT_TOGGLES,
+  defaultChoices,
+  useStore,
+} from './store';
 import { parseUrl, serializeUrl } from './url';
 
 const LANG_KEY = 'quaternion-geometry.lang';
 const WRITE_DELAY_MS = 250;
-/** While an angle plays the state changes every frame; the link follows once a second. */
-const PLAYING_WRITE_DELAY_MS = 1000;
+
+/** Writes the link of the store's state now; set while the link is kept in step. */
+let writeNow: (() => void) | null = null;
+
+/**
+ * The link of the state as it is this moment, also written to the address bar at once (for
+ * Copy link): a playing angle's value is written to the store first.
+ */
+export function currentLink(): string {
+  commitPlayhead();
+  writeNow?.();
+  return window.location.href;
+}
 
 function rememberedLang(): Lang | undefined {
   try {
@@ -46,6 +66,7 @@ export function startUrlSync(): () => void {
   let timer: ReturnType<typeof setTimeout> | undefined;
   let written = '';
   const write = () => {
+    clearTimeout(timer);
     timer = undefined;
     const query = serializeUrl(choicesOf(useStore.getState()));
     if (query === written) return;
@@ -54,17 +75,17 @@ export function startUrlSync(): () => void {
     window.history.replaceState(window.history.state, '', url);
   };
   write();
+  writeNow = write;
   const unsubscribe = useStore.subscribe((state, previous) => {
     if (state.lang !== previous.lang) {
       rememberLang(state.lang);
       document.documentElement.lang = state.lang;
     }
-    if (timer !== undefined) return;
-    const playing = state.playing.phi || state.playing.theta;
-    timer = setTimeout(write, playing ? PLAYING_WRITE_DELAY_MS : WRITE_DELAY_MS);
+    timer ??= setTimeout(write, WRITE_DELAY_MS);
   });
   return () => {
     unsubscribe();
+    writeNow = null;
     if (timer !== undefined) clearTimeout(timer);
   };
 }

@@ -4,7 +4,7 @@
  * One store update per animation frame; with prefers-reduced-motion it jumps at once.
  */
 import { normalizeVec3, type Vec3, vec3, wrapAngle } from '../quaternion';
-import { applyChoices, type Choices, choicesOf, useStore } from './store';
+import { applyChoices, type Choices, choicesOf, commitPlayhead, useStore } from './store';
 
 const DURATION_MS = 800;
 let running = 0;
@@ -26,6 +26,7 @@ function reducedMotion(): boolean {
 /** Moves to `target` over about 0.8 s. A new call cancels one still running. */
 export function animateTo(target: Choices): void {
   const id = ++running;
+  commitPlayhead();
   const start = choicesOf(useStore.getState());
   if (reducedMotion()) {
     applyChoices(target);

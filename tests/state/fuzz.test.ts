@@ -2,9 +2,10 @@ import fc from 'fast-check';
 import { beforeEach, describe, expect, it } from 'vitest';
 import { formatQuat } from '../../src/components/format';
 import { type Derived, derive, vec3 } from '../../src/quaternion';
+import { advancePlayhead } from '../../src/state/playhead';
 import {
-  advancePlaying,
   applyChoices,
+  commitPlayhead,
   DEFAULT_TOGGLES,
   defaultChoices,
   setAxis,
@@ -123,7 +124,7 @@ const action = fc.oneof(
         setAxis(w, vec3(x, y, z)),
   ),
   wild.map((x) => () => setSpeed(x)),
-  wild.map((x) => () => advancePlaying(x)),
+  wild.map((x) => () => advancePlayhead(x)),
   fc.integer({ min: -5, max: 8 }).map((k) => () => setFrameStep(k)),
   fc.integer({ min: -5, max: 8 }).map((k) => () => setConjStep(k)),
   fc.tuple(wild, wild).map(
@@ -140,6 +141,7 @@ describe('fuzz: random sequences of actions', () => {
     fc.assert(
       fc.property(fc.array(action, { maxLength: 40 }), (actions) => {
         for (const run of actions) run();
+        commitPlayhead();
         const s = useStore.getState();
         expect(Math.hypot(s.n.x, s.n.y, s.n.z)).toBeCloseTo(1, 9);
         expect(Math.hypot(s.m.x, s.m.y, s.m.z)).toBeCloseTo(1, 9);

@@ -1,10 +1,11 @@
 import { beforeEach, describe, expect, it } from 'vitest';
 import { degToRad, vec3 } from '../../src/quaternion';
 import { selectDerived } from '../../src/state/derived';
+import { advancePlayhead } from '../../src/state/playhead';
 import {
-  advancePlaying,
   applyChoices,
   clearTraces,
+  commitPlayhead,
   defaultChoices,
   resetChoices,
   setAxis,
@@ -61,10 +62,13 @@ describe('the store', () => {
       speed: 1,
       playing: { phi: false, theta: true },
     });
-    advancePlaying(0.25);
+    // Five frames of 50 ms (one frame may advance time by at most 0.1 s).
+    for (let i = 0; i < 5; i++) advancePlayhead(0.05);
+    commitPlayhead();
     expect(useStore.getState().phi).toBe(0);
     expect(useStore.getState().theta).toBeCloseTo(0.25, 12);
-    advancePlaying(Number.NaN);
+    advancePlayhead(Number.NaN);
+    commitPlayhead();
     expect(useStore.getState().theta).toBeCloseTo(0.25, 12);
   });
 

@@ -3,8 +3,8 @@ import { texColor, texNumber, texQuat } from '../../components/tex';
 import { useT } from '../../components/useT';
 import { conj, IDENTITY, inv, mul, normSquared, type Quat, scaleQuat } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
-import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { formatSci } from '../matrices/formatSci';
 import { useAlgebra } from './algebraState';
 
@@ -21,7 +21,7 @@ function largestDifference(a: Quat, b: Quat): number {
 /** (5.3)–(5.6) for a = s·q: the conjugate, the norm, the inverse, and a a⁻¹ = 1. */
 export function InverseReadouts() {
   const t = useT();
-  const d = useCalm(selectDerived);
+  const d = useLiveState(selectDerived);
   const s = useAlgebra((st) => st.scale);
   const a = scaleQuat(d.q, s);
   const aBar = conj(a);

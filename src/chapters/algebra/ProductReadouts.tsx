@@ -4,8 +4,8 @@ import { texColor, texNumber } from '../../components/tex';
 import { useT } from '../../components/useT';
 import { vectorPart } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
-import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { termsOf } from './algebraModel';
 import { texSigned, texTerm } from './algebraTex';
 import { ALGEBRA_COLORS as C } from './colors';
@@ -16,7 +16,7 @@ const GENERAL = String.raw`uv = u_0v_0 - (\vec u, \vec v) + u_0\vec v + v_0\vec 
 /** (5.2) with u = q and v = p: the scalar terms, the vector terms, and their sums. */
 export function ProductReadouts() {
   const t = useT();
-  const d = useCalm(selectDerived);
+  const d = useLiveState(selectDerived);
   const terms = termsOf(d);
   const red = (s: string) => texColor(PALETTE.product, s);
   return (

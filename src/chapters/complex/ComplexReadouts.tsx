@@ -3,7 +3,7 @@ import { formatDegrees, formatNumber } from '../../components/format';
 import { texColor, texDegrees, texNumber } from '../../components/tex';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
-import { useCalm } from '../../state/calm';
+import { useLiveState } from '../../state/live';
 import { type ComplexPicture, complexPicture } from './complexView';
 import { formatComplex, texComplex } from './formatComplex';
 
@@ -43,8 +43,8 @@ function ComplexItem(props: {
 /** The factors and the product in both forms, and the live formulas of §2. */
 export function ComplexReadouts() {
   const t = useT();
-  const z1 = useCalm((s) => s.z1);
-  const z2 = useCalm((s) => s.z2);
+  const z1 = useLiveState((s) => s.z1);
+  const z2 = useLiveState((s) => s.z2);
   const c = complexPicture(z1, z2);
   const zero = c.r1 === 0 || c.r2 === 0;
   const wrapped = Math.abs(c.phiSum - c.phiProduct) > 1e-9 && !zero;

@@ -1,8 +1,8 @@
 import { formatNumber } from '../../components/format';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
-import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { type ComponentRow, componentRows, isZero } from './framesModel';
 
 const KEYS = ['w', 'x', 'y', 'z'] as const;
@@ -11,9 +11,9 @@ const NAMES = { q: 'object.q', p: 'object.p', qp: 'object.qp' } as const;
 
 /** The component table of the current state. */
 export function ComponentTable() {
-  const d = useCalm(selectDerived);
-  const frame = useCalm((s) => s.frame);
-  const frameStep = useCalm((s) => s.frameStep);
+  const d = useLiveState(selectDerived);
+  const frame = useLiveState((s) => s.frame);
+  const frameStep = useLiveState((s) => s.frameStep);
   return <ComponentTableView rows={componentRows(d, { frame, frameStep })} made={frameStep} />;
 }
 

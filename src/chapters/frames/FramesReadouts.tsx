@@ -2,9 +2,9 @@ import { Formula } from '../../components/Formula';
 import { useT } from '../../components/useT';
 import { specialFormOfProduct, turnQuat } from '../../quaternion';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { framesNotes, targetFrame } from './framesModel';
 import { texPForm, texProductForm, texQForm, texTurnsSoFar } from './framesTex';
-import { useCalmState } from './useCalmState';
 
 const AXIS_OF = { q: 'n', p: 'm' } as const;
 
@@ -14,7 +14,7 @@ const AXIS_OF = { q: 'n', p: 'm' } as const;
  */
 export function FramesReadouts() {
   const t = useT();
-  const s = useCalmState();
+  const s = useLiveState();
   const d = selectDerived(s);
   const notes = framesNotes(d, s.frame);
   // qFrame is built from the axes, so its own .p is the turned axis m: turn p itself.

@@ -1,17 +1,17 @@
 import { formatDegrees } from '../../components/format';
 import { useT } from '../../components/useT';
 import type { FrameStep } from '../../quaternion';
-import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { type FrameTarget, targetFrame, targetOf, turnState } from './framesModel';
 
 const GOALS = ['frames.goal1', 'frames.goal2', 'frames.goal3'] as const;
 
 /** The turns towards the chosen frame, in the current state. */
 export function TurnList() {
-  const step = useCalm((s) => s.frameStep);
-  const frame = useCalm((s) => s.frame);
-  const special = targetFrame(useCalm(selectDerived), frame);
+  const step = useLiveState((s) => s.frameStep);
+  const frame = useLiveState((s) => s.frame);
+  const special = targetFrame(useLiveState(selectDerived), frame);
   return <TurnListView turns={special.steps} made={step} target={targetOf(frame)} />;
 }
 

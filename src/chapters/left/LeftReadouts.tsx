@@ -2,14 +2,14 @@ import { formatDegrees, formatNumber } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
-import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 
 /** q, p and qp, and the two distances whose equality is the cylinder invariant. */
 export function LeftReadouts() {
   const t = useT();
-  const d = useCalm(selectDerived);
-  const phi = useCalm((s) => s.phi);
+  const d = useLiveState(selectDerived);
+  const phi = useLiveState((s) => s.phi);
   const degenerate = d.leftCylinder.radius < 1e-4;
   return (
     <>

@@ -1,16 +1,16 @@
-import { useRef, useState } from 'react';
+import { useState } from 'react';
 import { Formula } from '../../components/Formula';
-import { useCalmDerived } from '../../components/useCalmDerived';
 import { useT } from '../../components/useT';
 import { dot, vectorPart } from '../../quaternion';
+import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { leftActionTex, leftFrameTex, leftInvariantTex } from './leftTex';
 
 /** What to try, what to notice and why, with the live formulas and a predict-then-reveal prompt. */
 export function LeftText() {
   const t = useT();
   const [revealed, setRevealed] = useState(false);
-  const formulas = useRef<HTMLDivElement>(null);
-  const d = useCalmDerived(formulas);
+  const d = useLiveState(selectDerived);
   // φ of the same moment as `d` (which may lag while playing): q = cos φ + n sin φ.
   const phi = Math.atan2(dot(vectorPart(d.q), d.n), d.q.w);
   return (
@@ -27,7 +27,7 @@ export function LeftText() {
         )}
       </div>
       <p>{t('left.notice')}</p>
-      <div ref={formulas}>
+      <div>
         <Formula tex={leftActionTex(d, phi)} display cite="5.2" />
         <Formula tex={leftInvariantTex(d)} display />
       </div>

@@ -4,8 +4,8 @@ import { texColor, texDegrees, texVec } from '../../components/tex';
 import { useT } from '../../components/useT';
 import { vectorPart } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
-import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { texSci } from './formatSci';
 import { matrixForms } from './matrixForms';
 import { texColumn, texComplexEntry, texComplexMatrix, texRealMatrix } from './texMatrix';
@@ -36,8 +36,8 @@ function Section({ title, children }: { title: string; children: ReactNode }) {
 /** The three matrix forms of the current q, live, and the products that agree with qp. */
 export function MatricesFigure() {
   const t = useT();
-  const d = useCalm(selectDerived);
-  const phi = useCalm((s) => s.phi);
+  const d = useLiveState(selectDerived);
+  const phi = useLiveState((s) => s.phi);
   const f = matrixForms(d, phi);
   const check = (id: string, tex: string, value: number) => (
     <p className="matrices-check" data-testid={`matrices-diff-${id}`} data-value={value}>

@@ -3,16 +3,16 @@ import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import type { MessageKey } from '../../i18n';
 import { PALETTE } from '../../scene/palette';
-import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { formatSci } from './formatSci';
 import { matrixForms } from './matrixForms';
 
 /** q, p, qp, and the four checks in words: each is a rounding error, never more. */
 export function MatricesReadouts() {
   const t = useT();
-  const d = useCalm(selectDerived);
-  const phi = useCalm((s) => s.phi);
+  const d = useLiveState(selectDerived);
+  const phi = useLiveState((s) => s.phi);
   const f = matrixForms(d, phi);
   const checks: readonly { id: string; label: MessageKey; value: number }[] = [
     { id: 'rotation', label: 'matrices.check.rotation', value: f.rotationDifference },

@@ -1,8 +1,8 @@
 import { formatDegrees, formatNumber } from '../../components/format';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
-import { useCalm, useFigureState } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { PlanePanel } from './PlanePanel';
 import { PLANE_IDS, type PlaneId, type PlanePart, planesView } from './planesModel';
 import { usePlaneCurves } from './usePlaneCurves';
@@ -24,15 +24,11 @@ const SPEC = {
  */
 export function PlanesFigure() {
   const t = useT();
-  const s = useFigureState();
+  const s = useLiveState();
   const d = selectDerived(s);
   const view = planesView(d, s);
   const curves = usePlaneCurves(d, s, view.rotation);
-  // The words and numbers follow the calm state (10 times a second while an angle plays): new
-  // text on every frame relaid the page out and cost the 3D scene two thirds of its frames.
-  const c = useCalm();
-  const calmView = planesView(selectDerived(c), c);
-  const frameName = t(FRAME_NAMES[c.frame]);
+  const frameName = t(FRAME_NAMES[s.frame]);
   const at = (part: PlanePart) =>
     part.angle === null
       ? t('planes.atOrigin')
@@ -44,9 +40,7 @@ export function PlanesFigure() {
   const panel = (plane: PlaneId) => {
     const parts = view.parts[plane];
     const by = view.turn[plane];
-    const calmParts = calmView.parts[plane];
-    const calmBy = calmView.turn[plane];
-    const turnText = calmBy === null ? t('planes.noAngle') : formatDegrees(calmBy);
+    const turnText = by === null ? t('planes.noAngle') : formatDegrees(by);
     return (
       <PlanePanel
         key={plane}
@@ -55,15 +49,15 @@ export function PlanesFigure() {
         axes={SPEC[plane].axes}
         label={t(SPEC[plane].label, { frame: frameName })}
         description={t('planes.describe', {
-          q: at(calmParts.q),
-          p: at(calmParts.p),
-          qp: at(calmParts.qp),
+          q: at(parts.q),
+          p: at(parts.p),
+          qp: at(parts.qp),
           turn: turnText,
         })}
         caption={
-          calmBy === null
+          by === null
             ? t('planes.turnNone')
-            : t('planes.turnCaption', { turn: turnText, phi: formatDegrees(c.phi) })
+            : t('planes.turnCaption', { turn: turnText, phi: formatDegrees(s.phi) })
         }
         points={[
           { id: 'q', label: t('object.q'), color: PALETTE.q, value: parts.q.value },

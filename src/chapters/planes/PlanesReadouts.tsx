@@ -2,8 +2,8 @@ import { formatDegrees } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
-import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { FRAME_NAMES } from './PlanesFigure';
 import { PLANE_IDS, planesView, turnedByPhi } from './planesModel';
 
@@ -17,7 +17,7 @@ const degreesOrDash = (rad: number | null) => (rad === null ? '—' : formatDegr
  */
 export function PlanesReadouts() {
   const t = useT();
-  const s = useCalm();
+  const s = useLiveState();
   const view = planesView(selectDerived(s), s);
   const frameName = t(FRAME_NAMES[s.frame]);
   const phi = formatDegrees(s.phi);

@@ -2,7 +2,7 @@ import { useState } from 'react';
 import { Formula } from '../../components/Formula';
 import { useT } from '../../components/useT';
 import { selectDerived } from '../../state/derived';
-import { useCalmState } from '../frames/useCalmState';
+import { useLiveState } from '../../state/live';
 import { planesView } from './planesModel';
 import { TEX_LAW, TEX_SPLIT, texPolarForm, texTurns } from './planesTex';
 
@@ -10,7 +10,7 @@ import { TEX_LAW, TEX_SPLIT, texPolarForm, texTurns } from './planesTex';
 export function PlanesText() {
   const t = useT();
   const [revealed, setRevealed] = useState(false);
-  const s = useCalmState();
+  const s = useLiveState();
   const view = planesView(selectDerived(s), s);
   return (
     <div className="explanation planes-text">

@@ -3,8 +3,8 @@ import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import type { MessageKey } from '../../i18n';
 import { PALETTE } from '../../scene/palette';
-import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { rightDegeneracy } from '../right/rightAction';
 import { ARC_COLOR } from './arcColor';
 import { leftDegeneracy } from './leftAction';
@@ -34,9 +34,9 @@ function Value({ id, label, value }: { id: string; label: MessageKey; value: num
 /** q, p, qp; the product's distance to each axis beside that cylinder's radius; the triangle. */
 export function ReciprocityReadouts() {
   const t = useT();
-  const d = useCalm(selectDerived);
-  const phi = useCalm((s) => s.phi);
-  const theta = useCalm((s) => s.theta);
+  const d = useLiveState(selectDerived);
+  const phi = useLiveState((s) => s.phi);
+  const theta = useLiveState((s) => s.theta);
   const left = leftDegeneracy(d);
   const right = rightDegeneracy(d);
   const { sides } = triangleOf(d);

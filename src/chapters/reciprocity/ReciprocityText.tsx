@@ -1,7 +1,8 @@
-import { useRef, useState } from 'react';
+import { useState } from 'react';
 import { Formula } from '../../components/Formula';
-import { useCalmDerived } from '../../components/useCalmDerived';
 import { useT } from '../../components/useT';
+import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { rightActionTerms } from '../right/rightAction';
 import { rightActionTex, rightInvariantTex } from '../right/rightTex';
 import { leftActionTerms } from './leftAction';
@@ -11,8 +12,7 @@ import { leftActionTex, leftInvariantTex } from './reciprocityTex';
 export function ReciprocityText() {
   const t = useT();
   const [revealed, setRevealed] = useState(false);
-  const formulas = useRef<HTMLDivElement>(null);
-  const d = useCalmDerived(formulas);
+  const d = useLiveState(selectDerived);
   return (
     <div className="explanation">
       <p>{t('reciprocity.try')}</p>
@@ -28,7 +28,7 @@ export function ReciprocityText() {
       </div>
       <p>{t('reciprocity.notice')}</p>
       <p>{t('reciprocity.why')}</p>
-      <div ref={formulas} className="reciprocity-formulas" data-testid="reciprocity-formulas">
+      <div className="reciprocity-formulas" data-testid="reciprocity-formulas">
         <h3>{t('reciprocity.formulas')}</h3>
         <Formula tex={leftActionTex(leftActionTerms(d))} display cite="6.19" />
         <Formula tex={leftInvariantTex(d)} display />

@@ -3,15 +3,15 @@ import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import { wrapAngle } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
-import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { rightDegeneracy, rightFrameForm } from './rightAction';
 
 /** q, p and qp; the two distances whose equality is the cylinder invariant; the turn, −θ. */
 export function RightReadouts() {
   const t = useT();
-  const d = useCalm(selectDerived);
-  const theta = useCalm((s) => s.theta);
+  const d = useLiveState(selectDerived);
+  const theta = useLiveState((s) => s.theta);
   const { turn } = rightFrameForm(d);
   const degenerate = rightDegeneracy(d);
   return (

@@ -1,7 +1,8 @@
-import { useRef, useState } from 'react';
+import { useState } from 'react';
 import { Formula } from '../../components/Formula';
-import { useCalmDerived } from '../../components/useCalmDerived';
 import { useT } from '../../components/useT';
+import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { rightActionTerms, rightFrameForm } from './rightAction';
 import {
   pInPFrameTex,
@@ -17,8 +18,7 @@ import {
 export function RightText() {
   const t = useT();
   const [revealed, setRevealed] = useState(false);
-  const formulas = useRef<HTMLDivElement>(null);
-  const d = useCalmDerived(formulas);
+  const d = useLiveState(selectDerived);
   const form = rightFrameForm(d);
   return (
     <div className="explanation">
@@ -35,7 +35,7 @@ export function RightText() {
       </div>
       <p>{t('right.notice')}</p>
       <p>{t('right.why')}</p>
-      <div ref={formulas} className="right-formulas" data-testid="right-formulas">
+      <div className="right-formulas" data-testid="right-formulas">
         <h3>{t('right.formulas')}</h3>
         <Formula tex={rightActionTex(rightActionTerms(d))} display cite="6.20" />
         <Formula tex={rightInvariantTex(d)} display />

@@ -2,8 +2,8 @@ import { formatDegrees, formatNumber } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
-import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { ROTATION_COLORS } from './colors';
 import { asConjStep, type RowId, rotationView, shownInStep } from './model';
 import { TurnTable } from './TurnTable';
@@ -14,10 +14,10 @@ import { TurnTable } from './TurnTable';
  */
 export function RotationReadouts() {
   const t = useT();
-  const d = useCalm(selectDerived);
-  const phi = useCalm((s) => s.phi);
-  const step = asConjStep(useCalm((s) => s.conjStep));
-  const compare = useCalm((s) => s.show.compare);
+  const d = useLiveState(selectDerived);
+  const phi = useLiveState((s) => s.phi);
+  const step = asConjStep(useLiveState((s) => s.conjStep));
+  const compare = useLiveState((s) => s.show.compare);
   const view = rotationView(d, phi);
   const shown = shownInStep(step);
   const rows: Exclude<RowId, 'p'>[] = [];

@@ -1,8 +1,8 @@
 import { useState } from 'react';
 import { Formula } from '../../components/Formula';
 import { useT } from '../../components/useT';
-import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { frameFormulas, stepFormulas, worldFormulas } from './formulas';
 import { asConjStep, rotationView } from './model';
 
@@ -10,9 +10,9 @@ import { asConjStep, rotationView } from './model';
 export function RotationText() {
   const t = useT();
   const [revealed, setRevealed] = useState(false);
-  const d = useCalm(selectDerived);
-  const phi = useCalm((s) => s.phi);
-  const step = asConjStep(useCalm((s) => s.conjStep));
+  const d = useLiveState(selectDerived);
+  const phi = useLiveState((s) => s.phi);
+  const step = asConjStep(useLiveState((s) => s.conjStep));
   const view = rotationView(d, phi);
   return (
     <div className="explanation">

@@ -1,5 +1,5 @@
 import { useT } from '../../components/useT';
-import { setAngle, setNegate, useStore } from '../../state/store';
+import { setNegate, stepAngle, useStore } from '../../state/store';
 
 /** Show −q beside q, and turn q into −q by adding 180° to φ. */
 export function NegateControls() {
@@ -12,7 +12,7 @@ export function NegateControls() {
         <button type="button" aria-pressed={negate} onClick={() => setNegate(!negate)}>
           {t('unit.negate.show')}
         </button>
-        <button type="button" onClick={() => setAngle('phi', useStore.getState().phi + Math.PI)}>
+        <button type="button" onClick={() => stepAngle('phi', Math.PI)}>
           {t('unit.negate.halfTurn')}
         </button>
       </div>

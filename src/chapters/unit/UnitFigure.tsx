@@ -1,7 +1,7 @@
 import { formatDegrees, formatNumber } from '../../components/format';
 import { useT } from '../../components/useT';
-import { useFigureState } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { UNIT_COLORS } from './colors';
 import { signText, unitView } from './model';
 
@@ -31,9 +31,9 @@ function anglePath(phi: number): string {
  */
 export function UnitFigure() {
   const t = useT();
-  const d = useFigureState(selectDerived);
-  const phi = useFigureState((s) => s.phi);
-  const negate = useFigureState((s) => s.negate);
+  const d = useLiveState(selectDerived);
+  const phi = useLiveState((s) => s.phi);
+  const negate = useLiveState((s) => s.negate);
   const v = unitView(d);
   const q = at(v.alongN, d.q.w);
   const other = at(v.alongN, -d.q.w);

@@ -2,8 +2,8 @@ import { formatNumber } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
-import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { UNIT_COLORS } from './colors';
 import { signText, unitView } from './model';
 
@@ -17,8 +17,8 @@ function plainVec(v: { x: number; y: number; z: number }): string {
  */
 export function UnitReadouts() {
   const t = useT();
-  const d = useCalm(selectDerived);
-  const negate = useCalm((s) => s.negate);
+  const d = useLiveState(selectDerived);
+  const negate = useLiveState((s) => s.negate);
   const v = unitView(d);
   const axis = v.ball.axis;
   return (

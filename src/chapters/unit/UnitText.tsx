@@ -1,8 +1,8 @@
 import { useState } from 'react';
 import { Formula } from '../../components/Formula';
 import { useT } from '../../components/useT';
-import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { negationFormulas, unitFormulas } from './formulas';
 import { unitView } from './model';
 
@@ -10,8 +10,8 @@ import { unitView } from './model';
 export function UnitText() {
   const t = useT();
   const [revealed, setRevealed] = useState(false);
-  const d = useCalm(selectDerived);
-  const phi = useCalm((s) => s.phi);
+  const d = useLiveState(selectDerived);
+  const phi = useLiveState((s) => s.phi);
   const v = unitView(d);
   return (
     <div className="explanation">

@@ -1,0 +1,21 @@
+import { useThree } from '@react-three/fiber';
+import { useEffect } from 'react';
+
+/** The narrowest horizontal field of view, degrees: a tall phone screen still shows the figure. */
+const MIN_HORIZONTAL_FOV = 44;
+/** The vertical field of view, degrees, where the canvas is wide enough for it. */
+export const BASE_FOV = 38;
+
+/** Widens the vertical field of view on narrow canvases, so nothing is cut at the sides. */
+export function ResponsiveFov() {
+  const camera = useThree((s) => s.camera);
+  const aspect = useThree((s) => s.size.width / Math.max(s.size.height, 1));
+  useEffect(() => {
+    if (!('fov' in camera)) return;
+    const half = (MIN_HORIZONTAL_FOV * Math.PI) / 360;
+    const needed = (2 * Math.atan(Math.tan(half) / aspect) * 180) / Math.PI;
+    camera.fov = Math.min(Math.max(BASE_FOV, needed), 100);
+    camera.updateProjectionMatrix();
+  }, [camera, aspect]);
+  return null;
+}
