@@ -4,16 +4,6 @@ import { describe, expect, it } from 'vitest';
 import { edgesOf, type ImportEdge, importGraph, importSpecifiers, ROOT } from './importGraph';
 import { chapterOf, layerOf, layerViolations } from './layers';
 
-/**
- * Upward edges that the chapter-manifest work removes; each is an exact from → to pair, so
- * that any new violation fails at once. An entry that no longer occurs fails too: delete it.
- */
-const KNOWN_PENDING: readonly (readonly [from: string, to: string])[] = [
-  // The planes chapter borrows the frames chapter's throttle, which is being replaced. (biome.json
-  // leaves this file out of its chapter rule for now; a test below ties the two together.)
-  ['src/chapters/planes/PlanesText.tsx', 'src/chapters/frames/useCalmState.ts'],
-];
-
 const key = (from: string, to: string) => `${from} → ${to}`;
 const edge = (from: string, to: string): ImportEdge => ({
   from,
@@ -111,17 +101,9 @@ describe('layerViolations', () => {
     ]);
   });
 
-  it('finds no violation in src/ beyond the known pending ones', () => {
-    const pending = new Set(KNOWN_PENDING.map(([from, to]) => key(from, to)));
-    const unexpected = layerViolations(graph).filter((v) => !pending.has(key(v.from, v.to)));
-    expect(unexpected.map((v) => `${key(v.from, v.to)}: ${v.rule}`)).toEqual([]);
-  });
-
-  it('lists as pending only violations that still occur', () => {
-    const found = new Set(layerViolations(graph).map((v) => key(v.from, v.to)));
-    expect(KNOWN_PENDING.map(([from, to]) => key(from, to)).filter((k) => !found.has(k))).toEqual(
-      [],
-    );
+  it('finds no violation in src/', () => {
+    const found = layerViolations(graph);
+    expect(found.map((v) => `${key(v.from, v.to)}: ${v.rule}`)).toEqual([]);
   });
 });
 
@@ -142,13 +124,8 @@ describe('biome.json', () => {
     expect(includes).toEqual(['src/quaternion/**', 'src/chapters/*/**']);
   });
 
-  it('leaves out of its rules only files with a pending chapter-to-chapter import', () => {
-    const leftOut = restricting.flatMap((o) =>
-      (o.includes ?? []).filter((g) => g.startsWith('!')).map((g) => g.slice(1)),
-    );
-    const pendingChapterImports = KNOWN_PENDING.filter(
-      ([from, to]) => chapterOf(from) !== undefined && chapterOf(to) !== undefined,
-    ).map(([from]) => from);
-    expect(leftOut.sort()).toEqual([...new Set(pendingChapterImports)].sort());
+  it('leaves no file out of its rules', () => {
+    const leftOut = restricting.flatMap((o) => (o.includes ?? []).filter((g) => g.startsWith('!')));
+    expect(leftOut).toEqual([]);
   });
 });

@@ -3,15 +3,15 @@ import { formatSci } from '../../components/scientificNotation';
 import { texColor, texNumber, texQuat } from '../../components/tex';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
-import { useCalm } from '../../state/calm';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { useAlgebra } from './algebraState';
 import { inverseCheck } from './model';
 
 /** (5.3)–(5.6) for a = s·q: the conjugate, the norm, the inverse, and a a⁻¹ = 1. */
 export function InverseReadouts() {
   const t = useT();
-  const d = useCalm(selectDerived);
+  const d = useLiveState(selectDerived);
   const s = useAlgebra((st) => st.scale);
   const { a, conjugate, normSquared, inverse, product, miss } = inverseCheck(d.q, s);
   const green = (tex: string) => texColor(PALETTE.q, tex);

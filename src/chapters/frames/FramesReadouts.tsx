@@ -1,9 +1,9 @@
 import { Formula } from '../../components/Formula';
 import { useT } from '../../components/useT';
 import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { texPForm, texProductForm, texQForm, texTurnsSoFar } from './formulas';
 import { framesNotes, qFrameForms, targetFrame } from './model';
-import { useCalmState } from './useCalmState';
 
 const AXIS_OF = { q: 'n', p: 'm' } as const;
 
@@ -13,7 +13,7 @@ const AXIS_OF = { q: 'n', p: 'm' } as const;
  */
 export function FramesReadouts() {
   const t = useT();
-  const s = useCalmState();
+  const s = useLiveState();
   const d = selectDerived(s);
   const notes = framesNotes(d, s.frame);
   const { q, form } = qFrameForms(d, s.phi);

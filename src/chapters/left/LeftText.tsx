@@ -1,18 +1,18 @@
-import { useRef, useState } from 'react';
+import { useState } from 'react';
 import { leftActionTex, leftInvariantTex } from '../../components/actionTex';
 import { Formula } from '../../components/Formula';
-import { useCalmDerived } from '../../components/useCalmDerived';
 import { useT } from '../../components/useT';
 import { leftActionTerms } from '../../quaternion';
+import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { leftFrameTex } from './formulas';
 
 /** What to try, what to notice and why, with the live formulas and a predict-then-reveal prompt. */
 export function LeftText() {
   const t = useT();
   const [revealed, setRevealed] = useState(false);
-  const formulas = useRef<HTMLDivElement>(null);
-  const d = useCalmDerived(formulas);
-  // The terms carry φ of the same moment as `d` (which may lag while playing).
+  const d = useLiveState(selectDerived);
+  // The terms carry φ of the same moment as `d`.
   const terms = leftActionTerms(d);
   return (
     <div className="explanation">
@@ -28,7 +28,7 @@ export function LeftText() {
         )}
       </div>
       <p>{t('left.notice')}</p>
-      <div ref={formulas}>
+      <div>
         <Formula tex={leftActionTex(terms)} display cite="5.2" />
         <Formula tex={leftInvariantTex(d)} display />
       </div>

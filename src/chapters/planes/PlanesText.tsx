@@ -2,7 +2,7 @@ import { useState } from 'react';
 import { Formula } from '../../components/Formula';
 import { useT } from '../../components/useT';
 import { selectDerived } from '../../state/derived';
-import { useCalmState } from '../frames/useCalmState';
+import { useLiveState } from '../../state/live';
 import { TEX_LAW, TEX_SPLIT, texPolarForm, texTurns } from './formulas';
 import { planesView } from './model';
 
@@ -10,7 +10,7 @@ import { planesView } from './model';
 export function PlanesText() {
   const t = useT();
   const [revealed, setRevealed] = useState(false);
-  const s = useCalmState();
+  const s = useLiveState();
   const view = planesView(selectDerived(s), s);
   return (
     <div className="explanation planes-text">

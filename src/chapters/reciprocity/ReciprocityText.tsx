@@ -1,4 +1,4 @@
-import { useRef, useState } from 'react';
+import { useState } from 'react';
 import {
   leftActionTex,
   leftInvariantTex,
@@ -6,16 +6,16 @@ import {
   rightInvariantTex,
 } from '../../components/actionTex';
 import { Formula } from '../../components/Formula';
-import { useCalmDerived } from '../../components/useCalmDerived';
 import { useT } from '../../components/useT';
 import { leftActionTerms, rightActionTerms } from '../../quaternion';
+import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 
 /** What to try, a predict-then-reveal prompt, what to notice, why, and both readings live. */
 export function ReciprocityText() {
   const t = useT();
   const [revealed, setRevealed] = useState(false);
-  const formulas = useRef<HTMLDivElement>(null);
-  const d = useCalmDerived(formulas);
+  const d = useLiveState(selectDerived);
   return (
     <div className="explanation">
       <p>{t('reciprocity.try')}</p>
@@ -31,7 +31,7 @@ export function ReciprocityText() {
       </div>
       <p>{t('reciprocity.notice')}</p>
       <p>{t('reciprocity.why')}</p>
-      <div ref={formulas} className="reciprocity-formulas" data-testid="reciprocity-formulas">
+      <div className="reciprocity-formulas" data-testid="reciprocity-formulas">
         <h3>{t('reciprocity.formulas')}</h3>
         <Formula tex={leftActionTex(leftActionTerms(d))} display cite="6.19" />
         <Formula tex={leftInvariantTex(d)} display />

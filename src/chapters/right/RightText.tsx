@@ -1,9 +1,10 @@
-import { useRef, useState } from 'react';
+import { useState } from 'react';
 import { rightActionTex, rightInvariantTex } from '../../components/actionTex';
 import { Formula } from '../../components/Formula';
-import { useCalmDerived } from '../../components/useCalmDerived';
 import { useT } from '../../components/useT';
 import { rightActionTerms } from '../../quaternion';
+import { selectDerived } from '../../state/derived';
+import { useLiveState } from '../../state/live';
 import { pInPFrameTex, qInPFrameTex, qpInPFrameTex, rightTurnTex, signFlipTex } from './formulas';
 import { rightFrameForm } from './model';
 
@@ -11,8 +12,7 @@ import { rightFrameForm } from './model';
 export function RightText() {
   const t = useT();
   const [revealed, setRevealed] = useState(false);
-  const formulas = useRef<HTMLDivElement>(null);
-  const d = useCalmDerived(formulas);
+  const d = useLiveState(selectDerived);
   const form = rightFrameForm(d);
   return (
     <div className="explanation">
@@ -29,7 +29,7 @@ export function RightText() {
       </div>
       <p>{t('right.notice')}</p>
       <p>{t('right.why')}</p>
-      <div ref={formulas} className="right-formulas" data-testid="right-formulas">
+      <div className="right-formulas" data-testid="right-formulas">
         <h3>{t('right.formulas')}</h3>
         <Formula tex={rightActionTex(rightActionTerms(d))} display cite="6.20" />
         <Formula tex={rightInvariantTex(d)} display />
