@@ -4,16 +4,7 @@
  */
 import { create } from 'zustand';
 import type { Lang, MessageKey } from '../i18n';
-import {
-  type AngleRange,
-  BASIS_UNITS,
-  type BasisUnit,
-  type Complex,
-  extendRange,
-  startRange,
-  type Vec3,
-  wrapAngle,
-} from '../quaternion';
+import { type AngleRange, extendRange, startRange, type Vec3, wrapAngle } from '../quaternion';
 import { type ChapterId, startChapter } from './chapters';
 import {
   DEFAULT_M,
@@ -21,8 +12,6 @@ import {
   DEFAULT_PHI,
   DEFAULT_SPEED,
   DEFAULT_THETA,
-  DEFAULT_Z1,
-  DEFAULT_Z2,
   MAX_SPEED,
   MIN_SPEED,
 } from './defaults';
@@ -55,39 +44,6 @@ export type AngleId = (typeof ANGLE_IDS)[number];
 export const FRAME_IDS = ['world', 'q', 'p'] as const;
 export type FrameId = (typeof FRAME_IDS)[number];
 
-/** Algebra chapter: which 3D picture is shown. */
-export const ALGEBRA_VIEWS = ['product', 'basis'] as const;
-export type AlgebraView = (typeof ALGEBRA_VIEWS)[number];
-/** Algebra chapter: the range and step of the inverse block's length s. */
-export const INVERSE_SCALE = { min: 0.25, max: 2, step: 0.05 } as const;
-
-/** The algebra chapter's choices. */
-export interface AlgebraChoices {
-  readonly view: AlgebraView;
-  /** The picked cell of the unit table: row times column. */
-  readonly row: BasisUnit;
-  readonly column: BasisUnit;
-  /** How far the basis has turned: 0 shows i, j, k; 1 the article's i′, j′, k′. */
-  readonly turn: number;
-  /** a = s·q in the inverse block, so that |a| ≠ 1 can be seen. */
-  readonly scale: number;
-}
-
-/** Complex chapter: half-widths of the view, in units of the plane; 3 × 3 = 9 must fit. */
-export const COMPLEX_EXTENTS = [1.5, 2.5, 4, 6, 10] as const;
-
-/** The complex chapter's choices about what is drawn. */
-export interface ComplexViewChoices {
-  /** Index into COMPLEX_EXTENTS. */
-  readonly zoom: number;
-  readonly conjugates: boolean;
-  readonly euler: boolean;
-}
-
-/** Worked example: the article's printed φ = 70°, or the meant φ = 35°. */
-export const EXAMPLE_ANGLES = ['article', 'meant'] as const;
-export type ExampleAngle = (typeof EXAMPLE_ANGLES)[number];
-
 /** A parameter of the link that could not be used, and why. */
 export interface UrlIssue {
   readonly param: string;
@@ -112,18 +68,6 @@ export interface Choices {
   readonly show: Toggles;
   /** The frame the scene is shown in. */
   readonly frame: FrameId;
-  /** Special-frames chapter: how many of the three turns are made (0–3). */
-  readonly frameStep: number;
-  /** Rotation chapter: 0 shows q p q⁻¹ at once; 1 and 2 show the two steps p → pq⁻¹ → q(pq⁻¹). */
-  readonly conjStep: number;
-  /** Unit-quaternion chapter: show −q beside q. */
-  readonly negate: boolean;
-  /** Complex-numbers chapter: the two factors. */
-  readonly z1: Complex;
-  readonly z2: Complex;
-  readonly complexView: ComplexViewChoices;
-  readonly algebra: AlgebraChoices;
-  readonly example: ExampleAngle;
   /** The camera position (it always looks at the origin); null for the starting view. */
   readonly camera: Vec3 | null;
   /** Embedded in another page: the figure and, if `embedControls`, its controls only. */
@@ -159,20 +103,6 @@ export const DEFAULT_TOGGLES: Toggles = {
   labels: true,
 };
 
-export const DEFAULT_ALGEBRA: AlgebraChoices = {
-  view: 'product',
-  row: 'i',
-  column: 'j',
-  turn: 1,
-  scale: 1.5,
-};
-
-export const DEFAULT_COMPLEX_VIEW: ComplexViewChoices = {
-  zoom: 1,
-  conjugates: true,
-  euler: false,
-};
-
 export function defaultChoices(lang: Lang): Choices {
   return {
     chapter: startChapter(),
@@ -185,14 +115,6 @@ export function defaultChoices(lang: Lang): Choices {
     speed: DEFAULT_SPEED,
     show: DEFAULT_TOGGLES,
     frame: 'world',
-    frameStep: 0,
-    conjStep: 0,
-    negate: false,
-    z1: DEFAULT_Z1,
-    z2: DEFAULT_Z2,
-    complexView: DEFAULT_COMPLEX_VIEW,
-    algebra: DEFAULT_ALGEBRA,
-    example: 'article',
     camera: null,
     embed: false,
     embedControls: true,
@@ -323,66 +245,6 @@ export function setChapter(chapter: ChapterId): void {
 
 export function setFrame(frame: FrameId): void {
   set({ frame });
-}
-
-/** Special-frames chapter: 0 (world) to 3 (all three turns made). */
-export function setFrameStep(step: number): void {
-  if (!Number.isInteger(step)) return;
-  set({ frameStep: Math.min(3, Math.max(0, step)) });
-}
-
-/** Rotation chapter: 0 (direct), 1 (p q⁻¹), 2 (q(p q⁻¹)). */
-export function setConjStep(step: number): void {
-  if (!Number.isInteger(step)) return;
-  set({ conjStep: Math.min(2, Math.max(0, step)) });
-}
-
-export function setNegate(negate: boolean): void {
-  set({ negate });
-}
-
-/** Complex chapter: sets a factor; non-finite parts are refused. */
-export function setComplex(which: 'z1' | 'z2', z: Complex): void {
-  if (!Number.isFinite(z.re) || !Number.isFinite(z.im)) return;
-  set({ [which]: z });
-}
-
-/**
- * Algebra chapter: changes some of its choices. Values out of range are clamped, a non-finite
- * number or an unknown unit changes nothing.
- */
-export function setAlgebra(patch: Partial<AlgebraChoices>): void {
-  const a = get().algebra;
-  const next = { ...a };
-  if (patch.view !== undefined && (ALGEBRA_VIEWS as readonly string[]).includes(patch.view))
-    next.view = patch.view;
-  if (patch.row !== undefined && BASIS_UNITS.includes(patch.row)) next.row = patch.row;
-  if (patch.column !== undefined && BASIS_UNITS.includes(patch.column)) next.column = patch.column;
-  if (patch.turn !== undefined && Number.isFinite(patch.turn))
-    next.turn = Math.min(1, Math.max(0, patch.turn));
-  if (patch.scale !== undefined && Number.isFinite(patch.scale))
-    next.scale = Math.min(INVERSE_SCALE.max, Math.max(INVERSE_SCALE.min, patch.scale));
-  set({ algebra: next });
-}
-
-/** Complex chapter: the zoom (an index into COMPLEX_EXTENTS, clamped) and the helpers drawn. */
-export function setComplexView(patch: Partial<ComplexViewChoices>): void {
-  const v = get().complexView;
-  const zoom =
-    patch.zoom !== undefined && Number.isInteger(patch.zoom)
-      ? Math.min(COMPLEX_EXTENTS.length - 1, Math.max(0, patch.zoom))
-      : v.zoom;
-  set({
-    complexView: {
-      zoom,
-      conjugates: patch.conjugates ?? v.conjugates,
-      euler: patch.euler ?? v.euler,
-    },
-  });
-}
-
-export function setExampleAngle(example: ExampleAngle): void {
-  if ((EXAMPLE_ANGLES as readonly string[]).includes(example)) set({ example });
 }
 
 /** Remembers where the camera is (written to the link); null for the starting view. */

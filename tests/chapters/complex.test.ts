@@ -9,8 +9,8 @@ import {
   planeFrame,
   toPx,
 } from '../../src/chapters/complex/planeGeometry';
+import { MAX_MODULUS } from '../../src/chapters/complex/state';
 import { complex, degToRad, fromPolarComplex, wrapAngle } from '../../src/quaternion';
-import { MAX_MODULUS } from '../../src/state/url';
 import { PROPERTY_RUNS } from '../arbitraries';
 
 const modulus = fc.double({ min: 0.01, max: MAX_MODULUS, noNaN: true });

@@ -1,10 +1,9 @@
 import { describe, expect, it } from 'vitest';
-import { setExampleAngle } from '../../src/chapters/example/exampleState';
 import { formatFull, formatPure, texPure } from '../../src/chapters/example/formulas';
+import { exampleState, setExampleAngle } from '../../src/chapters/example/state';
 import { texts as exampleEn } from '../../src/chapters/example/texts.en';
 import { texts as exampleRu } from '../../src/chapters/example/texts.ru';
 import { quat, WORKED_EXAMPLE, workedExample } from '../../src/quaternion';
-import { useStore } from '../../src/state/store';
 
 const exampleTexts = { en: exampleEn, ru: exampleRu };
 
@@ -41,9 +40,9 @@ describe('the worked example as the chapter shows it (DESIGN.md geometry 8)', ()
 
 describe('the 35° switch', () => {
   it('starts at the article’s angle and can be switched to the meant one', () => {
-    expect(useStore.getState().example).toBe('article');
+    expect(exampleState.get().angle).toBe('article');
     setExampleAngle('meant');
-    expect(useStore.getState().example).toBe('meant');
+    expect(exampleState.get().angle).toBe('meant');
     setExampleAngle('article');
   });
 

@@ -14,8 +14,10 @@ import {
   normaliseFrameState,
   qFrameForms,
   targetOf,
+  turnsOf,
   ZERO_TOLERANCE,
 } from '../../src/chapters/frames/model';
+import { setFrameStep } from '../../src/chapters/frames/state';
 import { TurnListView } from '../../src/chapters/frames/TurnList';
 import { texts as framesEn } from '../../src/chapters/frames/texts.en';
 import { texts as framesRu } from '../../src/chapters/frames/texts.ru';
@@ -30,13 +32,7 @@ import {
   vec3,
   Z_AXIS,
 } from '../../src/quaternion';
-import {
-  applyChoices,
-  defaultChoices,
-  setFrame,
-  setFrameStep,
-  useStore,
-} from '../../src/state/store';
+import { applyChoices, defaultChoices, setFrame, useStore } from '../../src/state/store';
 import { angle, PROPERTY_RUNS, unitVec3 } from '../arbitraries';
 
 const framesTexts = { en: framesEn, ru: framesRu };
@@ -119,35 +115,35 @@ describe('the component table, turn by turn', () => {
 describe('the steps and the frame switch', () => {
   it('leaves the world for the q-frame on the first step and comes back on the last', () => {
     goToStep(1);
-    expect(useStore.getState()).toMatchObject({ frame: 'q', frameStep: 1 });
+    expect(turnsOf(useStore.getState())).toEqual({ frame: 'q', frameStep: 1 });
     goToStep(3);
     goToStep(4);
-    expect(useStore.getState()).toMatchObject({ frame: 'q', frameStep: 3 });
+    expect(turnsOf(useStore.getState())).toEqual({ frame: 'q', frameStep: 3 });
     goToStep(2);
     goToStep(1);
     goToStep(0);
-    expect(useStore.getState()).toMatchObject({ frame: 'world', frameStep: 0 });
+    expect(turnsOf(useStore.getState())).toEqual({ frame: 'world', frameStep: 0 });
     goToStep(-1);
-    expect(useStore.getState().frameStep).toBe(0);
+    expect(turnsOf(useStore.getState()).frameStep).toBe(0);
   });
 
   it('keeps the p-frame as the target while stepping back along its way', () => {
     goToFrame('p');
-    expect(useStore.getState()).toMatchObject({ frame: 'p', frameStep: 3 });
+    expect(turnsOf(useStore.getState())).toEqual({ frame: 'p', frameStep: 3 });
     goToStep(1);
-    expect(useStore.getState()).toMatchObject({ frame: 'p', frameStep: 1 });
+    expect(turnsOf(useStore.getState())).toEqual({ frame: 'p', frameStep: 1 });
     goToFrame('world');
-    expect(useStore.getState()).toMatchObject({ frame: 'world', frameStep: 0 });
+    expect(turnsOf(useStore.getState())).toEqual({ frame: 'world', frameStep: 0 });
   });
 
   it('brings a link’s frame and step under the rule', () => {
     setFrameStep(2);
     normaliseFrameState();
-    expect(useStore.getState()).toMatchObject({ frame: 'q', frameStep: 2 });
+    expect(turnsOf(useStore.getState())).toEqual({ frame: 'q', frameStep: 2 });
     setFrameStep(0);
     setFrame('p');
     normaliseFrameState();
-    expect(useStore.getState()).toMatchObject({ frame: 'p', frameStep: 3 });
+    expect(turnsOf(useStore.getState())).toEqual({ frame: 'p', frameStep: 3 });
   });
 
   it('marks the turns made and the next one', () => {

@@ -1,5 +1,8 @@
 import fc from 'fast-check';
 import { beforeEach, describe, expect, it } from 'vitest';
+import { complexState, setComplex } from '../../src/chapters/complex/state';
+import { framesState, setFrameStep } from '../../src/chapters/frames/state';
+import { rotationState, setConjStep } from '../../src/chapters/rotation/state';
 import { formatQuat } from '../../src/components/format';
 import { type Derived, derive, vec3 } from '../../src/quaternion';
 import { advancePlayhead } from '../../src/state/playhead';
@@ -9,9 +12,6 @@ import {
   DEFAULT_TOGGLES,
   defaultChoices,
   setAxis,
-  setComplex,
-  setConjStep,
-  setFrameStep,
   setPhi,
   setSpeed,
   setTheta,
@@ -147,9 +147,10 @@ describe('fuzz: random sequences of actions', () => {
         expect(Math.hypot(s.m.x, s.m.y, s.m.z)).toBeCloseTo(1, 9);
         expect(s.phi).toBeGreaterThan(-Math.PI - 1e-12);
         expect(s.phi).toBeLessThanOrEqual(Math.PI);
-        expect([0, 1, 2, 3]).toContain(s.frameStep);
-        expect([0, 1, 2]).toContain(s.conjStep);
-        expect(Number.isFinite(s.z1.re) && Number.isFinite(s.z1.im)).toBe(true);
+        expect([0, 1, 2, 3]).toContain(framesState.of(s).step);
+        expect([0, 1, 2]).toContain(rotationState.of(s).step);
+        const { z1 } = complexState.of(s);
+        expect(Number.isFinite(z1.re) && Number.isFinite(z1.im)).toBe(true);
         expectSane(derive(s));
       }),
       { numRuns: 500 },

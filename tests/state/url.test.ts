@@ -1,15 +1,13 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import { algebraState } from '../../src/chapters/algebra/state';
+import { complexState } from '../../src/chapters/complex/state';
 import { degToRad, normalizeVec3, vec3 } from '../../src/quaternion';
-import {
-  type Choices,
-  DEFAULT_ALGEBRA,
-  DEFAULT_TOGGLES,
-  defaultChoices,
-} from '../../src/state/store';
+import { type Choices, DEFAULT_TOGGLES, defaultChoices } from '../../src/state/store';
 import { parseUrl, serializeUrl } from '../../src/state/url';
 
 const base = defaultChoices('en');
+const complexDefaults = complexState.defaults;
 
 describe('parseUrl', () => {
   it('reads a complete version-1 link', () => {
@@ -55,9 +53,15 @@ describe('parseUrl', () => {
   it('reads the frame, the steps and the complex factors, and refuses them out of range', () => {
     const good = parseUrl('frame=p&step=3&cstep=2&neg=1&z1=2,90&play=theta', DEFAULT_TOGGLES);
     expect(good.issues).toEqual([]);
-    expect(good.values).toMatchObject({ frame: 'p', frameStep: 3, conjStep: 2, negate: true });
+    expect(good.values.frame).toBe('p');
+    // Each chapter's own choices go to that chapter's slice, over its defaults.
+    expect(good.values.slices).toMatchObject({
+      frames: { step: 3 },
+      rotation: { step: 2 },
+      unit: { negate: true },
+    });
     expect(good.values.playing).toEqual({ phi: false, theta: true });
-    expect(good.values.z1?.im).toBeCloseTo(2, 12);
+    expect(complexState.of({ slices: good.values.slices ?? {} }).z1.im).toBeCloseTo(2, 12);
     const badOnes = parseUrl('frame=x&step=4&cstep=-1&neg=2&z1=9,0&z2=1&play=psi', DEFAULT_TOGGLES);
     expect(badOnes.values).toEqual({});
     expect(badOnes.issues.map((i) => i.param)).toEqual([
@@ -74,7 +78,7 @@ describe('parseUrl', () => {
   it('reads one chapter choice over the defaults of the others, and refuses bad ones by name', () => {
     const one = parseUrl('ch=algebra&turn=50', DEFAULT_TOGGLES);
     expect(one.issues).toEqual([]);
-    expect(one.values.algebra).toEqual({ ...DEFAULT_ALGEBRA, turn: 0.5 });
+    expect(one.values.slices).toEqual({ algebra: { ...algebraState.defaults, turn: 0.5 } });
     const badOnes = parseUrl(
       'view=cube&cell=ix&turn=101&inv=0.1&zoom=5&conj=yes&euler=2&ex=42&phi=10',
       DEFAULT_TOGGLES,
@@ -91,9 +95,7 @@ describe('parseUrl', () => {
     ]);
     expect(badOnes.issues[0]?.reason).toBe('url.notOneOf');
     expect(badOnes.issues[1]?.reason).toBe('url.notCell');
-    expect(badOnes.values.algebra).toBeUndefined();
-    expect(badOnes.values.complexView).toBeUndefined();
-    expect(badOnes.values.example).toBeUndefined();
+    expect(badOnes.values.slices).toBeUndefined();
     expect(badOnes.values.phi).toBeCloseTo(degToRad(10), 12);
     // A cell of three letters, or of one, is not a cell.
     expect(parseUrl('cell=ijk', DEFAULT_TOGGLES).issues[0]?.reason).toBe('url.notCell');
@@ -142,11 +144,8 @@ describe('serializeUrl', () => {
       m: normalizeVec3(vec3(1, 2, 3)),
       playing: { phi: true, theta: true },
       frame: 'q',
-      frameStep: 2,
-      conjStep: 1,
-      negate: true,
       chapter: 'complex',
-      z1: { re: 0, im: 2 },
+      slices: { complex: { ...complexDefaults, z1: { re: 0, im: 2 } } },
       show: { ...DEFAULT_TOGGLES, trace: false },
     };
     const { values, issues } = parseUrl(serializeUrl(choices), DEFAULT_TOGGLES);
@@ -159,40 +158,54 @@ describe('serializeUrl', () => {
     expect(values.playing).toEqual({ phi: true, theta: true });
     expect(values.show).toEqual(choices.show);
     expect(values.frame).toBe('q');
-    expect(values.frameStep).toBe(2);
-    expect(values.conjStep).toBe(1);
-    expect(values.negate).toBe(true);
-    expect(values.z1?.re).toBeCloseTo(0, 6);
-    expect(values.z1?.im).toBeCloseTo(2, 6);
+    const { z1 } = complexState.of({ slices: values.slices ?? {} });
+    expect(z1.re).toBeCloseTo(0, 6);
+    expect(z1.im).toBeCloseTo(2, 6);
+    // Each chapter with steps of its own carries them the same way.
+    for (const [chapter, slice] of [
+      ['frames', { step: 2 }],
+      ['rotation', { step: 1 }],
+      ['unit', { negate: true }],
+    ] as const) {
+      const link = serializeUrl({ ...choices, chapter, slices: { [chapter]: slice } });
+      expect(parseUrl(link, DEFAULT_TOGGLES).values.slices).toEqual({ [chapter]: slice });
+    }
   });
 
   it('carries each chapter’s own choices, for that chapter only and only when not default', () => {
     const algebra: Choices = {
       ...base,
       chapter: 'algebra',
-      algebra: { view: 'basis', row: 'k', column: '1', turn: 0.37, scale: 0.65 },
+      slices: { algebra: { view: 'basis', row: 'k', column: '1', turn: 0.37, scale: 0.65 } },
     };
     const text = serializeUrl(algebra);
     expect(text).toContain('view=basis&cell=k1&turn=37&inv=0.65');
     const read = parseUrl(text, DEFAULT_TOGGLES);
     expect(read.issues).toEqual([]);
-    expect(read.values.algebra).toEqual(algebra.algebra);
+    expect(read.values.slices).toEqual(algebra.slices);
     // The same choices in another chapter are not written: that link shows the other chapter.
     expect(serializeUrl({ ...algebra, chapter: 'left' })).not.toMatch(/view=|cell=|turn=|inv=/);
     expect(serializeUrl({ ...base, chapter: 'algebra' })).not.toMatch(/view=|cell=|turn=|inv=/);
 
+    const view = { zoom: 4, conjugates: false, euler: true };
     const complex: Choices = {
       ...base,
       chapter: 'complex',
-      complexView: { zoom: 4, conjugates: false, euler: true },
+      slices: { complex: { ...complexDefaults, ...view } },
     };
     const complexText = serializeUrl(complex);
     expect(complexText).toContain('zoom=4&conj=0&euler=1');
-    expect(parseUrl(complexText, DEFAULT_TOGGLES).values.complexView).toEqual(complex.complexView);
+    expect(parseUrl(complexText, DEFAULT_TOGGLES).values.slices?.complex).toMatchObject(view);
 
-    const example = serializeUrl({ ...base, chapter: 'example', example: 'meant' });
+    const example = serializeUrl({
+      ...base,
+      chapter: 'example',
+      slices: { example: { angle: 'meant' } },
+    });
     expect(example).toContain('ex=meant');
-    expect(parseUrl(example, DEFAULT_TOGGLES).values.example).toBe('meant');
+    expect(parseUrl(example, DEFAULT_TOGGLES).values.slices).toEqual({
+      example: { angle: 'meant' },
+    });
     expect(serializeUrl({ ...base, chapter: 'example' })).not.toContain('ex=');
   });
 

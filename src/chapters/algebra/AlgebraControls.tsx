@@ -4,8 +4,7 @@ import { NumberSlider } from '../../components/NumberSlider';
 import { QuatControls } from '../../components/QuatControls';
 import { ToggleList } from '../../components/ToggleList';
 import { useT } from '../../components/useT';
-import { INVERSE_SCALE } from '../../state/store';
-import { type AlgebraView, setAlgebra, useAlgebra } from './algebraState';
+import { type AlgebraView, INVERSE_SCALE, setAlgebra, useAlgebra } from './state';
 
 const VIEWS: readonly { id: AlgebraView; label: 'algebra.view.product' | 'algebra.view.basis' }[] =
   [

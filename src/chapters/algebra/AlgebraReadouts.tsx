@@ -1,7 +1,7 @@
-import { useAlgebra } from './algebraState';
 import { BasisReadouts } from './BasisReadouts';
 import { InverseReadouts } from './InverseReadouts';
 import { ProductReadouts } from './ProductReadouts';
+import { useAlgebra } from './state';
 
 /** The numbers of the picture shown, and the conjugate, norm and inverse. */
 export function AlgebraReadouts() {

@@ -5,9 +5,9 @@ import { CoordinateAxes } from '../../scene/CoordinateAxes';
 import { PALETTE } from '../../scene/palette';
 import { useStore } from '../../state/store';
 import { ArrowFrom } from './ArrowFrom';
-import { useAlgebra } from './algebraState';
 import { ALGEBRA_COLORS as C } from './colors';
 import { BASIS_ROTATION, termsOf, turnedBasis } from './model';
+import { useAlgebra } from './state';
 import { TipMarker } from './TipMarker';
 
 /** (5.2): the three vector terms of uv laid head to tail, and their sum vec(uv) from the origin. */

@@ -3,7 +3,7 @@ import { type Group, type Mesh, Quaternion, Vector3 } from 'three';
 import type { Derived, Vec3 } from '../../quaternion';
 import { SceneLabel } from '../../scene/SceneLabel';
 import type { AppState } from '../../state/store';
-import type { AlgebraState } from './algebraState';
+import type { AlgebraState } from './state';
 import { useAlgebraUpdate } from './useAlgebraUpdate';
 
 const HEAD_LENGTH = 0.1;

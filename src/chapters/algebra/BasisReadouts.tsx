@@ -4,10 +4,10 @@ import { formatSci, texSci } from '../../components/scientificNotation';
 import { useT } from '../../components/useT';
 import { ROTATED_BASIS, vectorPart } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
-import { useAlgebra } from './algebraState';
 import { ALGEBRA_COLORS as C } from './colors';
 import { texImaginary } from './formulas';
 import { ARTICLE_CHECK, BASIS_ROTATION, turnedBasis } from './model';
+import { useAlgebra } from './state';
 
 /** The article's i′, j′, k′, the live check i′j′ = k′ (4.1.10), and the rotation behind them. */
 export function BasisReadouts() {

@@ -5,8 +5,8 @@ import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
-import { useAlgebra } from './algebraState';
 import { inverseCheck } from './model';
+import { useAlgebra } from './state';
 
 /** (5.3)–(5.6) for a = s·q: the conjugate, the norm, the inverse, and a a⁻¹ = 1. */
 export function InverseReadouts() {

@@ -2,7 +2,7 @@ import { useRef } from 'react';
 import type { Group } from 'three';
 import type { Vec3 } from '../../quaternion';
 import { SceneLabel } from '../../scene/SceneLabel';
-import type { AlgebraState } from './algebraState';
+import type { AlgebraState } from './state';
 import { useAlgebraUpdate } from './useAlgebraUpdate';
 
 interface TipMarkerProps {

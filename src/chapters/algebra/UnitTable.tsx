@@ -1,7 +1,7 @@
 import { useId } from 'react';
 import { useT } from '../../components/useT';
 import { BASIS_UNITS, type BasisUnit, unitProduct } from '../../quaternion';
-import { setAlgebra, useAlgebra } from './algebraState';
+import { setAlgebra, useAlgebra } from './state';
 import { formatSignedUnit, formatUnitProduct, signRule } from './unitText';
 
 function UnitPicker({ which, legend }: { which: 'row' | 'column'; legend: string }) {

@@ -1,4 +1,5 @@
 import { defineChapter } from '../manifest';
+import { algebraState } from './state';
 
 /** Algebra (§4–5): the table of i, j, k, the rotated basis, and the product formula (5.2). */
 export default defineChapter({
@@ -13,5 +14,6 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.algebra.alt',
   parts: () => import('./parts').then((m) => m.parts),
+  state: algebraState,
   flat: { product: 'qp', traces: ['left'] },
 });

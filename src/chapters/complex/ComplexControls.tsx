@@ -10,9 +10,9 @@ import {
   radToDeg,
 } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
-import { resetChoices, setComplex, setComplexView, useStore } from '../../state/store';
-import { MAX_MODULUS } from '../../state/url';
+import { resetChoices } from '../../state/store';
 import { useKeptAngle } from './model';
+import { complexState, MAX_MODULUS, setComplex, setComplexView } from './state';
 
 type Which = 'z1' | 'z2';
 
@@ -23,7 +23,7 @@ function keepAngle(which: Which, angle: number) {
 /** r and φ of one factor. At r = 0 the factor has no angle; the slider keeps the last one. */
 function FactorControls({ which, name, color }: { which: Which; name: string; color: string }) {
   const t = useT();
-  const z = useStore((s) => s[which]);
+  const z = complexState.use((s) => s[which]);
   const kept = useKeptAngle((s) => s[which]);
   const r = absComplex(z);
   const phi = argComplex(z);
@@ -68,8 +68,8 @@ function FactorControls({ which, name, color }: { which: Which; name: string; co
 /** The two factors, a few telling choices of z₂, and what the plane shows. */
 export function ComplexControls() {
   const t = useT();
-  const showConjugates = useStore((s) => s.complexView.conjugates);
-  const showEuler = useStore((s) => s.complexView.euler);
+  const showConjugates = complexState.use((s) => s.conjugates);
+  const showEuler = complexState.use((s) => s.euler);
   return (
     <>
       <FactorControls which="z1" name="z₁" color={PALETTE.q} />
@@ -86,7 +86,7 @@ export function ComplexControls() {
           <button
             type="button"
             onClick={() => {
-              const z1 = useStore.getState().z1;
+              const z1 = complexState.get().z1;
               setComplex('z2', complex(z1.re, -z1.im));
             }}
           >

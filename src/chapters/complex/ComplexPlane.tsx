@@ -3,14 +3,14 @@ import { formatDegrees, formatNumber } from '../../components/format';
 import { useT } from '../../components/useT';
 import type { Complex } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
-import { setComplex, setComplexView, useStore } from '../../state/store';
-import { MAX_MODULUS } from '../../state/url';
+import { useStore } from '../../state/store';
 import { formatComplex } from './formulas';
 import { MovablePoint } from './MovablePoint';
 import { clampModulus, complexPicture, EXTENTS } from './model';
 import { PlaneDrawing } from './PlaneDrawing';
 import { PlaneGrid } from './PlaneGrid';
 import { fromPx, insideView, planeFrame, toPx } from './planeGeometry';
+import { complexState, MAX_MODULUS, setComplex, setComplexView } from './state';
 
 /** Follows the size of an element; measured before the first paint, then on every resize. */
 function useSize() {
@@ -37,9 +37,9 @@ function useSize() {
 export function ComplexPlane() {
   const t = useT();
   const helpId = useId();
-  const z1 = useStore((s) => s.z1);
-  const z2 = useStore((s) => s.z2);
-  const view = useStore((s) => s.complexView);
+  const z1 = complexState.use((s) => s.z1);
+  const z2 = complexState.use((s) => s.z2);
+  const view = complexState.use((s) => s);
   const locked = useStore((s) => s.locked);
   const picture = complexPicture(z1, z2);
   const { ref, width, height } = useSize();

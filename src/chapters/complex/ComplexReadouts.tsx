@@ -3,9 +3,9 @@ import { formatDegrees, formatNumber } from '../../components/format';
 import { texColor, texDegrees, texNumber } from '../../components/tex';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
-import { useLiveState } from '../../state/live';
 import { formatComplex, texComplex } from './formulas';
 import { type ComplexPicture, complexPicture } from './model';
+import { complexState } from './state';
 
 const G = (s: string) => texColor(PALETTE.q, s);
 const B = (s: string) => texColor(PALETTE.p, s);
@@ -43,8 +43,8 @@ function ComplexItem(props: {
 /** The factors and the product in both forms, and the live formulas of §2. */
 export function ComplexReadouts() {
   const t = useT();
-  const z1 = useLiveState((s) => s.z1);
-  const z2 = useLiveState((s) => s.z2);
+  const z1 = complexState.use((s) => s.z1);
+  const z2 = complexState.use((s) => s.z2);
   const c = complexPicture(z1, z2);
   const zero = c.r1 === 0 || c.r2 === 0;
   const wrapped = Math.abs(c.phiSum - c.phiProduct) > 1e-9 && !zero;

@@ -1,4 +1,5 @@
 import { defineChapter } from '../manifest';
+import { complexState } from './state';
 
 /** Complex numbers (§2): a 2D chapter; the product of two points is (r₁r₂, φ₁ + φ₂). */
 export default defineChapter({
@@ -21,4 +22,5 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.complex.alt',
   parts: () => import('./parts').then((m) => m.parts),
+  state: complexState,
 });

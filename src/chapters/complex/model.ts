@@ -11,9 +11,10 @@ import {
   fromPolarComplex,
   mulComplex,
 } from '../../quaternion';
-import { MAX_MODULUS } from '../../state/url';
 
-export { COMPLEX_EXTENTS as EXTENTS } from '../../state/store';
+import { MAX_MODULUS } from './state';
+
+export { COMPLEX_EXTENTS as EXTENTS } from './state';
 
 /**
  * The angle each factor keeps while its modulus is 0 (z = 0 has no angle, but its slider

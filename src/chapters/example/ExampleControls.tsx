@@ -1,12 +1,7 @@
 import { useId } from 'react';
 import { useT } from '../../components/useT';
 import { patchChoices, setChapter } from '../../state/store';
-import {
-  type ExampleAngle,
-  setExampleAngle,
-  useExampleAngle,
-  useWorkedExample,
-} from './exampleState';
+import { type ExampleAngle, setExampleAngle, useExampleAngle, useWorkedExample } from './state';
 
 const CHOICES: readonly {
   readonly id: ExampleAngle;

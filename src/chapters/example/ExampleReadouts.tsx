@@ -1,8 +1,8 @@
 import { formatDegrees } from '../../components/format';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
-import { useExampleAngle, useWorkedExample } from './exampleState';
 import { formatFull, formatPure } from './formulas';
+import { useExampleAngle, useWorkedExample } from './state';
 
 /** The answer in short, and the note on the half angle and the direction of the turn. */
 export function ExampleReadouts() {

@@ -6,8 +6,8 @@ import { texColor, texDegrees, texNumber } from '../../components/tex';
 import { useT } from '../../components/useT';
 import { length, type Quat, vectorPart } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
-import { useExampleAngle, useWorkedExample } from './exampleState';
 import { DIGITS, formatFull, formatPure, texFull, texPure, texVec6 } from './formulas';
+import { useExampleAngle, useWorkedExample } from './state';
 
 const { q: G, p: B, product: R } = PALETTE;
 

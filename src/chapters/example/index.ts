@@ -1,4 +1,5 @@
 import { defineChapter } from '../manifest';
+import { exampleState } from './state';
 
 /** Worked example (§7): the article's rotation step by step, and the half-angle note. */
 export default defineChapter({
@@ -13,5 +14,6 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.example.alt',
   parts: () => import('./parts').then((m) => m.parts),
+  state: exampleState,
   endsPath: true,
 });

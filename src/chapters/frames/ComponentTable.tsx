@@ -4,6 +4,7 @@ import { PALETTE } from '../../scene/palette';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
 import { type ComponentRow, componentRows, isZero } from './model';
+import { useFrameStep } from './state';
 
 const KEYS = ['w', 'x', 'y', 'z'] as const;
 const COLORS = { q: PALETTE.q, p: PALETTE.p, qp: PALETTE.product } as const;
@@ -13,7 +14,7 @@ const NAMES = { q: 'object.q', p: 'object.p', qp: 'object.qp' } as const;
 export function ComponentTable() {
   const d = useLiveState(selectDerived);
   const frame = useLiveState((s) => s.frame);
-  const frameStep = useLiveState((s) => s.frameStep);
+  const frameStep = useFrameStep();
   return <ComponentTableView rows={componentRows(d, { frame, frameStep })} made={frameStep} />;
 }
 

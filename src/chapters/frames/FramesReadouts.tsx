@@ -3,7 +3,7 @@ import { useT } from '../../components/useT';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
 import { texPForm, texProductForm, texQForm, texTurnsSoFar } from './formulas';
-import { framesNotes, qFrameForms, targetFrame } from './model';
+import { framesNotes, qFrameForms, targetFrame, turnsOf } from './model';
 
 const AXIS_OF = { q: 'n', p: 'm' } as const;
 
@@ -21,7 +21,7 @@ export function FramesReadouts() {
   return (
     <div className="frames-readouts">
       <p className="hint">{t('frames.turnsSoFar')}</p>
-      <Formula tex={texTurnsSoFar(targetFrame(d, s.frame), s.frameStep)} display />
+      <Formula tex={texTurnsSoFar(targetFrame(d, s.frame), turnsOf(s).frameStep)} display />
       <h3 className="frames-heading">{t('frames.formHeading')}</h3>
       <Formula tex={texQForm(s.phi, q)} display cite="6.16" />
       <Formula tex={texPForm(form)} display cite="6.17" />

@@ -8,7 +8,15 @@ import { FrameGroup } from '../../scene/FrameGroup';
 import { PALETTE } from '../../scene/palette';
 import { UnitSphere } from '../../scene/UnitSphere';
 import { useStore } from '../../state/store';
-import { framesRotation, highlightedTurn, TURN_AXES, TURN_AXIS_VECTORS, TURN_COLOR } from './model';
+import {
+  framesRotation,
+  highlightedTurn,
+  TURN_AXES,
+  TURN_AXIS_VECTORS,
+  TURN_COLOR,
+  turnsOf,
+} from './model';
+import { framesState, useFrameStep } from './state';
 
 /**
  * The three alignment turns of §6. The coordinate axes (and the sphere's grid) stay still: they
@@ -18,7 +26,7 @@ import { framesRotation, highlightedTurn, TURN_AXES, TURN_AXIS_VECTORS, TURN_COL
 export function FramesScene() {
   const t = useT();
   const show = useStore((s) => s.show);
-  const step = useStore((s) => s.frameStep);
+  const step = useFrameStep();
   const { index, made } = highlightedTurn(step);
   const axis = TURN_AXES[index] ?? 'y';
   const turnLabel = made
@@ -33,7 +41,7 @@ export function FramesScene() {
         label={turnLabel}
         // Read the step from the state, not from this render: the update runs before React does.
         pick={(_, s) => {
-          const about = TURN_AXES[highlightedTurn(s.frameStep).index] ?? 'y';
+          const about = TURN_AXES[highlightedTurn(framesState.of(s).step).index] ?? 'y';
           // Past the coordinate axis' own label; shorter up z, where the view ends sooner.
           return {
             axis: TURN_AXIS_VECTORS[about],
@@ -42,7 +50,7 @@ export function FramesScene() {
           };
         }}
       />
-      <FrameGroup pick={framesRotation}>
+      <FrameGroup pick={(d, s) => framesRotation(d, turnsOf(s))}>
         <AxisLine
           color={PALETTE.q}
           label="n"

@@ -4,6 +4,7 @@ import { useT } from '../../components/useT';
 import { FRAME_STEP_COUNT } from '../../quaternion';
 import { useStore } from '../../state/store';
 import { goToStep, targetOf } from './model';
+import { useFrameStep } from './state';
 
 /** While the turns play, the pause between one turn and the next (a turn takes under 0.8 s). */
 const PAUSE_MS = 1600;
@@ -14,7 +15,7 @@ const PAUSE_MS = 1600;
  */
 export function FramesStepper() {
   const t = useT();
-  const step = useStore((s) => s.frameStep);
+  const step = useFrameStep();
   const target = targetOf(useStore((s) => s.frame));
   const [playing, setPlaying] = useState(false);
 

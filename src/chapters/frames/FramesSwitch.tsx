@@ -1,6 +1,7 @@
 import { useT } from '../../components/useT';
 import { FRAME_IDS, useStore } from '../../state/store';
 import { goToFrame } from './model';
+import { useFrameStep } from './state';
 
 const LABELS = { world: 'frame.world', q: 'frame.q', p: 'frame.p' } as const;
 
@@ -12,7 +13,7 @@ const LABELS = { world: 'frame.world', q: 'frame.q', p: 'frame.p' } as const;
 export function FramesSwitch() {
   const t = useT();
   const frame = useStore((s) => s.frame);
-  const step = useStore((s) => s.frameStep);
+  const step = useFrameStep();
   const shown = step === 0 ? 'world' : step === 3 ? frame : null;
   return (
     <fieldset className="frame-switch">

@@ -4,12 +4,13 @@ import type { FrameStep } from '../../quaternion';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
 import { type FrameTarget, targetFrame, targetOf, turnState } from './model';
+import { useFrameStep } from './state';
 
 const GOALS = ['frames.goal1', 'frames.goal2', 'frames.goal3'] as const;
 
 /** The turns towards the chosen frame, in the current state. */
 export function TurnList() {
-  const step = useLiveState((s) => s.frameStep);
+  const step = useFrameStep();
   const frame = useLiveState((s) => s.frame);
   const special = targetFrame(useLiveState(selectDerived), frame);
   return <TurnListView turns={special.steps} made={step} target={targetOf(frame)} />;

@@ -1,4 +1,5 @@
 import { defineChapter } from '../manifest';
+import { framesState } from './state';
 
 /**
  * Special frames, §6 (6.9)–(6.18): the article's three turns of space, made one at a time,
@@ -24,5 +25,6 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.frames.alt',
   parts: () => import('./parts').then((m) => m.parts),
+  state: framesState,
   flat: { product: 'qp', traces: ['left'] },
 });

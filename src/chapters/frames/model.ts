@@ -19,7 +19,8 @@ import {
   specialFormOfProduct,
   vec3,
 } from '../../quaternion';
-import { type AppState, type FrameId, setFrame, setFrameStep, useStore } from '../../state/store';
+import { type AppState, type FrameId, setFrame, useStore } from '../../state/store';
+import { framesState, setFrameStep } from './state';
 
 /** Below this, a table entry counts as zero: it is zero up to rounding (and to 4 decimals). */
 export const ZERO_TOLERANCE = 5e-5;
@@ -30,7 +31,16 @@ const NO_VECTOR = 1e-9;
 /** The frame the turns lead to. */
 export type FrameTarget = 'q' | 'p';
 
-type FrameState = Pick<AppState, 'frame' | 'frameStep'>;
+/** What the turns shown depend on: the frame they lead to, and how many are made (0–3). */
+export interface FrameTurns {
+  readonly frame: FrameId;
+  readonly frameStep: number;
+}
+
+/** The turns of a state: its frame, and this chapter's step. */
+export function turnsOf(s: Pick<AppState, 'frame' | 'slices'>): FrameTurns {
+  return { frame: s.frame, frameStep: framesState.of(s).step };
+}
 
 /** The frame the turns lead to: the p-frame when chosen, else the article's q-frame. */
 export function targetOf(frame: FrameId): FrameTarget {
@@ -43,7 +53,7 @@ export function targetFrame(d: Derived, frame: FrameId): SpecialFrame {
 }
 
 /** The rotation of the scene: the first `frameStep` turns towards the target frame. */
-export function framesRotation(d: Derived, s: FrameState): Quat {
+export function framesRotation(d: Derived, s: FrameTurns): Quat {
   return partialFrameRotation(targetFrame(d, s.frame), s.frameStep);
 }
 
@@ -54,7 +64,7 @@ export interface ComponentRow {
 }
 
 /** q, p and qp in the current partial frame (R a R⁻¹ for each). */
-export function componentRows(d: Derived, s: FrameState): readonly ComponentRow[] {
+export function componentRows(d: Derived, s: FrameTurns): readonly ComponentRow[] {
   const { q, p, qp } = inFrame(d, framesRotation(d, s));
   return [
     { id: 'q', value: q },
@@ -157,7 +167,7 @@ export function goToFrame(frame: FrameId): void {
  * frame leads to the q-frame; a special frame without a step is shown whole.
  */
 export function normaliseFrameState(): void {
-  const { frame, frameStep } = useStore.getState();
+  const { frame, frameStep } = turnsOf(useStore.getState());
   if (frame === 'world' && frameStep > 0) setFrame('q');
   else if (frame !== 'world' && frameStep === 0) setFrameStep(FRAME_STEP_COUNT);
 }

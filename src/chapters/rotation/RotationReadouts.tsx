@@ -6,6 +6,7 @@ import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
 import { ROTATION_COLORS } from './colors';
 import { asConjStep, type RowId, rotationView, shownInStep } from './model';
+import { useConjStep } from './state';
 import { TurnTable } from './TurnTable';
 
 /**
@@ -16,7 +17,7 @@ export function RotationReadouts() {
   const t = useT();
   const d = useLiveState(selectDerived);
   const phi = useLiveState((s) => s.phi);
-  const step = asConjStep(useLiveState((s) => s.conjStep));
+  const step = asConjStep(useConjStep());
   const compare = useLiveState((s) => s.show.compare);
   const view = rotationView(d, phi);
   const shown = shownInStep(step);

@@ -12,6 +12,7 @@ import { TraceLine } from '../../scene/TraceLine';
 import { type AppState, useStore } from '../../state/store';
 import { ROTATION_COLORS } from './colors';
 import { asConjStep, cylinderFor, shownInStep } from './model';
+import { rotationState, useConjStep } from './state';
 import {
   CIRCLE_CAPACITY,
   fillCircleTrace,
@@ -36,7 +37,7 @@ function rotationFrame(d: Derived, s: AppState): Quat {
 export function RotationScene() {
   const t = useT();
   const show = useStore((s) => s.show);
-  const step = asConjStep(useStore((s) => s.conjStep));
+  const step = asConjStep(useConjStep());
   const shown = shownInStep(step);
   return (
     <FrameGroup pick={rotationFrame}>
@@ -54,8 +55,10 @@ export function RotationScene() {
         color={PALETTE.cylinder}
         visible={show.cylinder}
         // The store's current step (a closure over the rendered one would lag by a change).
-        pick={(d) => cylinderFor(d, asConjStep(useStore.getState().conjStep))}
-        ringAt={(d, s) => dot(vectorPart(asConjStep(s.conjStep) === 1 ? d.pqInv : d.qpqInv), d.n)}
+        pick={(d) => cylinderFor(d, asConjStep(rotationState.get().step))}
+        ringAt={(d, s) =>
+          dot(vectorPart(asConjStep(rotationState.of(s).step) === 1 ? d.pqInv : d.qpqInv), d.n)
+        }
       />
       <Cone color={ROTATION_COLORS.cone} visible={show.cone && shown.qpqInv} pick={(d) => d.cone} />
       <TraceLine

@@ -5,6 +5,7 @@ import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
 import { frameFormulas, stepFormulas, worldFormulas } from './formulas';
 import { asConjStep, rotationView } from './model';
+import { useConjStep } from './state';
 
 /** What to try, a prediction to check, what to notice and why; then the live formulas. */
 export function RotationText() {
@@ -12,7 +13,7 @@ export function RotationText() {
   const [revealed, setRevealed] = useState(false);
   const d = useLiveState(selectDerived);
   const phi = useLiveState((s) => s.phi);
-  const step = asConjStep(useLiveState((s) => s.conjStep));
+  const step = asConjStep(useConjStep());
   const view = rotationView(d, phi);
   return (
     <div className="explanation">

@@ -1,6 +1,6 @@
 import { useT } from '../../components/useT';
-import { setConjStep, useStore } from '../../state/store';
 import { asConjStep, type ConjStep } from './model';
+import { setConjStep, useConjStep } from './state';
 
 const STEP_LABELS = {
   0: 'rotation.steps.direct',
@@ -22,7 +22,7 @@ const STEPS: readonly ConjStep[] = [0, 1, 2];
  */
 export function StepControls() {
   const t = useT();
-  const step = asConjStep(useStore((s) => s.conjStep));
+  const step = asConjStep(useConjStep());
   return (
     <fieldset className="rotation-steps">
       <legend className="control-label">{t('rotation.steps.legend')}</legend>

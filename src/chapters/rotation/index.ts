@@ -1,4 +1,5 @@
 import { defineChapter } from '../manifest';
+import { rotationState } from './state';
 
 /** Rotation q p q⁻¹, §6 (6.24)–(6.29): the cone, the circle, the two steps and the double angle. */
 export default defineChapter({
@@ -17,5 +18,6 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.rotation.alt',
   parts: () => import('./parts').then((m) => m.parts),
+  state: rotationState,
   flat: { product: 'qpq⁻¹', traces: ['conjugation'] },
 });

@@ -107,7 +107,7 @@ export function samplesFor(span: number): number {
 /** The two-step mode: 0 shows q p q⁻¹ at once, 1 the first step, 2 the second. */
 export type ConjStep = 0 | 1 | 2;
 
-/** The store's conjStep as a step (anything else counts as 0). */
+/** The chapter's step as a step of the two (anything else counts as 0). */
 export function asConjStep(value: number): ConjStep {
   return value === 1 || value === 2 ? value : 0;
 }

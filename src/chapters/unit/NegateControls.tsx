@@ -1,10 +1,11 @@
 import { useT } from '../../components/useT';
-import { setNegate, stepAngle, useStore } from '../../state/store';
+import { stepAngle } from '../../state/store';
+import { setNegate, useNegate } from './state';
 
 /** Show −q beside q, and turn q into −q by adding 180° to φ. */
 export function NegateControls() {
   const t = useT();
-  const negate = useStore((s) => s.negate);
+  const negate = useNegate();
   return (
     <fieldset className="unit-negate">
       <legend className="control-label">{t('unit.negate.legend')}</legend>

@@ -4,6 +4,7 @@ import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
 import { UNIT_COLORS } from './colors';
 import { signText, unitView } from './model';
+import { useNegate } from './state';
 
 const W = 250;
 const H = 190;
@@ -33,7 +34,7 @@ export function UnitFigure() {
   const t = useT();
   const d = useLiveState(selectDerived);
   const phi = useLiveState((s) => s.phi);
-  const negate = useLiveState((s) => s.negate);
+  const negate = useNegate();
   const v = unitView(d);
   const q = at(v.alongN, d.q.w);
   const other = at(v.alongN, -d.q.w);

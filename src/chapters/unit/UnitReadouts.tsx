@@ -6,6 +6,7 @@ import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
 import { UNIT_COLORS } from './colors';
 import { signText, unitView } from './model';
+import { useNegate } from './state';
 
 function plainVec(v: { x: number; y: number; z: number }): string {
   return `(${formatNumber(v.x)}, ${formatNumber(v.y)}, ${formatNumber(v.z)})`;
@@ -18,7 +19,7 @@ function plainVec(v: { x: number; y: number; z: number }): string {
 export function UnitReadouts() {
   const t = useT();
   const d = useLiveState(selectDerived);
-  const negate = useLiveState((s) => s.negate);
+  const negate = useNegate();
   const v = unitView(d);
   const axis = v.ball.axis;
   return (

@@ -9,6 +9,7 @@ import { UnitSphere } from '../../scene/UnitSphere';
 import { useStore } from '../../state/store';
 import { UNIT_COLORS } from './colors';
 import { unitView } from './model';
+import { useNegate } from './state';
 import { TipMarker } from './TipMarker';
 
 /**
@@ -20,7 +21,7 @@ import { TipMarker } from './TipMarker';
 export function UnitScene() {
   const t = useT();
   const show = useStore((s) => s.show);
-  const negate = useStore((s) => s.negate);
+  const negate = useNegate();
   return (
     <group>
       <CoordinateAxes visible={show.axes} />

@@ -1,4 +1,5 @@
 import { defineChapter } from '../manifest';
+import { unitState } from './state';
 
 /** Unit quaternions, §6 (6.1), (6.31): q as a point of the unit ball (3+1), and q beside −q. */
 export default defineChapter({
@@ -21,5 +22,6 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.unit.alt',
   parts: () => import('./parts').then((m) => m.parts),
+  state: unitState,
   flat: { product: 'qp', traces: ['left'] },
 });
