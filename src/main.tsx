@@ -1,3 +1,9 @@
+// The page's own styles first, in cascade order; each component's file comes after them.
+import './styles/base.css';
+import './styles/controls.css';
+import './styles/panel.css';
+import './styles/layout.css';
+import './styles/presenter.css';
 import { StrictMode } from 'react';
 import { createRoot } from 'react-dom/client';
 import { App } from './App';
@@ -6,7 +12,6 @@ import { registerOffline } from './offline';
 import { usePageStatus } from './state/status';
 import { useStore } from './state/store';
 import { startUrlSync } from './state/sync';
-import './styles.css';
 
 startUrlSync();
 // The linked chapter's code starts loading now, while React sets the page up, rather than

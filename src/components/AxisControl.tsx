@@ -3,6 +3,7 @@ import { axisFromSpherical, radToDeg, sphericalFromAxis, type Vec3 } from '../qu
 import { parseAxis } from '../state/inputs';
 import { formatNumber } from './format';
 import { useT } from './useT';
+import './AxisControl.css';
 
 interface AxisControlProps {
   /** A unit vector. */

@@ -1,6 +1,7 @@
 import { CHAPTER_LIST, loadChapter } from '../chapters/registry';
 import { setChapter, useStore } from '../state/store';
 import { useT } from './useT';
+import './ChapterNav.css';
 
 /** The chapters in the article's order. */
 export function ChapterNav() {

@@ -3,6 +3,7 @@ import { CHAPTER_LIST, chapterTitle, loadChapter } from '../chapters/registry';
 import type { MessageKey } from '../i18n';
 import { type ChapterId, setChapter } from '../state/store';
 import { useT } from './useT';
+import './ChapterPager.css';
 
 /** The chapter a pager button was pressed for, until that chapter has been drawn. */
 let arriving: ChapterId | null = null;

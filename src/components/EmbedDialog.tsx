@@ -4,6 +4,7 @@ import { stateLink } from '../state/presenter';
 import { choicesOf, useStore } from '../state/store';
 import { copyText } from './clipboard';
 import { useT } from './useT';
+import './EmbedDialog.css';
 
 /** The page's address without its query: where an embedded copy is loaded from. */
 function pageAddress(): string {

@@ -1,6 +1,7 @@
 import { useEffect, useMemo, useRef, useState } from 'react';
 import { useStore } from '../state/store';
 import { firstFrame } from './firstFrame';
+import './Formula.css';
 
 type Katex = typeof import('katex').default;
 

@@ -1,6 +1,7 @@
 import { LANGS, type Lang } from '../i18n';
 import { setLang, useStore } from '../state/store';
 import { useT } from './useT';
+import './LanguageSwitch.css';
 
 const NAMES: { readonly [L in Lang]: string } = { en: 'English', ru: 'Русский' };
 

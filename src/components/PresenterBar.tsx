@@ -1,6 +1,7 @@
 import { nextStep, previousStep, setPresenting, usePresenter } from '../state/presenter';
 import { useStore } from '../state/store';
 import { useT } from './useT';
+import './PresenterBar.css';
 
 /** In presenter mode: where we are in the lecture sequence, and buttons to move or leave. */
 export function PresenterBar() {

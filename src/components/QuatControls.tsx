@@ -5,6 +5,7 @@ import { AngleSlider } from './AngleSlider';
 import { AxisControl } from './AxisControl';
 import { PlayButton } from './PlayButton';
 import { useT } from './useT';
+import './QuatControls.css';
 
 const SPEC = {
   q: { angle: 'phi', axis: 'n', symbol: 'φ', label: 'control.phi', color: PALETTE.q },

@@ -5,6 +5,7 @@ import { useStore } from '../state/store';
 import { copyText } from './clipboard';
 import { EmbedDialog } from './EmbedDialog';
 import { useT } from './useT';
+import './ShareMenu.css';
 
 /** Every TeX source typeset on the page (KaTeX keeps it in a MathML annotation). */
 function pageLatex(): string {

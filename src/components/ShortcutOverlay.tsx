@@ -1,5 +1,6 @@
 import { SHORTCUTS } from './shortcuts';
 import { useT } from './useT';
+import './ShortcutOverlay.css';
 
 /** The list of keyboard shortcuts, in a native <dialog> (Escape closes it). */
 export function ShortcutOverlay({

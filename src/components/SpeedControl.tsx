@@ -2,6 +2,7 @@ import { useId } from 'react';
 import { radToDeg } from '../quaternion';
 import { setSpeed, useStore } from '../state/store';
 import { useT } from './useT';
+import './SpeedControl.css';
 
 /** Playback speed in degrees per second, 5–180. */
 export function SpeedControl() {

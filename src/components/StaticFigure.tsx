@@ -4,6 +4,7 @@ import { selectDerived } from '../state/derived';
 import type { ChapterId } from '../state/store';
 import { type FlatPoint, flatPicture } from './flatPicture';
 import { useT } from './useT';
+import './StaticFigure.css';
 
 /** Half-width of the drawing, in units of space. */
 const EXTENT = 2;

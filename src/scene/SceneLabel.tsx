@@ -2,6 +2,7 @@ import { useFrame, useThree } from '@react-three/fiber';
 import { useLayoutEffect, useRef, useState } from 'react';
 import { type Group, Vector3 } from 'three';
 import { useStore } from '../state/store';
+import './SceneLabel.css';
 
 const projected = new Vector3();
 
