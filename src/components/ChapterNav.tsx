@@ -2,6 +2,7 @@ import type { MessageKey } from '../i18n';
 import type { ChapterId } from '../state/chapters';
 import { setChapter, useStore } from '../state/store';
 import { useT } from './useT';
+import './ChapterNav.css';
 
 /** A chapter as the navigation and the pager name it. */
 export interface ChapterLink {

@@ -4,6 +4,7 @@ import type { ChapterId } from '../state/chapters';
 import { setChapter } from '../state/store';
 import type { ChapterLink } from './ChapterNav';
 import { useT } from './useT';
+import './ChapterPager.css';
 
 /** The chapter a pager button was pressed for, until that chapter has been drawn. */
 let arriving: ChapterId | null = null;

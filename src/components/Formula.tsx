@@ -2,6 +2,7 @@ import { type RefObject, useEffect, useRef, useState } from 'react';
 import { useStore } from '../state/store';
 import { firstFrame } from './firstFrame';
 import { useOnScreen } from './useOnScreen';
+import './Formula.css';
 
 type Katex = typeof import('katex').default;
 

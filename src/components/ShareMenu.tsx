@@ -6,6 +6,7 @@ import { currentLink } from '../state/sync';
 import { copyText } from './clipboard';
 import { EmbedDialog } from './EmbedDialog';
 import { useT } from './useT';
+import './ShareMenu.css';
 
 /** Every TeX source typeset on the page (KaTeX keeps it in a MathML annotation). */
 function pageLatex(): string {

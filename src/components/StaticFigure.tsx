@@ -3,6 +3,7 @@ import { selectDerived } from '../state/derived';
 import { useLiveState } from '../state/live';
 import { type FlatPoint, type FlatSceneSpec, flatPicture } from './flatPicture';
 import { useT } from './useT';
+import './StaticFigure.css';
 
 /** Half-width of the drawing, in units of space. */
 const EXTENT = 2;
