@@ -1,15 +1,17 @@
 import { defineConfig } from '@playwright/test';
 import { CHROMIUM_ARGS, chromiumExecutablePath } from './e2e/browser.mjs';
 
-// End-to-end tests run against the BUILT site (dist/, from `npm run build`), served by
-// scripts/serve-dist.mjs under a sub-path to prove that the relative Vite base (`./`) works.
+// End-to-end tests run against the BUILT site, served by scripts/serve-dist.mjs under a sub-path
+// to prove that the relative Vite base (`./`) works. They use the instrumented build dist-test/
+// (`npm run build` makes it beside dist/, or `npm run build:test` alone): the production code
+// with the read-only debug hook window.__qgDebug turned on (VITE_QG_DEBUG=1).
 const PORT = Number(process.env.QG_E2E_PORT ?? 4173);
 const BASE_PATH = '/sub/path/';
 const BASE_URL = `http://127.0.0.1:${PORT}${BASE_PATH}`;
 const CI = !!process.env.CI;
 // Several engineers (or helpers) can run e2e at once on one machine: each picks its own port,
 // build folder and results folder with these variables.
-const DIST = process.env.QG_DIST ?? 'dist';
+const DIST = process.env.QG_DIST ?? 'dist-test';
 const RESULTS = process.env.QG_RESULTS ?? 'test-results';
 
 export default defineConfig({

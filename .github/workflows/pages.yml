@@ -1,4 +1,6 @@
-# Builds the explorer and publishes dist/ to GitHub Pages on every push to main.
+# Checks and builds the explorer, then publishes dist/ to GitHub Pages on every push to main.
+# Lint and the unit tests run first, as in .ci/run: a commit that fails them is not deployed.
+# (`npm run build` also builds dist-test/ for the e2e tests and fails if dist/ has the debug hook.)
 name: Deploy to GitHub Pages
 
 on:
@@ -25,6 +27,8 @@ jobs:
           node-version: 20
           cache: npm
       - run: npm ci
+      - run: npm run lint
+      - run: npm run test:unit
       - run: npm run build
       - uses: actions/upload-pages-artifact@v3
         with:

@@ -60,7 +60,9 @@ export function buildApp(always = false): string {
   const vite = resolve(ROOT, 'node_modules/vite/bin/vite.js');
   const args = [vite, 'build', '--outDir', APP_DIST, '--emptyOutDir', '--logLevel', 'warn'];
   console.log(`building the app: vite build --outDir ${APP_DIST}`);
-  const result = spawnSync(process.execPath, args, { cwd: ROOT, stdio: 'inherit' });
+  // VITE_QG_DEBUG=1: the benchmarks read the debug hook window.__qgDebug, as dist-test/ has it.
+  const env = { ...process.env, VITE_QG_DEBUG: '1' };
+  const result = spawnSync(process.execPath, args, { cwd: ROOT, stdio: 'inherit', env });
   if (result.status !== 0) throw new CannotMeasure(`vite build failed (exit ${result.status})`);
   return APP_DIST;
 }
