@@ -1,6 +1,6 @@
 import AxeBuilder from '@axe-core/playwright';
 import { degToRad, fromPolar, mul, vec3 } from '../src/quaternion';
-import { expect, gotoApp, test } from './fixtures';
+import { chapterFigure, expect, expectFormulasTypeset, gotoApp, test } from './fixtures';
 import { readQuat } from './readouts';
 
 const STATE = '?v=1&ch=algebra&lang=en&phi=40&n=-1,1,1&theta=60&m=1,2,3';
@@ -90,7 +90,7 @@ test('the rotated basis: i′j′ is within about 1e−5 of k′', async ({ page
 test('the rotated-basis view has no serious accessibility problem', async ({ page }) => {
   await gotoApp(page, STATE);
   await page.getByRole('radio', { name: 'the rotated basis i′, j′, k′ (4.1.7–4.1.10)' }).check();
-  await expect(page.locator('.panel .tex-source')).toHaveCount(0);
+  await expectFormulasTypeset(page.getByRole('complementary', { name: 'Chapter panel' }));
   const results = await new AxeBuilder({ page }).include('main').analyze();
   const serious = results.violations
     .filter((v) => v.impact === 'serious' || v.impact === 'critical')
@@ -109,7 +109,9 @@ test('a a⁻¹ = 1 for a quaternion of any length', async ({ page }) => {
     page.getByRole('slider', { name: 'Length s of a = s·q (for the inverse)' }),
   ).toHaveValue('0.5');
   expect(Number(await check.getAttribute('data-value'))).toBeLessThan(1e-15);
-  await expect(page.locator('.algebra-inverse')).toContainText('0.2500');
+  await expect(
+    page.getByRole('region', { name: 'Conjugate, norm and inverse (5.3)–(5.6)' }),
+  ).toContainText('0.2500');
 });
 
 test('the chapter is in Russian after switching language', async ({ page }) => {
@@ -121,6 +123,6 @@ test('the chapter is in Russian after switching language', async ({ page }) => {
 
 test('the table and the head-to-tail arrows look as they should', async ({ page }) => {
   await gotoApp(page, STATE);
-  await expect(page.locator('.panel .tex-source')).toHaveCount(0);
-  await expect(page.locator('main .figure')).toHaveScreenshot('algebra.png');
+  await expectFormulasTypeset(page.getByRole('complementary', { name: 'Chapter panel' }));
+  await expect(chapterFigure(page, 'Algebra')).toHaveScreenshot('algebra.png');
 });

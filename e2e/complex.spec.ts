@@ -126,5 +126,5 @@ test('the chapter is in Russian after switching language', async ({ page }) => {
 test('the plane looks as it should', async ({ page }) => {
   await gotoApp(page, STATE);
   await page.getByRole('slider', { name: 'Point z₁' }).focus();
-  await expect(page.locator('.complex-figure')).toHaveScreenshot('complex.png');
+  await expect(page.getByTestId('complex-figure')).toHaveScreenshot('complex.png');
 });

@@ -1,3 +1,5 @@
+import type { Page } from '@playwright/test';
+
 /** The page's read-only debug hook (src/scene/SceneCanvas.tsx), as the e2e tests see it. */
 export interface DebugHook {
   memory(): { geometries: number; textures: number };
@@ -13,4 +15,17 @@ declare global {
     __qgDebug?: DebugHook;
     __qgContexts?: number;
   }
+}
+
+/**
+ * Fails, saying why, when the page has no debug hook: it exists only in a build made with
+ * VITE_QG_DEBUG=1 (dist-test/, from `npm run build` or `npm run build:test`), never in dist/.
+ * Without this check a test that reads the hook would compare nothing with nothing and pass.
+ */
+export async function expectDebugHook(page: Page): Promise<void> {
+  if (await page.evaluate(() => window.__qgDebug !== undefined)) return;
+  throw new Error(
+    'window.__qgDebug is missing: the e2e tests need the instrumented build (VITE_QG_DEBUG=1), ' +
+      'from `npm run build:test` into dist-test/ (or QG_DIST).',
+  );
 }

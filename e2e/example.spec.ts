@@ -1,6 +1,6 @@
 import { formatDegrees } from '../src/components/format';
 import { degToRad, fromPolar, fromVector, mul, normalizeVec3, vec3 } from '../src/quaternion';
-import { expect, gotoApp, test } from './fixtures';
+import { chapterFigure, expect, expectFormulasTypeset, gotoApp, test } from './fixtures';
 
 const M = '\u2212';
 
@@ -73,8 +73,9 @@ test('the example is in Russian after switching language', async ({ page }) => {
 
 test('the steps look as they should', async ({ page }) => {
   await gotoApp(page, '?v=1&ch=example&lang=en');
-  await expect(page.locator('.example-steps li').nth(4)).toContainText('0.579991');
+  const figure = chapterFigure(page, 'Worked example');
+  await expect(figure.getByRole('listitem').nth(4)).toContainText('0.579991');
   // KaTeX loads lazily: wait until no formula is left as TeX source.
-  await expect(page.locator('.figure .tex-source')).toHaveCount(0);
-  await expect(page.locator('main .figure')).toHaveScreenshot('example.png');
+  await expectFormulasTypeset(figure);
+  await expect(figure).toHaveScreenshot('example.png');
 });

@@ -1,4 +1,4 @@
-import { expect, gotoApp, test } from './fixtures';
+import { chapterFigure, chapterNav, expect, gotoApp, test } from './fixtures';
 import { differingPixels } from './pixels';
 
 test('a lost WebGL context is said in words, and the scene comes back by itself', async ({
@@ -71,15 +71,15 @@ test.describe('without WebGL', () => {
     await expect.poll(tip).not.toBe(before);
     await expect(page.getByTestId('plane-wz')).toBeVisible();
     await expect(page.getByTestId('plane-xy')).toBeVisible();
-    await expect(page.locator('.no-webgl-figure')).not.toContainText('NaN');
+    await expect(chapterFigure(page, 'Left multiplication')).not.toContainText('NaN');
 
     // q = 1 has no vector part: it is said, not drawn as a zero-length arrow.
-    await page.locator('.preset-picker select').selectOption('qOne');
+    await page.getByRole('combobox', { name: 'Presets' }).selectOption('qOne');
     await expect(flat.getByTestId('static-arrow-q')).toHaveCount(0);
     await expect(page.getByText('Not drawn, because its vector part is zero: q')).toBeVisible();
 
     // The rotation chapter draws q p q⁻¹ on its circle; its own words are in Russian too.
-    await page.locator('nav.chapter-nav').getByRole('button', { name: 'Rotation q p q⁻¹' }).click();
+    await chapterNav(page).getByRole('button', { name: 'Rotation q p q⁻¹' }).click();
     await expect(flat.getByText('qpq⁻¹')).toBeVisible();
     await page.getByRole('button', { name: 'Русский' }).click();
     await expect(page.getByText('Та же картинка в плоском виде', { exact: false })).toBeVisible();
@@ -106,7 +106,7 @@ test.describe('a chapter that fails', () => {
       }),
     );
     await gotoApp(page, '?v=1&ch=left&lang=en');
-    const nav = page.locator('nav.chapter-nav');
+    const nav = chapterNav(page);
     await nav.getByRole('button', { name: 'Rotation q p q⁻¹' }).click();
     await expect(page.getByRole('alert').filter({ hasText: 'could not be loaded' })).toBeVisible();
     await expect(page.getByRole('heading', { level: 1 })).toBeVisible();

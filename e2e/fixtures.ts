@@ -1,4 +1,10 @@
-import { test as base, type ConsoleMessage, expect, type Page } from '@playwright/test';
+import {
+  test as base,
+  type ConsoleMessage,
+  expect,
+  type Locator,
+  type Page,
+} from '@playwright/test';
 
 export { expect };
 
@@ -106,4 +112,42 @@ export async function gotoApp(page: Page, query = '', options: GotoAppOptions = 
         `(no first WebGL frame?): ${error instanceof Error ? error.message : error}`,
     );
   }
+}
+
+/**
+ * Waits until the canvas has drawn the last change: it renders on demand, in the animation frame
+ * after a change, so two frames later that drawing is on screen.
+ */
+export async function settle(page: Page): Promise<void> {
+  await page.evaluate(
+    () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
+  );
+}
+
+/** The header's list of chapters (not the pager at the end of a chapter's text). */
+export function chapterNav(page: Page): Locator {
+  return page.getByRole('navigation', { name: 'Chapters', exact: true });
+}
+
+/**
+ * The chapter's figure: its 3D view, or its own 2D figure, or what stands in for them without
+ * WebGL. Its name is the chapter's title (followed by the article's section).
+ */
+export function chapterFigure(page: Page, title: string): Locator {
+  const startsWithTitle = new RegExp(`^${title.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}`);
+  return page.getByRole('main').getByRole('region', { name: startsWithTitle });
+}
+
+/** The current chapter's title, the heading of its panel. */
+export function chapterTitle(page: Page): Locator {
+  return page.getByRole('main').getByRole('heading', { level: 2 });
+}
+
+/**
+ * Waits until every formula in `scope` is typeset: KaTeX loads lazily, and until then each
+ * formula shows its TeX source as code. At least one formula must be there.
+ */
+export async function expectFormulasTypeset(scope: Locator): Promise<void> {
+  await expect(scope.getByRole('math').first()).toBeAttached();
+  await expect(scope.getByRole('code')).toHaveCount(0);
 }

@@ -11,7 +11,7 @@ import {
   turnQuat,
   vec3,
 } from '../src/quaternion';
-import { expect, gotoApp, test } from './fixtures';
+import { expect, expectFormulasTypeset, gotoApp, settle, test } from './fixtures';
 
 // A fixed state, so that the expected numbers come from the core and not from the page.
 const N = normalizeVec3(vec3(-1, 1, 1));
@@ -35,13 +35,6 @@ async function expectCell(locator: Locator, value: number, zero: boolean) {
   await expect(locator).toHaveAttribute('data-zero', String(zero));
   await expect(locator).toContainText(formatNumber(value));
   expect(Number(await locator.getAttribute('data-value'))).toBeCloseTo(value, 9);
-}
-
-/** Waits until the canvas has drawn the last change and any re-posing has finished. */
-async function settle(page: Page) {
-  await page.evaluate(
-    () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
-  );
 }
 
 test('stepping forward three times shows q’s x and y and p’s x as zeros', async ({ page }) => {
@@ -130,7 +123,7 @@ test('the chapter reads in Russian', async ({ page }) => {
 
 test('looks the same after two turns', async ({ page }) => {
   await gotoApp(page, `${STATE}&frame=q&step=2`);
-  await expect(page.locator('.katex').first()).toBeVisible();
+  await expectFormulasTypeset(page.getByRole('main'));
   await page.evaluate(() => document.fonts.ready);
   await settle(page);
   await expect(page).toHaveScreenshot('frames.png');

@@ -1,6 +1,6 @@
 import { CHAPTER_IDS } from '../src/state/store';
-import './debug-hook';
-import { expect, gotoApp, test } from './fixtures';
+import { expectDebugHook } from './debug-hook';
+import { chapterNav, expect, gotoApp, test } from './fixtures';
 
 /** A small seeded generator, so a failing sequence can be replayed. */
 function random(seed: number): () => number {
@@ -25,8 +25,8 @@ const HOSTILE = [
 async function expectHealthy(page: import('@playwright/test').Page) {
   await expect(page.locator('body')).not.toContainText(/NaN|Infinity/);
   await expect(page.getByRole('heading', { level: 1 }).first()).toBeAttached();
-  const bad = await page.evaluate(() => window.__qgDebug?.nonFinite() ?? 0);
-  expect(bad).toBe(0);
+  await expectDebugHook(page);
+  expect(await page.evaluate(() => window.__qgDebug?.nonFinite())).toBe(0);
 }
 
 test('hostile links never break the page or put a non-finite number on screen or in a buffer', async ({
@@ -86,20 +86,13 @@ test('150 random key presses and clicks leave no error, no NaN, and a canvas tha
       await page.locator('body').press(keys[Math.floor(next() * keys.length)] ?? 'c');
     } else {
       const id = CHAPTER_IDS[Math.floor(next() * CHAPTER_IDS.length)] ?? 'left';
-      await page
-        .locator('nav.chapter-nav')
-        .getByRole('button')
-        .nth(CHAPTER_IDS.indexOf(id))
-        .click();
+      await chapterNav(page).getByRole('button').nth(CHAPTER_IDS.indexOf(id)).click();
     }
     if (i % 50 === 49) await expectHealthy(page);
   }
   // Nearly every action found its control: the run exercised the page, not the timeouts.
   expect(missed).toBeLessThan(10);
-  await page
-    .locator('nav.chapter-nav')
-    .getByRole('button', { name: 'Left multiplication' })
-    .click();
+  await chapterNav(page).getByRole('button', { name: 'Left multiplication' }).click();
   await expectHealthy(page);
   // The canvas still draws: a change of φ changes its pixels.
   const canvas = page.locator('canvas');

@@ -1,6 +1,6 @@
 import { dictionaries, type Lang } from '../src/i18n';
 import { CHAPTER_IDS } from '../src/state/store';
-import { expect, gotoApp, test } from './fixtures';
+import { chapterTitle, expect, gotoApp, test } from './fixtures';
 
 const { en, ru } = dictionaries;
 
@@ -50,7 +50,7 @@ test.describe('the default follows the browser’s language', () => {
   }) => {
     await gotoApp(page, '?v=1&ch=left');
     await expect(page.locator('html')).toHaveAttribute('lang', 'ru');
-    await expect(page.locator('#chapter-title')).toContainText(ru['chapter.left.title']);
+    await expect(chapterTitle(page)).toContainText(ru['chapter.left.title']);
     await expect(page).toHaveTitle(`${ru['chapter.left.title']} — ${ru['app.title']}`);
     await page.getByRole('button', { name: 'English' }).click();
     await expect(page.locator('html')).toHaveAttribute('lang', 'en');
@@ -58,13 +58,13 @@ test.describe('the default follows the browser’s language', () => {
     // A later visit, from a link that names no language, keeps the reader's choice.
     await gotoApp(page, '?v=1&ch=complex');
     await expect(page.locator('html')).toHaveAttribute('lang', 'en');
-    await expect(page.locator('#chapter-title')).toContainText(en['chapter.complex.title']);
+    await expect(chapterTitle(page)).toContainText(en['chapter.complex.title']);
     // A link that names one wins over the remembered choice, but only for that link: it is the
     // sender's language, and the reader's own choice is kept for the next visit.
     await gotoApp(page, '?v=1&ch=complex&lang=ru');
-    await expect(page.locator('#chapter-title')).toContainText(ru['chapter.complex.title']);
+    await expect(chapterTitle(page)).toContainText(ru['chapter.complex.title']);
     await gotoApp(page, '?v=1&ch=complex');
-    await expect(page.locator('#chapter-title')).toContainText(en['chapter.complex.title']);
+    await expect(chapterTitle(page)).toContainText(en['chapter.complex.title']);
   });
 });
 
@@ -92,9 +92,10 @@ for (const [lang, other] of [
     const foreign = foreignTexts(dictionaries[other], dictionaries[lang]);
     for (const chapter of CHAPTER_IDS) {
       await gotoApp(page, `?v=1&ch=${chapter}&lang=${lang}`);
-      await expect(page.locator('.explanation')).not.toBeEmpty();
-      // Open every "reveal" so that the answers are read too.
-      for (const reveal of await page.locator('.predict button').all()) await reveal.click();
+      const explanation = page.getByRole('region', { name: dictionaries[lang]['app.explanation'] });
+      await expect(explanation).not.toBeEmpty();
+      // Open every "reveal" (the explanation's only buttons) so that the answers are read too.
+      for (const reveal of await explanation.getByRole('button').all()) await reveal.click();
       const shown = await readableTexts(page, lang);
       const wrong = shown.filter((text) => foreign.has(text));
       expect(wrong, `${chapter} in ${lang}`).toEqual([]);

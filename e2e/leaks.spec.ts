@@ -1,6 +1,6 @@
 import { CHAPTER_IDS } from '../src/state/store';
-import './debug-hook';
-import { expect, gotoApp, test } from './fixtures';
+import { expectDebugHook } from './debug-hook';
+import { chapterNav, expect, gotoApp, settle, test } from './fixtures';
 
 test('10 000 slider changes and 50 chapter switches leak no geometry, texture, context or heap', async ({
   page,
@@ -30,22 +30,21 @@ test('10 000 slider changes and 50 chapter switches leak no geometry, texture, c
     await cdp.send('HeapProfiler.collectGarbage');
     return (await cdp.send('Runtime.getHeapUsage')).usedSize;
   };
-  const settle = () =>
-    page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-
   // Warm up once through every chapter so that lazily made things exist before the baseline.
+  const nav = chapterNav(page).getByRole('button');
+  const left = chapterNav(page).getByRole('button', { name: 'Left multiplication' });
   for (let i = 0; i < CHAPTER_IDS.length; i++) {
-    await page.locator('nav.chapter-nav').getByRole('button').nth(i).click();
-    await settle();
+    await nav.nth(i).click();
+    await settle(page);
   }
-  await page
-    .locator('nav.chapter-nav')
-    .getByRole('button', { name: 'Left multiplication' })
-    .click();
-  await settle();
+  await left.click();
+  await settle(page);
+  await expectDebugHook(page);
   const startMemory = await page.evaluate(() => window.__qgDebug?.memory());
   const startContexts = await page.evaluate(() => window.__qgContexts);
   const startHeap = await heap();
+  // Every chapter has drawn: there is something that could leak.
+  expect(startMemory?.geometries).toBeGreaterThan(0);
 
   // 10 000 slider changes, as input events on the φ slider.
   await page.evaluate(async () => {
@@ -59,16 +58,12 @@ test('10 000 slider changes and 50 chapter switches leak no geometry, texture, c
     }
   });
   // 50 chapter switches, ending where we started.
-  const nav = page.locator('nav.chapter-nav').getByRole('button');
   for (let i = 0; i < 50; i++) {
     await nav.nth(i % CHAPTER_IDS.length).click();
-    await settle();
+    await settle(page);
   }
-  await page
-    .locator('nav.chapter-nav')
-    .getByRole('button', { name: 'Left multiplication' })
-    .click();
-  await settle();
+  await left.click();
+  await settle(page);
 
   const endMemory = await page.evaluate(() => window.__qgDebug?.memory());
   expect(endMemory).toEqual(startMemory);

@@ -1,19 +1,12 @@
 import { formatNumber, formatQuat } from '../src/components/format';
 import { degToRad, fromPolar, mul, normalizeVec3, vec3 } from '../src/quaternion';
-import { expect, gotoApp, test } from './fixtures';
+import { expect, gotoApp, settle, test } from './fixtures';
 import { readQuat } from './readouts';
 
 // A fixed state, so that the expected numbers come from the core and not from the page.
 const N = vec3(-1, 1, 1);
 const M = vec3(1, 2, 3);
 const STATE = '?v=1&ch=left&lang=en&phi=40&n=-1,1,1&theta=60&m=1,2,3';
-
-/** Waits until the canvas has had time to draw the last change (it renders on demand). */
-async function settle(page: import('@playwright/test').Page) {
-  await page.evaluate(
-    () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
-  );
-}
 
 test('moving φ from the keyboard sets qp to the product the core predicts', async ({ page }) => {
   await gotoApp(page, STATE);

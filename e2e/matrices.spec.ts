@@ -1,6 +1,6 @@
 import { texNumber } from '../src/components/tex';
 import { degToRad, fromPolar, mul, vec3 } from '../src/quaternion';
-import { expect, gotoApp, test } from './fixtures';
+import { chapterFigure, expect, expectFormulasTypeset, gotoApp, test } from './fixtures';
 import { readQuat } from './readouts';
 
 const N = vec3(-1, 1, 1);
@@ -37,9 +37,9 @@ test('every matrix check is below 1e−12, before and after moving φ and θ', a
 
 test('the 4×4 form shows q’s own components in its first column', async ({ page }) => {
   await gotoApp(page, STATE);
-  await expect(page.locator('.figure .tex-source')).toHaveCount(0);
+  await expectFormulasTypeset(chapterFigure(page, 'Matrices'));
   const q = fromPolar(N, degToRad(40));
-  const section = page.locator('.matrices-section').filter({ hasText: 'The 4×4 real form' });
+  const section = page.getByRole('region', { name: 'The 4×4 real form' });
   for (const c of [q.w, q.x, q.y, q.z])
     await expect(section).toContainText(texNumber(c).replace('-', '−'));
 });
@@ -67,6 +67,6 @@ test('the chapter is in Russian after switching language', async ({ page }) => {
 
 test('the matrices look as they should', async ({ page }) => {
   await gotoApp(page, STATE);
-  await expect(page.locator('.figure .tex-source')).toHaveCount(0);
-  await expect(page.locator('main .figure')).toHaveScreenshot('matrices.png');
+  await expectFormulasTypeset(chapterFigure(page, 'Matrices'));
+  await expect(chapterFigure(page, 'Matrices')).toHaveScreenshot('matrices.png');
 });

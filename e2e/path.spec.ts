@@ -1,6 +1,6 @@
 import { dictionaries, LANGS } from '../src/i18n';
 import { CHAPTER_IDS } from '../src/state/store';
-import { expect, gotoApp, test } from './fixtures';
+import { chapterTitle, expect, gotoApp, test } from './fixtures';
 
 // The issue's "done when": a student who has never met quaternions starts at complex numbers and
 // reaches q p q⁻¹ through the chapters, in either language, then on to the last chapter.
@@ -10,8 +10,8 @@ for (const lang of LANGS) {
     page,
   }) => {
     await gotoApp(page, `?v=1&ch=${CHAPTER_IDS[0]}&lang=${lang}`);
-    const title = page.locator('#chapter-title');
-    const panel = page.locator('.panel');
+    const title = chapterTitle(page);
+    const panel = page.getByRole('complementary', { name: words['app.panel'] });
     const next = page.getByRole('button', { name: words['app.nextChapter'] });
     const previous = page.getByRole('button', { name: words['app.previousChapter'] });
     await expect(title).toContainText(words['chapter.complex.title']);
@@ -25,7 +25,7 @@ for (const lang of LANGS) {
       await expect(title).toBeFocused();
       await expect.poll(() => panel.evaluate((el) => el.scrollTop)).toBe(0);
       // Its words are there, in this language, and no number on screen is broken.
-      await expect(page.locator('.explanation')).not.toBeEmpty();
+      await expect(page.getByRole('region', { name: words['app.explanation'] })).not.toBeEmpty();
       await expect(panel, id).not.toContainText(/NaN|undefined|Infinity/);
     }
     await expect(next).toHaveCount(0);
@@ -47,8 +47,8 @@ test('the last chapter ends with the article’s four ideas, each a way back to 
   for (const id of ['frames', 'unit', 'planes', 'reciprocity'] as const) {
     await gotoApp(page, `?v=1&ch=${last}&lang=en`);
     await recap.getByRole('button', { name: en[`chapter.${id}.title`] }).click();
-    await expect(page.locator('#chapter-title')).toContainText(en[`chapter.${id}.title`]);
-    await expect(page.locator('#chapter-title')).toBeFocused();
+    await expect(chapterTitle(page)).toContainText(en[`chapter.${id}.title`]);
+    await expect(chapterTitle(page)).toBeFocused();
     // Only the last chapter has it.
     await expect(page.getByRole('region', { name: en['recap.title'] })).toHaveCount(0);
   }

@@ -1,5 +1,6 @@
+import { dictionaries } from '../src/i18n';
 import { CHAPTER_IDS } from '../src/state/store';
-import { expect, gotoApp, test } from './fixtures';
+import { expect, expectFormulasTypeset, gotoApp, test } from './fixtures';
 
 test.use({
   viewport: { width: 390, height: 844 },
@@ -22,8 +23,9 @@ test('the worked example’s formulas break into lines on a phone rather than ru
   page,
 }) => {
   await gotoApp(page, '?v=1&ch=example&lang=ru');
-  const formulas = page.locator('.example-figure .formula.display');
-  await expect(formulas.first().locator('.katex')).toBeVisible();
+  const steps = page.getByRole('region', { name: dictionaries.ru['chapter.example.alt'] });
+  await expectFormulasTypeset(steps);
+  const formulas = steps.getByTestId('display-formula');
   const widths = await formulas.evaluateAll((all) =>
     all.map((el) => ({ scroll: el.scrollWidth, client: el.clientWidth, lines: el.clientHeight })),
   );

@@ -1,7 +1,7 @@
 import type { Page } from '@playwright/test';
 import { formatDegrees } from '../src/components/format';
 import { degToRad, fromPolar, mul, normalizeVec3, planeTurn, vec3 } from '../src/quaternion';
-import { expect, gotoApp, test } from './fixtures';
+import { expect, expectFormulasTypeset, gotoApp, settle, test } from './fixtures';
 
 // A fixed state, so that the expected numbers come from the core and not from the page.
 const N = normalizeVec3(vec3(-1, 1, 1));
@@ -12,12 +12,6 @@ async function expectTurn(page: Page, plane: 'wz' | 'xy', rad: number) {
   const readout = page.getByTestId(`turn-${plane}`);
   await expect(readout).toHaveText(formatDegrees(rad));
   expect(Number(await readout.getAttribute('data-value'))).toBeCloseTo(rad, 9);
-}
-
-async function settle(page: Page) {
-  await page.evaluate(
-    () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
-  );
 }
 
 test('the chapter opens in the q-frame with both planes turned by φ', async ({ page }) => {
@@ -73,8 +67,12 @@ test('the panels are images named from the dictionary, and the trace grows as φ
   const play = page.getByRole('button', { name: 'Play φ' });
   await play.focus();
   await page.keyboard.press('Enter');
-  await page.waitForTimeout(600);
+  // Playing until the trace has appeared in both panels, then pausing: φ has moved on.
+  await expect(wz.locator('polyline')).toHaveCount(2);
+  await expect(xy.locator('polyline')).toHaveCount(2);
   await page.getByRole('button', { name: 'Pause φ' }).press('Enter');
+  await expect(page.getByRole('button', { name: 'Play φ' })).toBeVisible();
+  await expect(page.getByRole('slider', { name: 'Quaternion angle φ of q' })).not.toHaveValue('40');
   await expect(wz.locator('polyline')).toHaveCount(2);
   await expect(xy.locator('polyline')).toHaveCount(2);
 });
@@ -88,7 +86,7 @@ test('the chapter reads in Russian', async ({ page }) => {
 
 test('looks the same in the q-frame', async ({ page }) => {
   await gotoApp(page, STATE);
-  await expect(page.locator('.katex').first()).toBeVisible();
+  await expectFormulasTypeset(page.getByRole('main'));
   await page.evaluate(() => document.fonts.ready);
   await settle(page);
   await expect(page).toHaveScreenshot('planes.png');

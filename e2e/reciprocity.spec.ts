@@ -9,7 +9,7 @@ import {
   vec3,
   vectorPart,
 } from '../src/quaternion';
-import { expect, gotoApp, test } from './fixtures';
+import { expect, gotoApp, settle, test } from './fixtures';
 import { readQuat } from './readouts';
 
 // A fixed state, so that the expected numbers come from the core and not from the page.
@@ -18,12 +18,6 @@ const M = vec3(1, 2, 3);
 const STATE = '?v=1&ch=reciprocity&lang=en&phi=40&n=-1,1,1&theta=60&m=1,2,3';
 const PHI_SLIDER = { name: 'Quaternion angle φ of q' } as const;
 const THETA_SLIDER = { name: 'Quaternion angle θ of p' } as const;
-
-async function settle(page: Page) {
-  await page.evaluate(
-    () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
-  );
-}
 
 async function radiansOf(slider: Locator): Promise<number> {
   return degToRad(Number(await slider.inputValue()));

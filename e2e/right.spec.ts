@@ -1,4 +1,4 @@
-import type { Locator, Page } from '@playwright/test';
+import type { Locator } from '@playwright/test';
 import { formatNumber, formatQuat } from '../src/components/format';
 import {
   degToRad,
@@ -10,7 +10,7 @@ import {
   vectorPart,
   wrapAngle,
 } from '../src/quaternion';
-import { expect, gotoApp, test } from './fixtures';
+import { expect, gotoApp, settle, test } from './fixtures';
 import { readQuat } from './readouts';
 
 // A fixed state, so that the expected numbers come from the core and not from the page.
@@ -19,13 +19,6 @@ const M = vec3(1, 2, 3);
 const PHI = degToRad(40);
 const STATE = '?v=1&ch=right&lang=en&phi=40&n=-1,1,1&theta=60&m=1,2,3';
 const THETA_SLIDER = { name: 'Quaternion angle θ of p' } as const;
-
-/** Waits until the canvas has had time to draw the last change (it renders on demand). */
-async function settle(page: Page) {
-  await page.evaluate(
-    () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
-  );
-}
 
 /** The slider's value in radians. */
 async function thetaOf(slider: Locator): Promise<number> {

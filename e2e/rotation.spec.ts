@@ -13,7 +13,7 @@ import {
   vec3,
   vectorPart,
 } from '../src/quaternion';
-import { expect, gotoApp, test } from './fixtures';
+import { expect, expectFormulasTypeset, gotoApp, settle, test } from './fixtures';
 import { readQuat } from './readouts';
 
 // A fixed state, so that the expected numbers come from the core and not from the page.
@@ -42,13 +42,6 @@ async function expectTurn(page: Page, id: string, degrees: number) {
   const row = page.getByTestId(`turn-${id}`);
   await expect(row).toBeVisible();
   expect(Number(await row.getAttribute('data-turn'))).toBeCloseTo(degToRad(degrees), 10);
-}
-
-/** Waits until the canvas has had time to draw the last change (it renders on demand). */
-async function settle(page: Page) {
-  await page.evaluate(
-    () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
-  );
 }
 
 const phiSlider = (page: Page) => page.getByRole('slider', { name: 'Quaternion angle φ of q' });
@@ -168,7 +161,7 @@ test('the rotation chapter looks as it did (both steps and the comparison, pause
   page,
 }) => {
   await gotoApp(page, `${STATE}&cstep=2&show=compare`);
-  await expect(page.locator('.katex').first()).toBeAttached();
+  await expectFormulasTypeset(page.getByRole('main'));
   await settle(page);
   await expect(page).toHaveScreenshot('rotation.png');
 });

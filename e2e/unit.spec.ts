@@ -1,4 +1,4 @@
-import type { Locator, Page } from '@playwright/test';
+import type { Locator } from '@playwright/test';
 import { formatNumber, formatQuat } from '../src/components/format';
 import {
   applyMatrix3,
@@ -13,7 +13,7 @@ import {
   vec3,
   vectorPart,
 } from '../src/quaternion';
-import { expect, gotoApp, test } from './fixtures';
+import { expect, gotoApp, settle, test } from './fixtures';
 import { readQuat } from './readouts';
 
 // A fixed state, so that the expected numbers come from the core and not from the page.
@@ -34,12 +34,6 @@ function rotated(phiDeg: number): Quat {
   return fromScalarVector(
     P.w,
     applyMatrix3(axisAngleMatrix(N, degToRad(2 * phiDeg)), vectorPart(P)),
-  );
-}
-
-async function settle(page: Page) {
-  await page.evaluate(
-    () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
   );
 }
 

@@ -98,6 +98,7 @@ export function Formula({ tex, display = false, cite, wrap = false }: FormulaPro
     <Tag
       className={display ? (breaks ? 'formula display wrap' : 'formula display') : 'formula'}
       tabIndex={display ? 0 : undefined}
+      data-testid={display ? 'display-formula' : undefined}
     >
       {html ? (
         // biome-ignore lint/security/noDangerouslySetInnerHtml: KaTeX output of our own TeX, with trust off

@@ -66,7 +66,7 @@ export function ComplexPlane() {
   ];
 
   return (
-    <div className="complex-figure">
+    <div className="complex-figure" data-testid="complex-figure">
       <div ref={ref} className="complex-plane">
         {width > 0 && (
           // biome-ignore lint/a11y/useSemanticElements: an SVG cannot be a fieldset; it groups the two points.

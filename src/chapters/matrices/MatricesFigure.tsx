@@ -1,4 +1,4 @@
-import type { ReactNode } from 'react';
+import { type ReactNode, useId } from 'react';
 import { Formula } from '../../components/Formula';
 import { texColor, texDegrees, texVec } from '../../components/tex';
 import { useT } from '../../components/useT';
@@ -25,9 +25,10 @@ const REAL_FORM = String.raw`q = \begin{pmatrix} q_0 & -q_1 & -q_2 & -q_3 \\ q_1
 q_2 & q_3 & q_0 & -q_1 \\ q_3 & -q_2 & q_1 & q_0 \end{pmatrix}`;
 
 function Section({ title, children }: { title: string; children: ReactNode }) {
+  const id = useId();
   return (
-    <section className="matrices-section">
-      <h3>{title}</h3>
+    <section className="matrices-section" aria-labelledby={id}>
+      <h3 id={id}>{title}</h3>
       {children}
     </section>
   );
