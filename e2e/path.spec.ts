@@ -1,10 +1,9 @@
 import { registry } from '../src/chapters/registry';
 import { LANGS } from '../src/i18n';
 import { allMessages } from '../tests/messages';
+import { chapterTitle, expect, gotoApp, test } from './fixtures';
 
 const CHAPTER_IDS = registry.ids;
-
-import { expect, gotoApp, test } from './fixtures';
 
 const dictionaries = await allMessages();
 
@@ -16,8 +15,8 @@ for (const lang of LANGS) {
     page,
   }) => {
     await gotoApp(page, `?v=1&ch=${CHAPTER_IDS[0]}&lang=${lang}`);
-    const title = page.locator('#chapter-title');
-    const panel = page.locator('.panel');
+    const title = chapterTitle(page);
+    const panel = page.getByRole('complementary', { name: words['app.panel'] });
     const next = page.getByRole('button', { name: words['app.nextChapter'] });
     const previous = page.getByRole('button', { name: words['app.previousChapter'] });
     await expect(title).toContainText(words['chapter.complex.title']);
@@ -31,7 +30,7 @@ for (const lang of LANGS) {
       await expect(title).toBeFocused();
       await expect.poll(() => panel.evaluate((el) => el.scrollTop)).toBe(0);
       // Its words are there, in this language, and no number on screen is broken.
-      await expect(page.locator('.explanation')).not.toBeEmpty();
+      await expect(page.getByRole('region', { name: words['app.explanation'] })).not.toBeEmpty();
       await expect(panel, id).not.toContainText(/NaN|undefined|Infinity/);
     }
     await expect(next).toHaveCount(0);
@@ -53,8 +52,8 @@ test('the last chapter ends with the article’s four ideas, each a way back to 
   for (const id of ['frames', 'unit', 'planes', 'reciprocity'] as const) {
     await gotoApp(page, `?v=1&ch=${last}&lang=en`);
     await recap.getByRole('button', { name: en[`chapter.${id}.title`] }).click();
-    await expect(page.locator('#chapter-title')).toContainText(en[`chapter.${id}.title`]);
-    await expect(page.locator('#chapter-title')).toBeFocused();
+    await expect(chapterTitle(page)).toContainText(en[`chapter.${id}.title`]);
+    await expect(chapterTitle(page)).toBeFocused();
     // Only the last chapter has it.
     await expect(page.getByRole('region', { name: en['recap.title'] })).toHaveCount(0);
   }

@@ -1,8 +1,9 @@
 import { registry } from '../src/chapters/registry';
+import { allMessages } from '../tests/messages';
+import { expect, expectFormulasTypeset, gotoApp, test } from './fixtures';
 
 const CHAPTER_IDS = registry.ids;
-
-import { expect, gotoApp, test } from './fixtures';
+const dictionaries = await allMessages();
 
 test.use({
   viewport: { width: 390, height: 844 },
@@ -25,8 +26,9 @@ test('the worked example’s formulas break into lines on a phone rather than ru
   page,
 }) => {
   await gotoApp(page, '?v=1&ch=example&lang=ru');
-  const formulas = page.locator('.example-figure .formula.display');
-  await expect(formulas.first().locator('.katex')).toBeVisible();
+  const steps = page.getByRole('region', { name: dictionaries.ru['chapter.example.alt'] });
+  await expectFormulasTypeset(steps);
+  const formulas = steps.getByTestId('display-formula');
   const widths = await formulas.evaluateAll((all) =>
     all.map((el) => ({ scroll: el.scrollWidth, client: el.clientWidth, lines: el.clientHeight })),
   );

@@ -10,8 +10,8 @@
  * - src/chapters/ holds one folder per chapter plus the shared registry.ts and types.ts. A
  *   chapter's folder imports no other chapter's folder, and not the registry that lists it
  *   (that would be a cycle); what two chapters share moves down into a lower layer.
- * - The app shell is the files directly in src/ (App.tsx, main.tsx, offline.ts, styles.css)
- *   and a future src/app/ folder.
+ * - The app shell is the files directly in src/ (App.tsx, main.tsx, offline.ts), the page's
+ *   base styles in src/styles/, and a future src/app/ folder.
  * A file of src/ in none of these places is reported too, so a new folder is given its layer.
  */
 import type { ImportEdge } from './importGraph';
@@ -29,7 +29,7 @@ export type Layer = (typeof LAYERS)[number];
 
 /** The layer of a file of src/, or undefined for a path in none of them. */
 export function layerOf(path: string): Layer | undefined {
-  if (/^src\/[^/]+$/.test(path) || path.startsWith('src/app/')) return 'app';
+  if (/^src\/[^/]+$/.test(path) || /^src\/(app|styles)\//.test(path)) return 'app';
   const top = /^src\/([^/]+)\//.exec(path)?.[1];
   return LAYERS.find((layer) => layer === top && layer !== 'app');
 }
