@@ -10,7 +10,7 @@
  * that sets an angle or a trace is what the user chose, and the playhead goes on from there.
  */
 import { extendRange, startRange, wrapAngle } from '../quaternion';
-import type { AppState } from './store';
+import type { AppState } from './choices';
 
 /** The part of the state that time moves while an angle plays. */
 export type PlayheadValues = Pick<AppState, 'phi' | 'theta' | 'phiTrace' | 'thetaTrace'>;

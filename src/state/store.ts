@@ -1,136 +1,26 @@
 /**
- * The one store of the user's choices (zustand). It holds choices only; every number shown
- * is derived from them by `derive` in src/quaternion (see derived.ts).
+ * The one store of the user's choices (zustand), and the actions that change it. It holds
+ * choices only; every number shown is derived from them by `derive` in src/quaternion (see
+ * derived.ts). What the choices are is said in ./choices.ts.
  */
 import { create } from 'zustand';
-import type { Lang, MessageKey } from '../i18n';
-import { type AngleRange, extendRange, startRange, type Vec3, wrapAngle } from '../quaternion';
-import { type ChapterId, startChapter } from './chapters';
+import type { Lang } from '../i18n';
+import { extendRange, startRange, type Vec3, wrapAngle } from '../quaternion';
+import type { ChapterId } from './chapters';
 import {
-  DEFAULT_M,
-  DEFAULT_N,
-  DEFAULT_PHI,
-  DEFAULT_SPEED,
-  DEFAULT_THETA,
-  MAX_SPEED,
-  MIN_SPEED,
-} from './defaults';
+  type AngleId,
+  type AppState,
+  type Choices,
+  defaultChoices,
+  type FrameId,
+  type ToggleId,
+  type UrlIssue,
+} from './choices';
+import { DEFAULT_PHI, DEFAULT_THETA, MAX_SPEED, MIN_SPEED } from './defaults';
 import { checkAxis } from './inputs';
 import { followStore, playheadValues, withPlayhead } from './playhead';
 
-export type { ChapterId } from './chapters';
-
-/** Objects a person can show or hide. Each chapter offers the ones it draws. */
-export const TOGGLE_IDS = [
-  'cylinder',
-  'cylinderM',
-  'trace',
-  'path',
-  'sphere',
-  'arcs',
-  'cone',
-  'compare',
-  'axes',
-  'labels',
-] as const;
-export type ToggleId = (typeof TOGGLE_IDS)[number];
-export type Toggles = { readonly [K in ToggleId]: boolean };
-
-/** The angles that can play. */
-export const ANGLE_IDS = ['phi', 'theta'] as const;
-export type AngleId = (typeof ANGLE_IDS)[number];
-
-/** Which frame the 3D scene and the tables are shown in (DESIGN.md geometry 5). */
-export const FRAME_IDS = ['world', 'q', 'p'] as const;
-export type FrameId = (typeof FRAME_IDS)[number];
-
-/** A parameter of the link that could not be used, and why. */
-export interface UrlIssue {
-  readonly param: string;
-  /** Why it was ignored, as a message key (both languages say it). */
-  readonly reason: MessageKey;
-  readonly vars?: Readonly<Record<string, string>>;
-}
-
-export interface Choices {
-  readonly chapter: ChapterId;
-  readonly lang: Lang;
-  /** q = cos φ + n sin φ; n is kept as a unit vector. */
-  readonly n: Vec3;
-  readonly phi: number;
-  /** p = cos θ + m sin θ; m is kept as a unit vector. */
-  readonly m: Vec3;
-  readonly theta: number;
-  /** Which angles are playing. */
-  readonly playing: { readonly [A in AngleId]: boolean };
-  /** Playback speed, radians per second. */
-  readonly speed: number;
-  readonly show: Toggles;
-  /** The frame the scene is shown in. */
-  readonly frame: FrameId;
-  /** The camera position (it always looks at the origin); null for the starting view. */
-  readonly camera: Vec3 | null;
-  /** Embedded in another page: the figure and, if `embedControls`, its controls only. */
-  readonly embed: boolean;
-  readonly embedControls: boolean;
-  /** The parameters cannot be changed (for a figure on a slide). */
-  readonly locked: boolean;
-  /** A lecture sequence: states as query strings, stepped through in presenter mode. */
-  readonly sequence: readonly string[];
-  /** Each chapter's own choices, by chapter id (./slices.ts); a missing slice has its defaults. */
-  readonly slices: Readonly<Record<string, object>>;
-}
-
-export interface AppState extends Choices {
-  /** The values φ has taken since its trace was last cleared (its trace depends on n, m, θ). */
-  readonly phiTrace: AngleRange;
-  /** The values θ has taken since its trace was last cleared (its trace depends on n, φ, m). */
-  readonly thetaTrace: AngleRange;
-  /** What the link asked for that could not be used. */
-  readonly urlIssues: readonly UrlIssue[];
-}
-
-export const DEFAULT_TOGGLES: Toggles = {
-  cylinder: true,
-  cylinderM: true,
-  trace: true,
-  path: true,
-  sphere: true,
-  arcs: true,
-  cone: true,
-  compare: false,
-  axes: true,
-  labels: true,
-};
-
-export function defaultChoices(lang: Lang): Choices {
-  return {
-    chapter: startChapter(),
-    lang,
-    n: DEFAULT_N,
-    phi: DEFAULT_PHI,
-    m: DEFAULT_M,
-    theta: DEFAULT_THETA,
-    playing: { phi: false, theta: false },
-    speed: DEFAULT_SPEED,
-    show: DEFAULT_TOGGLES,
-    frame: 'world',
-    camera: null,
-    embed: false,
-    embedControls: true,
-    locked: false,
-    sequence: [],
-    slices: {},
-  };
-}
-
-/** The names of the choices: what the URL carries. */
-const CHOICE_KEYS = Object.keys(defaultChoices('en')) as (keyof Choices)[];
-
-/** The choices alone, without traces or notices: what the URL carries. */
-export function choicesOf(s: Choices): Choices {
-  return Object.fromEntries(CHOICE_KEYS.map((key) => [key, s[key]])) as unknown as Choices;
-}
+export * from './choices';
 
 export const useStore = create<AppState>()(() => ({
   ...defaultChoices('en'),
