@@ -22,21 +22,31 @@ const HOSTILE = [
   'ch=reciprocity&n=1,1,1&m=1,1,1.000000000000001&play=phi,theta',
 ];
 
-async function expectHealthy(page: import('@playwright/test').Page) {
+/**
+ * No NaN or Infinity on screen, the page's heading in place, and, where the chapter shows its 3D
+ * scene, every number in the scene's buffers and transforms finite. Returns whether the scene
+ * was checked: a 2D chapter opened from a link never starts the 3D canvas, so it has none.
+ */
+async function expectHealthy(page: import('@playwright/test').Page): Promise<boolean> {
   await expect(page.locator('body')).not.toContainText(/NaN|Infinity/);
   await expect(page.getByRole('heading', { level: 1 }).first()).toBeAttached();
+  if (!(await page.locator('canvas').isVisible())) return false;
   await expectDebugHook(page);
   expect(await page.evaluate(() => window.__qgDebug?.nonFinite())).toBe(0);
+  return true;
 }
 
 test('hostile links never break the page or put a non-finite number on screen or in a buffer', async ({
   page,
 }) => {
   test.setTimeout(600_000);
+  let scenesChecked = 0;
   for (const query of HOSTILE) {
     await gotoApp(page, `?v=1&${query}`);
-    await expectHealthy(page);
+    if (await expectHealthy(page)) scenesChecked++;
   }
+  // Every link but the one to complex numbers, a 2D chapter, opens a chapter with a 3D scene.
+  expect(scenesChecked).toBe(HOSTILE.length - 1);
 });
 
 test('150 random key presses and clicks leave no error, no NaN, and a canvas that still draws', async ({
@@ -93,9 +103,10 @@ test('150 random key presses and clicks leave no error, no NaN, and a canvas tha
   // Nearly every action found its control: the run exercised the page, not the timeouts.
   expect(missed).toBeLessThan(10);
   await chapterNav(page).getByRole('button', { name: 'Left multiplication' }).click();
-  await expectHealthy(page);
-  // The canvas still draws: a change of φ changes its pixels.
   const canvas = page.locator('canvas');
+  await expect(canvas).toBeVisible();
+  expect(await expectHealthy(page), 'the scene of left multiplication was checked').toBe(true);
+  // The canvas still draws: a change of φ changes its pixels.
   const slider = page.getByRole('slider', { name: 'Quaternion angle φ of q' });
   const before = await canvas.screenshot();
   await slider.focus();
