@@ -3,7 +3,7 @@
  * a local server for them, Debian's Chromium with software WebGL, and the list of chapters.
  */
 import { spawnSync } from 'node:child_process';
-import { readdirSync, readFileSync, statSync } from 'node:fs';
+import { readdirSync, statSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { type Browser, type BrowserContext, chromium, type Page } from '@playwright/test';
 import react from '@vitejs/plugin-react';
@@ -155,24 +155,18 @@ export async function openReady(page: Page, url: string, timeoutMs = 30_000): Pr
 }
 
 /**
- * The chapter ids, read from src/state/store.ts at bench time so that new chapters are measured
- * without touching the bench. Importing the module is authoritative; if it cannot be imported
- * in Node (say it starts touching `window`), the literal list is parsed out of the source.
+ * The chapter ids in reading order, from the chapters' registry (src/chapters/registry.ts) at
+ * bench time, so that a new chapter is measured without touching the bench.
  */
 export async function chapterIds(): Promise<string[]> {
-  const file = resolve(ROOT, 'src/state/store.ts');
+  const file = resolve(ROOT, 'src/chapters/registry.ts');
   try {
-    const store = (await import(file)) as { CHAPTER_IDS?: readonly string[] };
-    if (Array.isArray(store.CHAPTER_IDS) && store.CHAPTER_IDS.length > 0) {
-      return [...store.CHAPTER_IDS];
-    }
-  } catch {
-    // Fall through to parsing the source.
+    const { registry } = (await import(file)) as { registry?: { ids?: readonly string[] } };
+    if (registry?.ids && registry.ids.length > 0) return [...registry.ids];
+  } catch (error) {
+    throw new CannotMeasure(`the chapter registry could not be read: ${String(error)}`);
   }
-  const match = /export\s+const\s+CHAPTER_IDS\s*=\s*\[([^\]]*)\]/.exec(readFileSync(file, 'utf8'));
-  const ids = [...(match?.[1] ?? '').matchAll(/['"`]([\w-]+)['"`]/g)].map((m) => m[1] as string);
-  if (ids.length === 0) throw new CannotMeasure(`no CHAPTER_IDS found in ${file}`);
-  return ids;
+  throw new CannotMeasure(`no chapters found in ${file}`);
 }
 
 /**
