@@ -8,6 +8,8 @@ export interface DebugHook {
   pixelRatio(): number;
   /** The shader programs compiled so far, as `type:cache key`. */
   programs(): string[];
+  /** Where the scene object of this name (a knob: "axis n of q") is drawn, in page pixels. */
+  screenPoint(name: string): { x: number; y: number } | null;
 }
 
 declare global {

@@ -80,6 +80,7 @@ export function buildRegistry<const M extends readonly ChapterManifest[]>(
     ids,
     options.start as ChapterId,
     manifests.flatMap((m) => (m.state ? [m.state] : [])),
+    Object.fromEntries(manifests.flatMap((m) => (m.plays ? [[m.id, m.plays]] : []))),
   );
 
   const list: ChapterEntry[] = ids.map((id) => ({

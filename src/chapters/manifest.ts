@@ -40,6 +40,11 @@ export interface ChapterManifest<Id extends string = string> {
   readonly sceneAlt: MessageKey;
   /** The angle that Space plays and the arrow keys step (φ unless the chapter says otherwise). */
   readonly mainAngle?: AngleId;
+  /**
+   * The angles its controls play and pause (both unless it says less). On opening the chapter
+   * any other playing angle is paused, and it does not start there: nothing plays unseen.
+   */
+  readonly plays?: readonly AngleId[];
   readonly parts: () => Promise<ChapterParts>;
   /** The 3D picture drawn flat for a browser without WebGL (chapters with a scene). */
   readonly flat?: FlatSceneSpec;

@@ -2,7 +2,7 @@ import { useRef, useState } from 'react';
 import { exportPng } from '../scene/view';
 import { addCurrentToSequence, clearSequence, setPresenting } from '../state/presenter';
 import { useStore } from '../state/store';
-import { currentLink } from '../state/sync';
+import { currentLink, flushLink } from '../state/sync';
 import { copyText } from './clipboard';
 import { EmbedDialog } from './EmbedDialog';
 import { useT } from './useT';
@@ -54,6 +54,8 @@ export function ShareMenu() {
           <button
             type="button"
             onClick={() => {
+              // The snippet and the address bar then start from the same state.
+              flushLink();
               setEmbedOpen(true);
               dialog.current?.showModal();
             }}

@@ -3,16 +3,17 @@ import { useLayoutEffect } from 'react';
 import { setDebugRenderer } from './debugHook';
 
 /**
- * Hands the renderer and the scene to `window.__qgDebug` (./debugHook.ts). Rendered only in
+ * Hands the renderer, the scene and the camera to `window.__qgDebug` (./debugHook.ts). Rendered only in
  * builds made with VITE_QG_DEBUG=1, so a production build leaves it out.
  */
 export function DebugHook() {
   const gl = useThree((s) => s.gl);
   const scene = useThree((s) => s.scene);
+  const camera = useThree((s) => s.camera);
   // A layout effect: in place before the first frame (and so before data-ready) is drawn.
   useLayoutEffect(() => {
-    setDebugRenderer({ gl, scene });
+    setDebugRenderer({ gl, scene, camera });
     return () => setDebugRenderer(null);
-  }, [gl, scene]);
+  }, [gl, scene, camera]);
   return null;
 }

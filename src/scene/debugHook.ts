@@ -5,9 +5,14 @@
  * it mounts (DebugHook.tsx). Before that (a 2D chapter, whose hidden canvas draws nothing) it
  * reports what is true of a page without a scene: nothing allocated, nothing drawn.
  */
-import type { Object3D, WebGLRenderer } from 'three';
+import { type Camera, type Object3D, Vector3, type WebGLRenderer } from 'three';
 
-let current: { readonly gl: WebGLRenderer; readonly scene: Object3D } | null = null;
+let current: {
+  readonly gl: WebGLRenderer;
+  readonly scene: Object3D;
+  readonly camera: Camera;
+} | null = null;
+const point = new Vector3();
 
 /** Called by the canvas: the renderer and the scene the hook reports on (null when it unmounts). */
 export function setDebugRenderer(renderer: typeof current): void {
@@ -31,6 +36,18 @@ function nonFinite(scene: Object3D): number {
   return count;
 }
 
+/** Where the scene object named `name` is drawn, in CSS pixels of the page; null if absent. */
+function screenPoint(name: string): { x: number; y: number } | null {
+  const object = current?.scene.getObjectByName(name);
+  if (!current || !object) return null;
+  object.getWorldPosition(point).project(current.camera);
+  const box = current.gl.domElement.getBoundingClientRect();
+  return {
+    x: box.left + ((point.x + 1) / 2) * box.width,
+    y: box.top + ((1 - point.y) / 2) * box.height,
+  };
+}
+
 /** Defines `window.__qgDebug` (once). */
 export function installDebugHook(): void {
   const hook = {
@@ -41,6 +58,7 @@ export function installDebugHook(): void {
     /** The canvas's pixel ratio now (it drops while an angle plays on a slow machine). */
     pixelRatio: () => current?.gl.getPixelRatio() ?? window.devicePixelRatio,
     nonFinite: () => (current ? nonFinite(current.scene) : 0),
+    screenPoint,
   };
   Object.defineProperty(window, '__qgDebug', { value: Object.freeze(hook), configurable: true });
 }

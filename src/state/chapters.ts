@@ -4,6 +4,7 @@
  * `ChapterId` is the union of the registered ids (the registry adds them to `KnownChapters` by
  * declaration merging).
  */
+import type { AngleId } from './choices';
 import type { AnySlice } from './slices';
 
 // biome-ignore lint/suspicious/noEmptyInterface: filled by declaration merging
@@ -13,19 +14,28 @@ export type ChapterId = keyof KnownChapters & string;
 let ids: readonly ChapterId[] = [];
 let start: ChapterId | undefined;
 let slices: readonly AnySlice[] = [];
+let playable: Readonly<Record<string, readonly AngleId[]>> = {};
+const EVERY_ANGLE: readonly AngleId[] = ['phi', 'theta'];
 
 /**
  * Called by the registry before the link is read: the ids in reading order, where a bare link
- * opens, and the chapters' slices.
+ * opens, the chapters' slices, and the angles of the chapters that cannot play every angle.
  */
 export function installChapters(
   list: readonly ChapterId[],
   startAt: ChapterId,
   chapterSlices: readonly AnySlice[],
+  chapterPlays: Readonly<Record<string, readonly AngleId[]>> = {},
 ): void {
   ids = list;
   start = startAt;
   slices = chapterSlices;
+  playable = chapterPlays;
+}
+
+/** The angles chapter `id` has a play and pause control for: every angle, unless it says less. */
+export function playableAngles(id: ChapterId): readonly AngleId[] {
+  return Object.hasOwn(playable, id) ? (playable[id] ?? EVERY_ANGLE) : EVERY_ANGLE;
 }
 
 /** The installed chapters' slices of the state. */

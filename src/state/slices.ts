@@ -5,7 +5,7 @@
  * codec reads and writes the parameters of every installed slice.
  */
 import type { Reading } from './params';
-import { useStore } from './store';
+import { setSlice, useStore } from './store';
 
 /** One parameter of the link that carries part of a slice. */
 export interface SliceParam<S> {
@@ -33,7 +33,7 @@ export interface Slice<S> extends SliceSpec<S> {
   get(): S;
   /** A React selector on the slice. */
   use<T>(select: (slice: S) => T): T;
-  /** Changes some of the slice's choices; the result is clamped. */
+  /** Changes some of the slice's choices; the result is clamped. Refused while locked. */
   patch(patch: Partial<S>): void;
 }
 
@@ -49,8 +49,7 @@ export function defineSlice<S extends object>(id: string, spec: SliceSpec<S>): S
     get: () => of(useStore.getState()),
     use: (select) => useStore((s) => select(of(s))),
     patch(patch) {
-      const s = useStore.getState();
-      useStore.setState({ slices: { ...s.slices, [id]: clamp({ ...of(s), ...patch }) } });
+      setSlice(id, clamp({ ...of(useStore.getState()), ...patch }));
     },
   };
 }

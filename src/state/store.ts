@@ -6,7 +6,7 @@
 import { create } from 'zustand';
 import type { Lang } from '../i18n';
 import { extendRange, startRange, type Vec3, wrapAngle } from '../quaternion';
-import type { ChapterId } from './chapters';
+import { type ChapterId, playableAngles } from './chapters';
 import {
   type AngleId,
   type AppState,
@@ -52,20 +52,50 @@ export function commitPlayhead(): void {
   if (playheadValues()) setFromNow({});
 }
 
+/**
+ * The one check of lock (`lock=1`, a figure on a slide): every action that changes a parameter
+ * writes through here, and while the figure is locked it writes nothing and returns false. The
+ * camera and playback (play and pause, the playhead) do not pass here, nor does a whole state
+ * read from a link (the page's own, Back and Forward, a lecture's step): lock keeps the
+ * reader's actions off the parameters that the link fixed. `fromNow`: written over the
+ * playhead's live angles (see setFromNow), for a change that moves an angle or a trace.
+ */
+function changeParams(patch: Partial<AppState>, fromNow = false): boolean {
+  if (get().locked) return false;
+  if (fromNow) setFromNow(patch);
+  else set(patch);
+  return true;
+}
+
+/**
+ * `playing` without the angles that `chapter` has no control for: what plays can always be
+ * paused where it is seen. The same object when nothing is taken out.
+ */
+function playableIn(chapter: ChapterId, playing: Choices['playing']): Choices['playing'] {
+  const can = playableAngles(chapter);
+  const phi = playing.phi && can.includes('phi');
+  const theta = playing.theta && can.includes('theta');
+  return phi === playing.phi && theta === playing.theta ? playing : { phi, theta };
+}
+
 /** Fresh traces for the current angles. */
 function freshTraces(s: Pick<Choices, 'phi' | 'theta'>) {
   return { phiTrace: startRange(s.phi), thetaTrace: startRange(s.theta) };
 }
 
-/** Replaces all choices at once (from a link, a preset or a reset); the traces start afresh. */
+/**
+ * Replaces all choices at once (from a link: the page's, Back and Forward, a lecture's step);
+ * the traces start afresh. An angle the chapter cannot play does not play.
+ */
 export function applyChoices(choices: Choices, urlIssues: readonly UrlIssue[] = []): void {
-  set({ ...choices, ...freshTraces(choices), urlIssues });
+  const playing = playableIn(choices.chapter, choices.playing);
+  set({ ...choices, playing, ...freshTraces(choices), urlIssues });
 }
 
 /** Applies some choices over the current ones (a preset, the worked example). */
 export function patchChoices(patch: Partial<Choices>): void {
   const next = { ...current(), ...patch };
-  setFromNow({ ...patch, ...freshTraces(next) });
+  changeParams({ ...patch, ...freshTraces(next) }, true);
 }
 
 /** Sets φ (any finite angle; it wraps into (−π, π]); the θ trace depends on q and restarts. */
@@ -73,11 +103,10 @@ export function setPhi(phi: number): void {
   if (!Number.isFinite(phi)) return;
   const wrapped = wrapAngle(phi);
   const s = current();
-  setFromNow({
-    phi: wrapped,
-    phiTrace: extendRange(s.phiTrace, wrapped),
-    thetaTrace: startRange(s.theta),
-  });
+  changeParams(
+    { phi: wrapped, phiTrace: extendRange(s.phiTrace, wrapped), thetaTrace: startRange(s.theta) },
+    true,
+  );
 }
 
 /** Sets θ; the φ trace depends on p and restarts. */
@@ -85,11 +114,14 @@ export function setTheta(theta: number): void {
   if (!Number.isFinite(theta)) return;
   const wrapped = wrapAngle(theta);
   const s = current();
-  setFromNow({
-    theta: wrapped,
-    thetaTrace: extendRange(s.thetaTrace, wrapped),
-    phiTrace: startRange(s.phi),
-  });
+  changeParams(
+    {
+      theta: wrapped,
+      thetaTrace: extendRange(s.thetaTrace, wrapped),
+      phiTrace: startRange(s.phi),
+    },
+    true,
+  );
 }
 
 /** Sets an angle by its id. */
@@ -103,38 +135,50 @@ export function stepAngle(id: AngleId, by: number): void {
   setAngle(id, current()[id] + by);
 }
 
-/** Sets an axis. A zero or non-finite vector is refused (returns false) and changes nothing. */
+/**
+ * Sets an axis. A zero or non-finite vector is refused (returns false) and changes nothing, as
+ * is any axis while the figure is locked.
+ */
 export function setAxis(which: 'n' | 'm', axis: Vec3): boolean {
   const checked = checkAxis(axis);
   if (!checked.ok) return false;
-  setFromNow({ [which]: checked.value, ...freshTraces(current()) });
-  return true;
+  return changeParams({ [which]: checked.value, ...freshTraces(current()) }, true);
 }
 
-/** Plays or pauses an angle; what the playhead has reached is written in the same write. */
+/**
+ * Plays or pauses an angle; what the playhead has reached is written in the same write. An
+ * angle the chapter has no control for does not start.
+ */
 export function setPlaying(id: AngleId, on: boolean): void {
-  setFromNow({ playing: { ...get().playing, [id]: on } });
+  const s = get();
+  setFromNow({ playing: playableIn(s.chapter, { ...s.playing, [id]: on }) });
 }
 
 export function setSpeed(speed: number): void {
   if (!Number.isFinite(speed)) return;
-  set({ speed: Math.min(MAX_SPEED, Math.max(MIN_SPEED, speed)) });
+  changeParams({ speed: Math.min(MAX_SPEED, Math.max(MIN_SPEED, speed)) });
 }
 
 export function setToggle(id: ToggleId, on: boolean): void {
-  set({ show: { ...get().show, [id]: on } });
+  changeParams({ show: { ...get().show, [id]: on } });
 }
 
 export function setLang(lang: Lang): void {
   set({ lang });
 }
 
+/**
+ * Opens a chapter. An angle that plays and that the chapter has no control for is paused where
+ * it has got to (nothing may go on where nothing can stop it).
+ */
 export function setChapter(chapter: ChapterId): void {
-  set({ chapter });
+  const playing = playableIn(chapter, get().playing);
+  if (playing === get().playing) set({ chapter });
+  else setFromNow({ chapter, playing });
 }
 
 export function setFrame(frame: FrameId): void {
-  set({ frame });
+  changeParams({ frame });
 }
 
 /** Remembers where the camera is (written to the link); null for the starting view. */
@@ -144,7 +188,12 @@ export function setCamera(camera: Vec3 | null): void {
 }
 
 export function setSequence(sequence: readonly string[]): void {
-  set({ sequence });
+  changeParams({ sequence });
+}
+
+/** Sets chapter `id`'s slice of the state (a slice's `patch`, ./slices.ts). */
+export function setSlice(id: string, slice: object): void {
+  changeParams({ slices: { ...get().slices, [id]: slice } });
 }
 
 export function clearTraces(): void {
@@ -158,5 +207,6 @@ export function dismissUrlIssues(): void {
 /** Back to the default choices, keeping the language and the chapter. */
 export function resetChoices(): void {
   const { lang, chapter } = get();
-  applyChoices({ ...defaultChoices(lang), chapter });
+  const choices = { ...defaultChoices(lang), chapter };
+  changeParams({ ...choices, ...freshTraces(choices), urlIssues: [] });
 }

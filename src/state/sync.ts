@@ -1,8 +1,11 @@
 /**
- * Keeps the store and the address bar in step: reads the link once at start, then writes the
- * state back with history.replaceState (never pushState, so the history is not flooded),
- * at most four times a second. A playing angle does not write the store (playhead.ts), so the
- * link holds where it was when playback started, and where it got to once playback pauses.
+ * Keeps the store and the address bar in step: reads the link at start, and again when Back or
+ * Forward shows another history entry; writes the state back with history.replaceState (never
+ * pushState, so the history is not flooded): a change at once, then at most four times a second
+ * while changes follow each other, and at once when the page is left or hidden, when its
+ * fragment changes, and before the link is shared. A playing
+ * angle does not write the store (playhead.ts), so the link holds where it was when playback
+ * started, and where it got to once playback pauses or the link is written at once.
  * The language is also remembered across visits.
  */
 import { browserLang, isLang, type Lang } from '../i18n';
@@ -23,12 +26,17 @@ const WRITE_DELAY_MS = 250;
 let writeNow: (() => void) | null = null;
 
 /**
- * The link of the state as it is this moment, also written to the address bar at once (for
- * Copy link): a playing angle's value is written to the store first.
+ * Writes the link of the state as it is this moment to the address bar at once (before it is
+ * shared or the page is left): a playing angle's value is written to the store first.
  */
-export function currentLink(): string {
+export function flushLink(): void {
   commitPlayhead();
   writeNow?.();
+}
+
+/** The link of the state as it is this moment (for Copy link), written to the address bar. */
+export function currentLink(): string {
+  flushLink();
   return window.location.href;
 }
 
@@ -49,8 +57,11 @@ function rememberLang(lang: Lang): void {
   }
 }
 
-/** Applies the current link to the store and starts writing the state back. Returns a stop function. */
-export function startUrlSync(): () => void {
+/**
+ * Applies the address bar's link to the store, over the defaults: what it names, and what it
+ * could not use as notices.
+ */
+function applyLink(): void {
   const parsed = parseUrl(window.location.search, DEFAULT_TOGGLES);
   const lang = parsed.lang ?? rememberedLang() ?? browserLang(navigator.languages);
   const choices = { ...defaultChoices(lang), ...parsed.values, lang };
@@ -62,17 +73,35 @@ export function startUrlSync(): () => void {
     parsed.issues,
   );
   document.documentElement.lang = lang;
+}
 
+/** Applies the current link to the store and starts writing the state back. Returns a stop function. */
+export function startUrlSync(): () => void {
+  applyLink();
+
+  // A change is written at once, and opens a window of WRITE_DELAY_MS in which further changes
+  // (a slider being dragged) wait: the last of them is written when the window closes.
   let timer: ReturnType<typeof setTimeout> | undefined;
+  let waiting = false;
   let written = '';
   const write = () => {
-    clearTimeout(timer);
-    timer = undefined;
+    waiting = false;
     const query = serializeUrl(choicesOf(useStore.getState()));
     if (query === written) return;
     written = query;
     const url = `${window.location.pathname}?${query}${window.location.hash}`;
     window.history.replaceState(window.history.state, '', url);
+  };
+  const changed = () => {
+    if (timer !== undefined) {
+      waiting = true;
+      return;
+    }
+    write();
+    timer = setTimeout(() => {
+      timer = undefined;
+      if (waiting) changed();
+    }, WRITE_DELAY_MS);
   };
   write();
   writeNow = write;
@@ -81,10 +110,26 @@ export function startUrlSync(): () => void {
       rememberLang(state.lang);
       document.documentElement.lang = state.lang;
     }
-    timer ??= setTimeout(write, WRITE_DELAY_MS);
+    changed();
   });
+  // Back and Forward: the entry's link is read as on load and written back to the same entry.
+  const restore = () => {
+    applyLink();
+    write();
+  };
+  const onHidden = () => {
+    if (document.visibilityState === 'hidden') flushLink();
+  };
+  window.addEventListener('popstate', restore);
+  window.addEventListener('pagehide', flushLink);
+  window.addEventListener('hashchange', flushLink);
+  document.addEventListener('visibilitychange', onHidden);
   return () => {
     unsubscribe();
+    window.removeEventListener('popstate', restore);
+    window.removeEventListener('pagehide', flushLink);
+    window.removeEventListener('hashchange', flushLink);
+    document.removeEventListener('visibilitychange', onHidden);
     writeNow = null;
     if (timer !== undefined) clearTimeout(timer);
   };

@@ -59,6 +59,8 @@ describe('stateLink', () => {
 
 describe('the lecture sequence', () => {
   it('grows by the current state, one step at a time, and clears', () => {
+    // A lecture is built where the parameters can be changed (a locked one refuses, lock.test.ts).
+    applyChoices({ ...LECTURE, locked: false });
     clearSequence();
     expect(useStore.getState().sequence).toEqual([]);
     setPhi(degToRad(30));

@@ -1,14 +1,16 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { degToRad } from '../../src/quaternion';
+import { advancePlayhead } from '../../src/state/playhead';
 import {
   applyChoices,
   defaultChoices,
   setChapter,
   setLang,
   setPhi,
+  setPlaying,
   useStore,
 } from '../../src/state/store';
-import { startUrlSync } from '../../src/state/sync';
+import { flushLink, startUrlSync } from '../../src/state/sync';
 
 const LANG_KEY = 'quaternion-geometry.lang';
 
@@ -26,6 +28,8 @@ interface BrowserOptions {
 /**
  * The few browser globals sync.ts touches, as plain objects: a location that replaceState
  * updates (as a browser's does), a localStorage, navigator.languages, matchMedia and <html>.
+ * `window` and `document` are event targets, so the page's events (pagehide, popstate, …) can
+ * be dispatched on them.
  */
 function stubBrowser(options: BrowserOptions = {}) {
   const location = { pathname: '/sub/path/', search: options.search ?? '', hash: '#top' };
@@ -48,13 +52,27 @@ function stubBrowser(options: BrowserOptions = {}) {
     }),
   };
   const html = { lang: '' };
-  vi.stubGlobal('window', { location, history, localStorage });
-  vi.stubGlobal('document', { documentElement: html });
+  const win = Object.assign(new EventTarget(), { location, history, localStorage });
+  const doc = Object.assign(new EventTarget(), {
+    documentElement: html,
+    visibilityState: 'visible' as DocumentVisibilityState,
+  });
+  vi.stubGlobal('window', win);
+  vi.stubGlobal('document', doc);
   vi.stubGlobal('navigator', { languages: options.languages ?? ['en-US'] });
   vi.stubGlobal('matchMedia', (query: string) => ({
     matches: !!options.reducedMotion && query.includes('prefers-reduced-motion: reduce'),
   }));
-  return { location, history, stored, html };
+  /** What the browser does on Back or Forward: the entry's address is shown, then popstate. */
+  const traverseTo = (search: string) => {
+    location.search = search;
+    win.dispatchEvent(new Event('popstate'));
+  };
+  const hide = () => {
+    doc.visibilityState = 'hidden';
+    doc.dispatchEvent(new Event('visibilitychange'));
+  };
+  return { location, history, stored, html, win, traverseTo, hide };
 }
 
 /** The query the address bar holds now, as parameters. */
@@ -150,6 +168,109 @@ describe('startUrlSync', () => {
     stubBrowser({ search: '?v=1&ch=left&play=1' });
     stop = startUrlSync();
     expect(useStore.getState().playing.phi).toBe(true);
+  });
+});
+
+describe('the link is written at once', () => {
+  it('for a single change, so a reload at once reopens what was shown', () => {
+    const { location } = stubBrowser({ search: '?v=1&ch=left&phi=20' });
+    stop = startUrlSync();
+    setPhi(degToRad(-33));
+    expect(paramsOf(location).get('phi')).toBe('-33');
+  });
+
+  it('then, while changes follow each other, at most every 250 ms, ending on the last', () => {
+    const { location, history } = stubBrowser({ search: '?v=1&ch=left&phi=20' });
+    stop = startUrlSync();
+    const atStart = history.replaceState.mock.calls.length;
+    for (let deg = 30; deg <= 40; deg++) setPhi(degToRad(deg));
+    expect(paramsOf(location).get('phi')).toBe('30');
+    vi.advanceTimersByTime(249);
+    expect(paramsOf(location).get('phi')).toBe('30');
+    vi.advanceTimersByTime(1);
+    expect(paramsOf(location).get('phi')).toBe('40');
+    vi.advanceTimersByTime(10_000);
+    expect(history.replaceState.mock.calls.length - atStart).toBe(2);
+  });
+
+  it('when the page is left, with a change that waited', () => {
+    const { location, win } = stubBrowser({ search: '?v=1&ch=left&phi=20' });
+    stop = startUrlSync();
+    setPhi(degToRad(10)); // written at once: the next change waits
+    setPhi(degToRad(-33));
+    win.dispatchEvent(new Event('pagehide'));
+    expect(paramsOf(location).get('phi')).toBe('-33');
+  });
+
+  it('when the page is hidden (a tab switch, a phone locked)', () => {
+    const { location, hide } = stubBrowser({ search: '?v=1&ch=left&phi=20' });
+    stop = startUrlSync();
+    setPhi(degToRad(10));
+    setPhi(degToRad(45));
+    hide();
+    expect(paramsOf(location).get('phi')).toBe('45');
+  });
+
+  it('when the fragment changes, so the new history entry holds the state', () => {
+    const { location, history, win } = stubBrowser({ search: '?v=1&ch=left&phi=20' });
+    stop = startUrlSync();
+    setPhi(degToRad(10));
+    setPhi(degToRad(60));
+    location.hash = '#note';
+    win.dispatchEvent(new Event('hashchange'));
+    expect(paramsOf(location).get('phi')).toBe('60');
+    expect(location.hash).toBe('#note');
+    expect(history.pushState).not.toHaveBeenCalled();
+  });
+
+  it('when asked (Copy link, Embed), with a playing angle where it has got to', () => {
+    const { location } = stubBrowser({ search: '?v=1&ch=left&phi=0&speed=90' });
+    stop = startUrlSync();
+    setPlaying('phi', true);
+    // Ten frames of 0.05 s at 90°/s: φ has got to 45°.
+    for (let i = 0; i < 10; i++) advancePlayhead(0.05);
+    flushLink();
+    expect(paramsOf(location).get('phi')).toBe('45');
+    expect(paramsOf(location).get('play')).toBe('phi');
+  });
+
+  it('on none of these events once stopped', () => {
+    const { location, win } = stubBrowser({ search: '?v=1&ch=left&phi=20' });
+    stop = startUrlSync();
+    stop();
+    setPhi(degToRad(-90));
+    win.dispatchEvent(new Event('pagehide'));
+    win.dispatchEvent(new Event('hashchange'));
+    expect(paramsOf(location).get('phi')).toBe('20');
+  });
+});
+
+describe('Back and Forward', () => {
+  it('restore the state their entry’s link holds, without a new history entry', () => {
+    const { location, history, traverseTo } = stubBrowser({ search: '?v=1&ch=left&phi=20' });
+    stop = startUrlSync();
+    setPhi(degToRad(80));
+    traverseTo('?v=1&ch=rotation&lang=en&phi=60&n=0,0,1&hide=axes');
+    const s = useStore.getState();
+    expect(s.phi).toBeCloseTo(degToRad(60), 12);
+    expect(s.chapter).toBe('rotation');
+    expect(s.show.axes).toBe(false);
+    expect(s.n).toBeVec3CloseTo({ x: 0, y: 0, z: 1 });
+    // Nothing the entry does not name is kept from before: θ is back to its default.
+    expect(s.theta).toBeCloseTo(defaultChoices('en').theta, 12);
+    vi.advanceTimersByTime(10_000);
+    expect(history.pushState).not.toHaveBeenCalled();
+    expect(paramsOf(location).get('phi')).toBe('60');
+  });
+
+  it('read the entry as a link is read on load, naming what cannot be used', () => {
+    const { traverseTo } = stubBrowser({ search: '?v=1&ch=left&phi=20' });
+    stop = startUrlSync();
+    traverseTo('?v=1&ch=left&phi=abc&theta=10');
+    const s = useStore.getState();
+    expect(s.urlIssues.map((issue) => issue.param)).toEqual(['phi']);
+    expect(s.phi).toBeCloseTo(defaultChoices('en').phi, 12);
+    expect(s.theta).toBeCloseTo(degToRad(10), 12);
   });
 });
 

@@ -1,14 +1,16 @@
 import { useId } from 'react';
 import { useT } from '../../components/useT';
 import { BASIS_UNITS, type BasisUnit, unitProduct } from '../../quaternion';
+import { useStore } from '../../state/store';
 import { setAlgebra, useAlgebra } from './state';
 import { formatSignedUnit, formatUnitProduct, signRule } from './unitText';
 
 function UnitPicker({ which, legend }: { which: 'row' | 'column'; legend: string }) {
   const name = useId();
   const value = useAlgebra((s) => s[which]);
+  const locked = useStore((s) => s.locked);
   return (
-    <fieldset className="algebra-picker">
+    <fieldset className="algebra-picker" disabled={locked}>
       <legend className="control-label">{legend}</legend>
       {BASIS_UNITS.map((u) => (
         <label key={u} className="algebra-unit-choice">
@@ -36,6 +38,7 @@ export function UnitTable() {
   const column = useAlgebra((s) => s.column);
   const product = unitProduct(row, column);
   const pick = (r: BasisUnit, c: BasisUnit) => setAlgebra({ row: r, column: c });
+  const locked = useStore((s) => s.locked);
   return (
     <div className="algebra-table-figure">
       <div className="algebra-pickers">
@@ -71,6 +74,7 @@ export function UnitTable() {
                       type="button"
                       tabIndex={-1}
                       aria-pressed={picked}
+                      disabled={locked}
                       aria-label={formatUnitProduct(r, c)}
                       onClick={() => pick(r, c)}
                     >

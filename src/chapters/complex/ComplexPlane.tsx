@@ -122,14 +122,14 @@ export function ComplexPlane() {
           <button
             type="button"
             onClick={() => setComplexView({ zoom: view.zoom - 1 })}
-            disabled={view.zoom === 0}
+            disabled={locked || view.zoom === 0}
           >
             {t('complex.zoomIn')}
           </button>
           <button
             type="button"
             onClick={() => setComplexView({ zoom: view.zoom + 1 })}
-            disabled={view.zoom === EXTENTS.length - 1}
+            disabled={locked || view.zoom === EXTENTS.length - 1}
           >
             {t('complex.zoomOut')}
           </button>

@@ -22,5 +22,6 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.complex.alt',
   parts: () => import('./parts').then((m) => m.parts),
+  plays: [], // no angle control: φ or θ playing elsewhere pauses here
   state: complexState,
 });

@@ -14,6 +14,7 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.example.alt',
   parts: () => import('./parts').then((m) => m.parts),
+  plays: [], // no angle control: φ or θ playing elsewhere pauses here
   state: exampleState,
   endsPath: true,
 });

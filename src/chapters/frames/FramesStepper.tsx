@@ -17,6 +17,7 @@ export function FramesStepper() {
   const t = useT();
   const step = useFrameStep();
   const target = targetOf(useStore((s) => s.frame));
+  const locked = useStore((s) => s.locked);
   const [playing, setPlaying] = useState(false);
 
   useEffect(() => {
@@ -46,7 +47,7 @@ export function FramesStepper() {
           });
 
   return (
-    <fieldset className="frames-stepper">
+    <fieldset className="frames-stepper" disabled={locked}>
       <legend className="control-label">{t('frames.stepper')}</legend>
       <div className="button-row wrap">
         {/* aria-disabled rather than disabled: the focus stays on the button at either end. */}
