@@ -16,6 +16,8 @@ let start: ChapterId | undefined;
 let slices: readonly AnySlice[] = [];
 let playable: Readonly<Record<string, readonly AngleId[]>> = {};
 const EVERY_ANGLE: readonly AngleId[] = ['phi', 'theta'];
+/** Which angles play (as in the store's `playing`). */
+type Playing = { readonly [A in AngleId]: boolean };
 
 /**
  * Called by the registry before the link is read: the ids in reading order, where a bare link
@@ -36,6 +38,17 @@ export function installChapters(
 /** The angles chapter `id` has a play and pause control for: every angle, unless it says less. */
 export function playableAngles(id: ChapterId): readonly AngleId[] {
   return Object.hasOwn(playable, id) ? (playable[id] ?? EVERY_ANGLE) : EVERY_ANGLE;
+}
+
+/**
+ * `playing` without the angles that chapter `id` has no control for: what plays can always be
+ * paused where it is seen. The same object when nothing is taken out.
+ */
+export function playableIn(id: ChapterId, playing: Playing): Playing {
+  const can = playableAngles(id);
+  const phi = playing.phi && can.includes('phi');
+  const theta = playing.theta && can.includes('theta');
+  return phi === playing.phi && theta === playing.theta ? playing : { phi, theta };
 }
 
 /** The installed chapters' slices of the state. */

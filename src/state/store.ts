@@ -6,7 +6,7 @@
 import { create } from 'zustand';
 import type { Lang } from '../i18n';
 import { extendRange, startRange, type Vec3, wrapAngle } from '../quaternion';
-import { type ChapterId, playableAngles } from './chapters';
+import { type ChapterId, playableIn } from './chapters';
 import {
   type AngleId,
   type AppState,
@@ -65,17 +65,6 @@ function changeParams(patch: Partial<AppState>, fromNow = false): boolean {
   if (fromNow) setFromNow(patch);
   else set(patch);
   return true;
-}
-
-/**
- * `playing` without the angles that `chapter` has no control for: what plays can always be
- * paused where it is seen. The same object when nothing is taken out.
- */
-function playableIn(chapter: ChapterId, playing: Choices['playing']): Choices['playing'] {
-  const can = playableAngles(chapter);
-  const phi = playing.phi && can.includes('phi');
-  const theta = playing.theta && can.includes('theta');
-  return phi === playing.phi && theta === playing.theta ? playing : { phi, theta };
 }
 
 /** Fresh traces for the current angles. */
