@@ -9,6 +9,8 @@
 // - everything outside <base>, missing files, and path traversal attempts are 404;
 // - directories serve their index.html; no SPA fallback (unknown paths are real 404s);
 // - `Cache-Control: no-store` and no ETag/Last-Modified, so a rebuilt dist/ is always picked up;
+// - `Access-Control-Allow-Origin: *` on files, as GitHub Pages sends: a page in a sandboxed
+//   iframe has an opaque origin, so its module scripts and their CSS are cross-origin requests;
 // - GET and HEAD only.
 // Also importable: `startServer({ port: 0 })` resolves to { server, url, close } (port 0 = free).
 import { createReadStream } from 'node:fs';
@@ -156,6 +158,7 @@ export async function startServer(options = {}) {
         'Content-Length': info.size,
         'Cache-Control': 'no-store',
         'X-Content-Type-Options': 'nosniff',
+        'Access-Control-Allow-Origin': '*',
       });
       if (req.method === 'HEAD') {
         res.end();

@@ -4,17 +4,32 @@
  * When a new version takes over, `onUpdate` is told, so the page can offer a reload.
  */
 export function registerOffline(onUpdate: () => void): void {
-  if (!import.meta.env.PROD || !('serviceWorker' in navigator)) return;
+  if (!import.meta.env.PROD) return;
+  const workers = serviceWorkers();
+  if (!workers) return;
   // The first worker to take over a page loaded without one is not an update; any later one is
   // (on a first visit, the first worker claims the page, and a deploy after that is news).
-  let controlled = navigator.serviceWorker.controller !== null;
-  navigator.serviceWorker.addEventListener('controllerchange', () => {
+  let controlled = workers.controller !== null;
+  workers.addEventListener('controllerchange', () => {
     if (controlled) onUpdate();
     controlled = true;
   });
   window.addEventListener('load', () => {
-    navigator.serviceWorker.register('./sw.js').catch(() => {
+    workers.register('./sw.js').catch(() => {
       // Offline use is a bonus: without it (private mode, file://) the page still works.
     });
   });
+}
+
+/**
+ * The page's service worker container, or null where there is none. Reading it throws a
+ * SecurityError in an opaque origin (an iframe with `sandbox="allow-scripts"`) and where the
+ * browser blocks storage for the frame.
+ */
+function serviceWorkers(): ServiceWorkerContainer | null {
+  try {
+    return 'serviceWorker' in navigator ? navigator.serviceWorker : null;
+  } catch {
+    return null;
+  }
 }

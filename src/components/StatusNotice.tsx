@@ -1,10 +1,13 @@
 import { usePageStatus } from '../state/status';
 import { useT } from './useT';
 
-/** Says when a new version is ready, and when the 3D picture is being restored. */
+/**
+ * Says when a new version is ready, when the 3D picture is being restored, and (once) when a
+ * choice cannot be remembered here.
+ */
 export function StatusNotice() {
   const t = useT();
-  const { updateReady, contextLost } = usePageStatus();
+  const { updateReady, contextLost, storageBlocked } = usePageStatus();
   return (
     <>
       {updateReady && (
@@ -12,6 +15,14 @@ export function StatusNotice() {
           <span>{t('app.updateReady')}</span>
           <button type="button" onClick={() => window.location.reload()}>
             {t('app.reload')}
+          </button>
+        </div>
+      )}
+      {storageBlocked === 'say' && (
+        <div className="notice" role="status">
+          <span>{t('app.storageBlocked')}</span>
+          <button type="button" onClick={() => usePageStatus.setState({ storageBlocked: 'said' })}>
+            {t('app.dismiss')}
           </button>
         </div>
       )}

@@ -79,6 +79,9 @@ export const commonEn = {
   'app.updateReady': 'A new version of the explorer is ready.',
   'app.reload': 'Reload',
   'app.contextLost': 'The 3D picture was interrupted by the graphics driver; it is being restored.',
+  // Storage that the browser blocks (sandboxed or third-party frames, private mode, a full disk)
+  'app.storageBlocked':
+    'Your language will not be remembered here: this browser does not let the page store anything.',
   'app.loading': 'Loading the chapter…',
   'app.loadError':
     'This chapter could not be loaded ({message}). Check the connection and choose it again.',

@@ -6,9 +6,21 @@ interface PageStatus {
   readonly updateReady: boolean;
   /** The WebGL context was lost and has not come back yet. */
   readonly contextLost: boolean;
+  /**
+   * A choice the page remembers across visits (the language) could not be stored: storage is
+   * blocked (a sandboxed or third-party frame, private mode) or full. Said once, until dismissed.
+   */
+  readonly storageBlocked: 'no' | 'say' | 'said';
 }
 
 export const usePageStatus = create<PageStatus>()(() => ({
   updateReady: false,
   contextLost: false,
+  storageBlocked: 'no',
 }));
+
+/** A remembered choice could not be stored: say so, unless it was said already. */
+export function noteStorageBlocked(): void {
+  if (usePageStatus.getState().storageBlocked === 'no')
+    usePageStatus.setState({ storageBlocked: 'say' });
+}

@@ -6,6 +6,7 @@
  * The language is also remembered across visits.
  */
 import { browserLang, isLang, type Lang } from '../i18n';
+import { noteStorageBlocked } from './status';
 import {
   applyChoices,
   choicesOf,
@@ -45,7 +46,7 @@ function rememberLang(lang: Lang): void {
   try {
     window.localStorage.setItem(LANG_KEY, lang);
   } catch {
-    // Nothing to do: the language then simply is not remembered.
+    noteStorageBlocked(); // the language is used, only not remembered
   }
 }
 
