@@ -71,7 +71,8 @@ test('five prepared states in one iframe on a slide, stepped through with a clic
     'v=1&ch=complex&lang=en&z1=1.5,30&z2=2,45&zoom=3&conj=0',
     'v=1&ch=example&lang=en&ex=meant',
   ];
-  const src = `${baseURL}?${steps[0]}&embed=1&lock=1&seq=${encodeURIComponent(steps.join('|'))}`;
+  // The link's own state is the last step's, as a lecturer's last view would leave it.
+  const src = `${baseURL}?${steps[4]}&embed=1&lock=1&seq=${encodeURIComponent(steps.join('|'))}`;
   await page.route(`${baseURL}deck.html`, (route) =>
     route.fulfill({ contentType: 'text/html', body: hostPage(src) }),
   );
@@ -86,7 +87,9 @@ test('five prepared states in one iframe on a slide, stepped through with a clic
     await expect(title).toHaveText(chapter);
   };
 
-  await next('Left multiplication');
+  // A lecture embed opens on its first step, whatever state its link was made in.
+  await expect(title).toHaveText('Left multiplication');
+  await expect(frame.getByRole('status', { name: 'Step 1 of 5' })).toHaveText('1 / 5');
   const left = await frame.getByTestId('readout-qp').getAttribute('data-quat');
   const [w] = (left ?? '').split(',').map(Number);
   expect(w).toBeCloseTo(0, 6); // cos 10° cos 90° − sin 10° sin 90° (k·i) has no scalar part
@@ -112,8 +115,28 @@ test('five prepared states in one iframe on a slide, stepped through with a clic
     frame.getByRole('radio', { name: 'φ = 35°: the 70° rotation that was meant' }),
   ).toBeChecked();
 
+  // At the last step Page Down is the deck's: the figure stays where it is, never jumps back.
+  await page.keyboard.press('PageDown');
+  await expect(frame.getByRole('status', { name: 'Step 5 of 5' })).toHaveText('5 / 5');
+  await expect(title).toHaveText('Worked example');
+
   // Page Up goes back a state; the slide itself never scrolled under the clicker.
   await page.keyboard.press('PageUp');
   await expect(title).toHaveText('Complex numbers');
   expect(await page.evaluate(() => window.scrollY)).toBe(0);
+});
+
+test('a locked figure-only embed still plays and pauses from its overlay', async ({ page }) => {
+  await page.goto(`./?${STATE}&embed=1&controls=0&lock=1`);
+  await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+  const overlay = page.getByRole('toolbar', { name: 'Play and lecture steps' });
+  await page.locator('canvas').hover();
+  await overlay.getByRole('button', { name: '▶ Play φ' }).click();
+  const pause = overlay.getByRole('button', { name: '❚❚ Pause φ' });
+  await expect(pause).toBeVisible();
+  // The lock freezes the parameters, not the time: φ moves, and the pause writes where it got to.
+  await expect.poll(() => new URL(page.url()).searchParams.get('play')).toBe('phi');
+  await pause.click();
+  await expect.poll(() => new URL(page.url()).searchParams.get('phi')).not.toBe('40');
+  await expect(overlay.getByRole('button', { name: '▶ Play φ' })).toBeVisible();
 });

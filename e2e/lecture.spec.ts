@@ -63,12 +63,13 @@ test('presenter mode steps through the lecture with a clicker, animating to each
   await page.locator('body').press('p');
   const bar = page.getByRole('toolbar', { name: 'Lecture' });
   await expect(bar).toBeVisible();
+  // Presenter mode starts the lecture on its first step: the count and the picture agree.
   for (const [key, step, phi] of [
-    ['PageDown', 1, 10],
+    [null, 1, 10],
     ['PageDown', 2, 80],
     ['PageUp', 1, 10],
   ] as const) {
-    await page.keyboard.press(key);
+    if (key) await page.keyboard.press(key);
     await expect(bar.getByRole('status')).toHaveText(`Step ${step} of 2`);
     const expected = mul(
       fromPolar(vec3(0, 0, 1), degToRad(phi)),

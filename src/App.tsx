@@ -3,6 +3,7 @@ import { registry } from './chapters/registry';
 import { useChapter } from './chapters/useChapter';
 import { ChapterNav } from './components/ChapterNav';
 import { ChapterPager } from './components/ChapterPager';
+import { EmbedOverlay } from './components/EmbedOverlay';
 import { ErrorBoundary } from './components/ErrorBoundary';
 import type { FlatSceneSpec } from './components/flatPicture';
 import { LanguageSwitch } from './components/LanguageSwitch';
@@ -182,6 +183,7 @@ export function App() {
               </ErrorBoundary>
             </div>
           )}
+          <EmbedOverlay mainAngle={chapter?.mainAngle ?? 'phi'} />
         </section>
         {showPanel && (
           <aside className="panel" aria-label={t('app.panel')}>

@@ -11,6 +11,7 @@ import { registry } from './chapters/registry';
 import { loadLanguage } from './i18n';
 import { registerOffline } from './offline';
 import { installDebugHook } from './scene/debugHook';
+import { openLecture } from './state/presenter';
 import { usePageStatus } from './state/status';
 import { useStore } from './state/store';
 import { startUrlSync } from './state/sync';
@@ -18,6 +19,7 @@ import { startUrlSync } from './state/sync';
 // Test and bench builds only (VITE_QG_DEBUG=1): a production build drops this and the module.
 if (import.meta.env.VITE_QG_DEBUG === '1') installDebugHook();
 startUrlSync();
+openLecture();
 // The linked chapter's code starts loading now, while React sets the page up, rather than
 // after its first render. A failure is said by the chapter's own slot (useChapter).
 registry.load(useStore.getState().chapter).catch(() => {});

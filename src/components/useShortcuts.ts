@@ -12,6 +12,7 @@ import {
   stepAngle,
   useStore,
 } from '../state/store';
+import { routeKey, sendToHost } from './hostKeys';
 
 /** Is the key meant for the focused element (typing, a slider, a button, a list)? */
 function ownedByTarget(event: KeyboardEvent): boolean {
@@ -33,14 +34,33 @@ function ownedByTarget(event: KeyboardEvent): boolean {
 
 /**
  * The page's keyboard shortcuts (listed in `shortcuts.ts` and in the overlay opened with `?`).
- * Keys meant for the focused control are left to it; modifiers are left to the browser.
+ * Keys meant for the focused control are left to it; modifiers are left to the browser. In an
+ * embed, a clicker key the figure does not need goes to the host page (./hostKeys.ts).
  */
 export function useShortcuts(openHelp: () => void, mainAngle: 'phi' | 'theta'): void {
   useEffect(() => {
     const onKey = (event: KeyboardEvent) => {
       if (event.ctrlKey || event.metaKey || event.altKey || event.defaultPrevented) return;
-      if (ownedByTarget(event)) return;
       const s = useStore.getState();
+      const route = routeKey(event.key, event.shiftKey, {
+        embed: s.embed,
+        hostKeys: s.hostKeys,
+        locked: s.locked,
+        figureOnly: !s.embedControls,
+        lecture:
+          s.sequence.length > 0
+            ? { length: s.sequence.length, index: usePresenter.getState().index }
+            : null,
+        targetUses: ownedByTarget(event),
+      });
+      if (route.to !== 'page') {
+        event.preventDefault();
+        if (route.to === 'host') sendToHost(route.method, event.key);
+        else if (route.step > 0) nextStep();
+        else previousStep();
+        return;
+      }
+      if (ownedByTarget(event)) return;
       const presenting = usePresenter.getState().active;
       const locked = s.locked;
       const handled = (() => {

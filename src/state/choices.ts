@@ -65,6 +65,8 @@ export interface Choices {
   readonly embedControls: boolean;
   /** The parameters cannot be changed (for a figure on a slide). */
   readonly locked: boolean;
+  /** Every clicker key goes to the host page (`keys=host`), even where the figure could use it. */
+  readonly hostKeys: boolean;
   /** A lecture sequence: states as query strings, stepped through in presenter mode. */
   readonly sequence: readonly string[];
   /** Each chapter's own choices, by chapter id (./slices.ts); a missing slice has its defaults. */
@@ -109,6 +111,7 @@ export function defaultChoices(lang: Lang): Choices {
     embed: false,
     embedControls: true,
     locked: false,
+    hostKeys: false,
     sequence: [],
     slices: {},
   };

@@ -5,6 +5,7 @@
  */
 import { create } from 'zustand';
 import {
+  applyChoices,
   type Choices,
   choicesOf,
   commitPlayhead,
@@ -41,14 +42,17 @@ export function clearSequence(): void {
   usePresenter.setState({ index: -1 });
 }
 
-/** Shows step `index` of the sequence, animating to it. Out-of-range steps do nothing. */
-export function goToStep(index: number): void {
+/**
+ * Shows step `index` of the sequence, animating to it (or at once, with `jump`). Out-of-range
+ * steps do nothing.
+ */
+export function goToStep(index: number, jump = false): void {
   const s = useStore.getState();
   const link = s.sequence[index];
   if (link === undefined) return;
   const { values } = parseUrl(link, DEFAULT_TOGGLES);
   const base = choicesOf(s);
-  animateTo({
+  (jump ? applyChoices : animateTo)({
     ...defaultChoices(s.lang),
     ...values,
     lang: s.lang,
@@ -56,6 +60,7 @@ export function goToStep(index: number): void {
     embed: base.embed,
     embedControls: base.embedControls,
     locked: base.locked,
+    hostKeys: base.hostKeys,
   });
   usePresenter.setState({ index });
 }
@@ -68,9 +73,22 @@ export function previousStep(): void {
   goToStep(Math.max(0, usePresenter.getState().index - 1));
 }
 
-/** Turns presenter mode on or off, with fullscreen when the browser allows it. */
+/**
+ * A lecture embed opens on its first step, whatever state its link was made in, so that the
+ * first forward key goes on to step 2 and never jumps back.
+ */
+export function openLecture(): void {
+  const s = useStore.getState();
+  if (s.embed && s.sequence.length > 0 && usePresenter.getState().index < 0) goToStep(0, true);
+}
+
+/**
+ * Turns presenter mode on or off, with fullscreen when the browser allows it. A lecture not yet
+ * started starts on its first step, so the step shown and the picture agree.
+ */
 export function setPresenting(active: boolean): void {
   usePresenter.setState({ active });
+  if (active && usePresenter.getState().index < 0) goToStep(0);
   const doc = document;
   if (active && !doc.fullscreenElement) doc.documentElement.requestFullscreen?.().catch(() => {});
   if (!active && doc.fullscreenElement) doc.exitFullscreen?.().catch(() => {});

@@ -113,6 +113,7 @@ const READERS: Readonly<Record<string, (raw: string) => Reading<Values>>> = {
   embed: set(readFlag, (embed) => ({ embed })),
   controls: set(readFlag, (embedControls) => ({ embedControls })),
   lock: set(readFlag, (locked) => ({ locked })),
+  keys: (raw) => (raw === 'host' ? ok({ hostKeys: true }) : bad('url.unknownKeys')),
   seq: set(readSequence, (sequence) => ({ sequence })),
   hide: set(readToggles, (hide) => ({ hide })),
   show: set(readToggles, (reveal) => ({ reveal })),
@@ -249,6 +250,7 @@ export function serializeUrl(c: Choices): string {
   if (c.embed) params.set('embed', '1');
   if (c.embed && !c.embedControls) params.set('controls', '0');
   if (c.locked) params.set('lock', '1');
+  if (c.embed && c.hostKeys) params.set('keys', 'host');
   if (c.sequence.length > 0) params.set('seq', c.sequence.join('|'));
   // Objects are written relative to the defaults: hidden ones that are shown by default, and
   // shown ones that are hidden by default.
