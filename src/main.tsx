@@ -11,6 +11,7 @@ import { registry } from './chapters/registry';
 import { loadLanguage } from './i18n';
 import { registerOffline } from './offline';
 import { installDebugHook } from './scene/debugHook';
+import { startHostApi } from './state/hostApi';
 import { openLecture } from './state/presenter';
 import { usePageStatus } from './state/status';
 import { useStore } from './state/store';
@@ -20,6 +21,7 @@ import { startUrlSync } from './state/sync';
 if (import.meta.env.VITE_QG_DEBUG === '1') installDebugHook();
 startUrlSync();
 openLecture();
+startHostApi();
 // The linked chapter's code starts loading now, while React sets the page up, rather than
 // after its first render. A failure is said by the chapter's own slot (useChapter).
 registry.load(useStore.getState().chapter).catch(() => {});
