@@ -60,6 +60,7 @@ export const commonEn = {
   'share.clearSteps': 'Clear the lecture',
   'share.present': 'Presenter mode',
   'present.toolbar': 'Lecture',
+  'embed.toolbar': 'Play and lecture steps',
   'present.previous': 'Previous',
   'present.next': 'Next',
   'present.position': 'Step {step} of {count}',
@@ -79,6 +80,9 @@ export const commonEn = {
   'app.updateReady': 'A new version of the explorer is ready.',
   'app.reload': 'Reload',
   'app.contextLost': 'The 3D picture was interrupted by the graphics driver; it is being restored.',
+  // Storage that the browser blocks (sandboxed or third-party frames, private mode, a full disk)
+  'app.storageBlocked':
+    'Your language will not be remembered here: this browser does not let the page store anything.',
   'app.loading': 'Loading the chapter…',
   'app.loadError':
     'This chapter could not be loaded ({message}). Check the connection and choose it again.',
@@ -101,6 +105,7 @@ export const commonEn = {
   'url.notComplex': 'not a modulus and an angle, such as 1.2,30',
   'url.unknownAngle': 'names an angle other than phi and theta',
   'url.unknownFrame': 'no such frame',
+  'url.unknownKeys': 'the only value is keys=host (every clicker key goes to the slides)',
   'url.badSequence': 'one of its states is not a valid link',
   'url.tooLong': 'value too long',
   'url.notOneOf': 'must be one of: {list}',

@@ -59,6 +59,7 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'share.clearSteps': 'Очистить лекцию',
   'share.present': 'Режим докладчика',
   'present.toolbar': 'Лекция',
+  'embed.toolbar': 'Воспроизведение и шаги лекции',
   'present.previous': 'Назад',
   'present.next': 'Дальше',
   'present.position': 'Шаг {step} из {count}',
@@ -78,6 +79,9 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'app.updateReady': 'Готова новая версия программы.',
   'app.reload': 'Перезагрузить',
   'app.contextLost': 'Графический драйвер прервал трёхмерную картинку; она восстанавливается.',
+  // Хранилище, которое браузер не даёт (песочница, сторонний фрейм, приватный режим, полный диск)
+  'app.storageBlocked':
+    'Здесь выбранный язык не запомнится: браузер не разрешает странице ничего сохранять.',
   'app.loading': 'Глава загружается…',
   'app.loadError':
     'Эту главу не удалось загрузить ({message}). Проверьте соединение и выберите её снова.',
@@ -100,6 +104,7 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'url.notComplex': 'не модуль и угол, например 1.2,30',
   'url.unknownAngle': 'называет угол, отличный от phi и theta',
   'url.unknownFrame': 'нет такой системы координат',
+  'url.unknownKeys': 'допустимо только keys=host (все клавиши пульта уходят слайдам)',
   'url.badSequence': 'одно из его состояний — неправильная ссылка',
   'url.tooLong': 'слишком длинное значение',
   'url.notOneOf': 'должно быть одним из: {list}',
