@@ -1,7 +1,7 @@
-import { type FormEvent, useId, useState } from 'react';
-import { radToDeg } from '../quaternion';
+import { useId } from 'react';
 import { parseDegrees } from '../state/inputs';
-import { formatDegrees, formatNumber } from './format';
+import { angleDegrees, formatAngle, formatDegrees, formatNumber, shownAngle } from './format';
+import { useDraft } from './useDraft';
 import { useT } from './useT';
 
 interface AngleSliderProps {
@@ -17,27 +17,15 @@ interface AngleSliderProps {
 
 /**
  * A controlled angle control: a slider from −180° to 180° (arrow keys step 1°, Page keys a tenth of the range, 36°)
- * and a box to type a value. Typed text that is not an angle shows why and changes nothing.
+ * and a box to type a value of any size, reduced exactly (parseDegrees). Typed text that is not
+ * an angle shows why and changes nothing; the box and its message follow the slider.
  */
 export function AngleSlider({ value, onChange, label, symbol, color }: AngleSliderProps) {
   const t = useT();
   const id = useId();
-  const [draft, setDraft] = useState<string | null>(null);
-  const [error, setError] = useState<string | null>(null);
-  const degrees = radToDeg(value);
-
-  const submit = (event: FormEvent) => {
-    event.preventDefault();
-    if (draft === null) return;
-    const parsed = parseDegrees(draft);
-    if (parsed.ok) {
-      setError(null);
-      setDraft(null);
-      onChange(parsed.value);
-    } else {
-      setError(t(parsed.error, parsed.vars));
-    }
-  };
+  const draft = useDraft(value, parseDegrees, onChange);
+  // Rounded as shown, and a half turn always at +180 (the link's wrap is (−180, 180]).
+  const degrees = angleDegrees(value, 1);
 
   return (
     <div className="angle-control">
@@ -52,30 +40,31 @@ export function AngleSlider({ value, onChange, label, symbol, color }: AngleSlid
           min={-180}
           max={180}
           step={1}
-          value={Math.round(degrees * 10) / 10}
-          aria-valuetext={formatDegrees(value)}
+          value={degrees}
+          aria-valuetext={formatAngle(value)}
           onChange={(e) => onChange((Number(e.currentTarget.value) * Math.PI) / 180)}
         />
-        <form onSubmit={submit} className="angle-form">
+        <form onSubmit={draft.submit} className="angle-form">
           <input
+            ref={draft.inputRef}
             className="number-input"
             inputMode="decimal"
             aria-label={t('control.angleInput', { name: symbol })}
-            aria-invalid={error !== null}
-            aria-describedby={error ? `${id}-error` : undefined}
-            value={draft ?? formatNumber(degrees, 1).replace('\u2212', '-')}
-            onChange={(e) => setDraft(e.currentTarget.value)}
-            onBlur={submit}
+            aria-invalid={draft.error !== null}
+            aria-describedby={draft.error ? `${id}-error` : undefined}
+            value={draft.text ?? formatNumber(degrees, 1).replace('\u2212', '-')}
+            onChange={(e) => draft.edit(e.currentTarget.value)}
+            onBlur={() => draft.submit()}
           />
           <span aria-hidden="true">°</span>
         </form>
       </div>
       <div className="hint">
-        {t('control.rotationNote', { name: symbol, value: formatDegrees(2 * value) })}
+        {t('control.rotationNote', { name: symbol, value: formatDegrees(2 * shownAngle(value)) })}
       </div>
-      {error && (
+      {draft.error && (
         <div id={`${id}-error`} role="alert" className="input-error">
-          {error}
+          {t(draft.error.key, draft.error.vars)}
         </div>
       )}
     </div>

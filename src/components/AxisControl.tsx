@@ -1,7 +1,8 @@
-import { type FormEvent, useId, useState } from 'react';
+import { useId } from 'react';
 import { axisFromSpherical, radToDeg, sphericalFromAxis, type Vec3 } from '../quaternion';
 import { parseAxis } from '../state/inputs';
 import { formatNumber } from './format';
+import { useDraft } from './useDraft';
 import { useT } from './useT';
 import './AxisControl.css';
 
@@ -19,28 +20,15 @@ function plain(v: Vec3): string {
 }
 
 /**
- * An axis set three ways: azimuth and elevation sliders, or typed "x y z". A zero or
- * malformed axis is refused with a message, and the axis stays as it was.
+ * An axis set three ways: azimuth and elevation sliders, or typed "x y z", applied with Enter,
+ * the button or on leaving the box. A zero or malformed axis is refused with a message, and
+ * the axis stays as it was. The box and its message follow the sliders.
  */
 export function AxisControl({ value, onChange, name, color }: AxisControlProps) {
   const t = useT();
   const id = useId();
   const { azimuth, elevation } = sphericalFromAxis(value);
-  const [draft, setDraft] = useState<string | null>(null);
-  const [error, setError] = useState<string | null>(null);
-
-  const submit = (event: FormEvent) => {
-    event.preventDefault();
-    if (draft === null) return;
-    const parsed = parseAxis(draft);
-    if (parsed.ok) {
-      setError(null);
-      setDraft(null);
-      onChange(parsed.value);
-    } else {
-      setError(t(parsed.error, parsed.vars));
-    }
-  };
+  const draft = useDraft(value, parseAxis, onChange);
 
   return (
     <fieldset className="axis-control">
@@ -78,21 +66,23 @@ export function AxisControl({ value, onChange, name, color }: AxisControlProps) 
           }
         />
       </label>
-      <form className="axis-form" onSubmit={submit}>
+      <form className="axis-form" onSubmit={draft.submit}>
         <input
+          ref={draft.inputRef}
           id={`${id}-xyz`}
           className="number-input wide"
           aria-label={t('control.axisTyped', { name })}
-          aria-invalid={error !== null}
-          aria-describedby={error ? `${id}-error` : undefined}
-          value={draft ?? plain(value)}
-          onChange={(e) => setDraft(e.currentTarget.value)}
+          aria-invalid={draft.error !== null}
+          aria-describedby={draft.error ? `${id}-error` : undefined}
+          value={draft.text ?? plain(value)}
+          onChange={(e) => draft.edit(e.currentTarget.value)}
+          onBlur={() => draft.submit()}
         />
         <button type="submit">{t('control.apply')}</button>
       </form>
-      {error && (
+      {draft.error && (
         <div id={`${id}-error`} role="alert" className="input-error">
-          {error}
+          {t(draft.error.key, draft.error.vars)}
         </div>
       )}
     </fieldset>

@@ -1,6 +1,7 @@
-import { type FormEvent, useId, useState } from 'react';
-import { parseNumber } from '../state/inputs';
+import { useId } from 'react';
+import { type Parsed, parseNumber } from '../state/inputs';
 import { formatNumber } from './format';
+import { useDraft } from './useDraft';
 import { useT } from './useT';
 
 interface NumberSliderProps {
@@ -17,32 +18,22 @@ interface NumberSliderProps {
   readonly unit?: string;
   readonly color?: string;
   readonly onChange: (value: number) => void;
+  /** How typed text is read (default parseNumber); an angle passes parseDegreesText. */
+  readonly parse?: (text: string) => Parsed<number>;
 }
 
 /**
- * A controlled number: a slider and a box to type into. Typed values are clamped to
- * [min, max]; text that is not a number shows why and changes nothing.
+ * A controlled number: a slider and a box to type into. Typed values are read by `parse` and
+ * clamped to [min, max]; text that is not a number shows why and changes nothing. The box and
+ * its message follow the slider.
  */
 export function NumberSlider(props: NumberSliderProps) {
   const { label, inputLabel, value, min, max, step, digits, unit = '', color, onChange } = props;
+  const parse = props.parse ?? parseNumber;
   const t = useT();
   const id = useId();
-  const [draft, setDraft] = useState<string | null>(null);
-  const [error, setError] = useState<string | null>(null);
   const clamp = (v: number) => Math.min(max, Math.max(min, v));
-
-  const submit = (event: FormEvent) => {
-    event.preventDefault();
-    if (draft === null) return;
-    const parsed = parseNumber(draft);
-    if (parsed.ok) {
-      setError(null);
-      setDraft(null);
-      onChange(clamp(parsed.value));
-    } else {
-      setError(t(parsed.error, parsed.vars));
-    }
-  };
+  const draft = useDraft(value, parse, (v: number) => onChange(clamp(v)));
 
   return (
     <div className="complex-number-slider">
@@ -61,23 +52,24 @@ export function NumberSlider(props: NumberSliderProps) {
           aria-valuetext={`${formatNumber(value, digits)}${unit}`}
           onChange={(e) => onChange(Number(e.currentTarget.value))}
         />
-        <form onSubmit={submit} className="angle-form">
+        <form onSubmit={draft.submit} className="angle-form">
           <input
+            ref={draft.inputRef}
             className="number-input"
             inputMode="decimal"
             aria-label={inputLabel}
-            aria-invalid={error !== null}
-            aria-describedby={error ? `${id}-error` : undefined}
-            value={draft ?? formatNumber(value, digits).replace('\u2212', '-')}
-            onChange={(e) => setDraft(e.currentTarget.value)}
-            onBlur={submit}
+            aria-invalid={draft.error !== null}
+            aria-describedby={draft.error ? `${id}-error` : undefined}
+            value={draft.text ?? formatNumber(value, digits).replace('\u2212', '-')}
+            onChange={(e) => draft.edit(e.currentTarget.value)}
+            onBlur={() => draft.submit()}
           />
           {unit && <span aria-hidden="true">{unit}</span>}
         </form>
       </div>
-      {error && (
+      {draft.error && (
         <div id={`${id}-error`} role="alert" className="input-error">
-          {error}
+          {t(draft.error.key, draft.error.vars)}
         </div>
       )}
     </div>

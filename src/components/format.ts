@@ -1,5 +1,5 @@
 /** How numbers are written for people: a true minus sign, fixed decimals, never "−0" or NaN. */
-import type { Quat } from '../quaternion';
+import { type Quat, radToDeg, wrapAngle } from '../quaternion';
 
 const MINUS = '\u2212';
 
@@ -11,9 +11,33 @@ export function formatNumber(value: number, digits = 4): string {
   return value < 0 && !isZero ? `${MINUS}${fixed}` : fixed;
 }
 
-/** An angle in radians, shown in degrees. */
+/** An angle in radians, shown in degrees as it is (2φ may be 360°). */
 export function formatDegrees(rad: number, digits = 1): string {
   return `${formatNumber((rad * 180) / Math.PI, digits)}°`;
+}
+
+/**
+ * A wrapped angle (φ, θ, an argument) as it is shown: `rad` wrapped into (−π, π], and moved to
+ * just above +π when it rounds to −180 at `digits` decimals, since the link's wrap is
+ * (−180°, 180°] and a reopened link must show the same. Twice it is the 2φ shown beside φ.
+ * A non-finite angle is returned as it is.
+ */
+export function shownAngle(rad: number, digits = 1): number {
+  if (!Number.isFinite(rad)) return rad;
+  const wrapped = wrapAngle(rad);
+  return Number(radToDeg(wrapped).toFixed(digits)) === -180 ? wrapped + 2 * Math.PI : wrapped;
+}
+
+/** A wrapped angle in degrees rounded to `digits`, in (−180, 180] (shownAngle); never −0. */
+export function angleDegrees(rad: number, digits = 1): number {
+  const rounded = Number(radToDeg(shownAngle(rad, digits)).toFixed(digits));
+  return rounded === 0 ? 0 : rounded;
+}
+
+/** A wrapped angle (φ, θ, an argument) in radians, shown in degrees in (−180°, 180°]. */
+export function formatAngle(rad: number, digits = 1): string {
+  if (!Number.isFinite(rad)) return '—';
+  return formatDegrees(shownAngle(rad, digits), digits);
 }
 
 /** q written w-first, as a person reads it: "0.7660 + 0.1234i − 0.5000j + 0.0000k". */

@@ -1,6 +1,6 @@
 /** Building TeX for live formulas: numbers substituted and coloured by the object they belong to. */
 import type { Quat, Vec3 } from '../quaternion';
-import { formatNumber } from './format';
+import { formatNumber, shownAngle } from './format';
 
 /** A number in TeX, 4 decimals by default, with a proper minus. */
 export function texNumber(value: number, digits = 4): string {
@@ -30,4 +30,9 @@ export function texVec(v: Vec3, digits = 3): string {
 /** An angle in degrees as TeX. */
 export function texDegrees(rad: number, digits = 1): string {
   return `${texNumber((rad * 180) / Math.PI, digits)}^\\circ`;
+}
+
+/** A wrapped angle (φ, θ, an argument) in degrees as TeX, in (−180°, 180°] as shown (shownAngle). */
+export function texAngle(rad: number, digits = 1): string {
+  return texDegrees(shownAngle(rad, digits), digits);
 }

@@ -87,7 +87,7 @@ export const commonEn = {
   'url.unknownVersion': 'unknown version of the link format',
   'url.unknownChapter': 'no such chapter',
   'url.unknownLanguage': 'no such language',
-  'url.notDegrees': 'not a finite number of degrees',
+  'url.notDegrees': 'not a number of degrees',
   'url.zeroAxis': 'the zero axis has no direction',
   'url.notAxis': 'not three finite numbers',
   'url.notNumber': 'not a number',
@@ -154,6 +154,9 @@ export const commonEn = {
   'error.axisFormat': 'Type three numbers separated by spaces or commas, such as 1 2 3.',
   'error.axisZero': 'The axis (0, 0, 0) has no direction. At least one component must be non-zero.',
   'error.axisNotFinite': 'Every component of the axis must be a finite number.',
+  // Angles of any size (README, "Controls"), and a lecture's limit.
+  'error.angleTooLong':
+    '“{value}” is longer than {max} characters. An angle of any size is read: write a long one in exponent notation, such as 1e20.',
 
   'readout.q': 'q = cos φ + n sin φ',
   'readout.p': 'p = cos θ + m sin θ',

@@ -86,7 +86,7 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'url.unknownVersion': 'неизвестная версия формата ссылки',
   'url.unknownChapter': 'нет такой главы',
   'url.unknownLanguage': 'нет такого языка',
-  'url.notDegrees': 'не конечное число градусов',
+  'url.notDegrees': 'не число градусов',
   'url.zeroAxis': 'у нулевой оси нет направления',
   'url.notAxis': 'не три конечных числа',
   'url.notNumber': 'не число',
@@ -155,6 +155,9 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'error.axisZero':
     'У оси (0, 0, 0) нет направления. Хотя бы одна компонента должна быть ненулевой.',
   'error.axisNotFinite': 'Каждая компонента оси должна быть конечным числом.',
+  // Angles of any size (README, "Controls"), and a lecture's limit.
+  'error.angleTooLong':
+    '«{value}» длиннее {max} символов. Угол может быть любой величины: длинное число запишите в экспоненциальной форме, например 1e20.',
 
   'readout.q': 'q = cos φ + n sin φ',
   'readout.p': 'p = cos θ + m sin θ',

@@ -22,13 +22,20 @@ export function quoteInput(text: string): string {
   return flat.length > 24 ? `${flat.slice(0, 24)}…` : flat;
 }
 
-/** A finite number written in plain decimal or exponent notation (a Unicode minus is accepted). */
-export function parseNumber(text: string): Parsed<number> {
-  const trimmed = text
+/** Plain decimal or exponent notation, after a Unicode minus and a decimal comma are replaced. */
+const NUMBER_PATTERN = /^([+-]?)(\d+\.?\d*|\.\d+)(?:e([+-]?\d+))?$/i;
+
+function normalise(text: string): string {
+  return text
     .trim()
     .replace(/\u2212/g, '-')
     .replace(',', '.');
-  if (!/^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(trimmed)) {
+}
+
+/** A finite number written in plain decimal or exponent notation (a Unicode minus is accepted). */
+export function parseNumber(text: string): Parsed<number> {
+  const trimmed = normalise(text);
+  if (!NUMBER_PATTERN.test(trimmed)) {
     return { ok: false, error: 'error.notNumber', vars: { value: quoteInput(text) } };
   }
   const value = trimmed.length > MAX_NUMBER_TEXT ? Number.POSITIVE_INFINITY : Number(trimmed);
@@ -37,11 +44,62 @@ export function parseNumber(text: string): Parsed<number> {
   return { ok: true, value: Object.is(value, -0) ? 0 : value };
 }
 
-/** An angle typed in degrees, returned in radians wrapped into (−π, π]. */
+/** b^e mod m for e ≥ 0. */
+function powMod(base: bigint, exponent: bigint, modulus: bigint): bigint {
+  let result = 1n % modulus;
+  let b = base % modulus;
+  let e = exponent;
+  while (e > 0n) {
+    if (e & 1n) result = (result * b) % modulus;
+    b = (b * b) % modulus;
+    e >>= 1n;
+  }
+  return result;
+}
+
+/**
+ * An angle typed in degrees, reduced into (−180, 180] exactly: the residue of the decimal as
+ * typed, not of its nearest double, so 1e20 is −80 and 12345678901234567891 is 91. Any size
+ * is read (1e309 too); only text longer than 64 characters is refused, as no one means it.
+ * The one rounding is the last step, from the exact residue to the nearest double.
+ */
+export function parseDegreesText(text: string): Parsed<number> {
+  const trimmed = normalise(text);
+  const match = NUMBER_PATTERN.exec(trimmed);
+  if (!match) return { ok: false, error: 'error.notNumber', vars: { value: quoteInput(text) } };
+  if (trimmed.length > MAX_NUMBER_TEXT)
+    return {
+      ok: false,
+      error: 'error.angleTooLong',
+      vars: { value: quoteInput(text), max: String(MAX_NUMBER_TEXT) },
+    };
+  const [, sign = '', body = '', exponentText = '0'] = match;
+  const plain = Number(trimmed);
+  // Up to 180 in size nothing needs reducing, and Number() rounds the typed decimal correctly.
+  if (Math.abs(plain) < 180) return { ok: true, value: plain === 0 ? 0 : plain };
+  const [whole = '', fraction = ''] = body.split('.');
+  const digits = BigInt(`${whole}${fraction}` || '0');
+  // The value is digits · 10^−scale; at |value| ≥ 180 the scale is below the number of digits.
+  const scale = BigInt(fraction.length) - BigInt(exponentText);
+  const s = scale > 0n ? Number(scale) : 0;
+  const unit = 10n ** BigInt(s);
+  const turn = 360n * unit;
+  // The residue in [0, 360), scaled by 10^s: exact integer arithmetic.
+  let residue = scale > 0n ? digits % turn : (digits * powMod(10n, -scale, turn)) % turn;
+  if (sign === '-' && residue !== 0n) residue = turn - residue;
+  if (residue > 180n * unit) residue -= turn;
+  const magnitude = (residue < 0n ? -residue : residue).toString().padStart(s + 1, '0');
+  const decimal = s > 0 ? `${magnitude.slice(0, -s)}.${magnitude.slice(-s)}` : magnitude;
+  const value = Number(`${residue < 0n ? '-' : ''}${decimal}`);
+  // A residue just above −180 can round to the double −180, which is the same angle as 180.
+  return { ok: true, value: value === -180 ? 180 : value === 0 ? 0 : value };
+}
+
+/** An angle typed in degrees, returned in radians in (−π, π], reduced exactly (parseDegreesText). */
 export function parseDegrees(text: string): Parsed<number> {
-  const parsed = parseNumber(text);
-  if (!parsed.ok) return parsed;
-  return { ok: true, value: wrapAngle(degToRad(parsed.value)) };
+  const parsed = parseDegreesText(text);
+  // wrapAngle only guards against degToRad rounding a residue just above −180 onto −π.
+  return parsed.ok ? { ok: true, value: wrapAngle(degToRad(parsed.value)) } : parsed;
 }
 
 /** An axis typed as "x y z" (spaces, commas or semicolons between). Must be finite and non-zero. */

@@ -3,8 +3,8 @@
  * out of range is refused with the reason a person reads in the notice, never guessed at.
  */
 import type { MessageKey } from '../i18n';
-import { degToRad, type Vec3, wrapAngle } from '../quaternion';
-import { parseAxis, parseNumber } from './inputs';
+import { radToDeg, type Vec3, wrapDegrees } from '../quaternion';
+import { parseAxis, parseDegrees, parseNumber } from './inputs';
 
 export type Reading<T> =
   | { readonly ok: true; readonly value: T }
@@ -29,11 +29,11 @@ export function isOneOf<T extends string>(list: readonly T[], raw: string): raw 
   return (list as readonly string[]).includes(raw);
 }
 
-/** An angle in degrees, as radians wrapped into (−π, π]. */
+/** An angle in degrees of any size, reduced exactly (parseDegrees), as radians in (−π, π]. */
 export function readAngle(raw: string): Reading<number> {
-  const parsed = parseNumber(raw);
-  if (!parsed.ok || !Number.isFinite(degToRad(parsed.value))) return bad('url.notDegrees');
-  return ok(wrapAngle(degToRad(parsed.value)));
+  const parsed = parseDegrees(raw);
+  if (parsed.ok) return ok(parsed.value);
+  return bad(parsed.error === 'error.angleTooLong' ? 'url.tooLong' : 'url.notDegrees');
 }
 
 /** An axis "x,y,z", normalised; a zero vector is refused. */
@@ -72,6 +72,15 @@ export function readRange(raw: string, min: number, max: number): Reading<number
 export function formatNumber(value: number, digits: number): string {
   const fixed = value.toFixed(digits).replace(/\.?0+$/, '');
   return fixed === '-0' ? '0' : fixed;
+}
+
+/**
+ * An angle in radians written in degrees with at most `digits` decimals, in (−180, 180]: a
+ * value that rounds to −180 is written 180, so a link reads back exactly what was shown.
+ */
+export function formatAngle(rad: number, digits: number): string {
+  const text = formatNumber(wrapDegrees(radToDeg(rad)), digits);
+  return text === '-180' ? '180' : text;
 }
 
 export function formatAxis(v: Vec3): string {

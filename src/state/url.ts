@@ -11,6 +11,7 @@ import { MAX_SPEED, MIN_SPEED } from './defaults';
 import { parseNumber } from './inputs';
 import {
   bad,
+  formatAngle,
   formatAxis,
   formatNumber,
   isOneOf,
@@ -230,9 +231,9 @@ export function serializeUrl(c: Choices): string {
   params.set('v', URL_VERSION);
   params.set('ch', c.chapter);
   params.set('lang', c.lang);
-  params.set('phi', formatNumber(radToDeg(c.phi), 4));
+  params.set('phi', formatAngle(c.phi, 4));
   params.set('n', formatAxis(c.n));
-  params.set('theta', formatNumber(radToDeg(c.theta), 4));
+  params.set('theta', formatAngle(c.theta, 4));
   params.set('m', formatAxis(c.m));
   params.set('speed', formatNumber(radToDeg(c.speed), 3));
   const playing = ANGLE_IDS.filter((id: AngleId) => c.playing[id]);

@@ -1,5 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { formatDegrees, formatNumber, formatQuat } from '../../src/components/format';
+import {
+  angleDegrees,
+  formatAngle,
+  formatDegrees,
+  formatNumber,
+  formatQuat,
+} from '../../src/components/format';
 import { quat } from '../../src/quaternion';
 
 describe('format', () => {
@@ -17,5 +23,19 @@ describe('format', () => {
   });
   it('writes degrees from radians', () => {
     expect(formatDegrees(Math.PI / 2)).toBe('90.0°');
+  });
+});
+
+describe('formatAngle: a wrapped angle in (−180°, 180°]', () => {
+  it('shows a half turn as 180.0°, also just above −π and at −π', () => {
+    expect(formatAngle(Math.PI)).toBe('180.0°');
+    expect(formatAngle(-Math.PI)).toBe('180.0°');
+    expect(formatAngle(-Math.PI + 1e-9)).toBe('180.0°');
+    expect(angleDegrees(-Math.PI + 1e-9)).toBe(180);
+  });
+  it('keeps other angles and their sign', () => {
+    expect(formatAngle(-Math.PI / 2)).toBe('\u221290.0°');
+    expect(angleDegrees(-Math.PI + 0.01)).toBe(-179.4);
+    expect(formatAngle(Number.NaN)).toBe('—');
   });
 });

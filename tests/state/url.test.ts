@@ -214,3 +214,56 @@ describe('serializeUrl', () => {
     expect(text).toMatch(/^v=1&ch=left&lang=en&phi=70&n=0,0,1&/);
   });
 });
+
+describe('angles in a link: any size, reduced exactly, and 180 never written as −180', () => {
+  it('reads huge angles as their true residue', () => {
+    expect(parseUrl('phi=1e20', DEFAULT_TOGGLES).values.phi).toBe(degToRad(-80));
+    expect(parseUrl('theta=360e12', DEFAULT_TOGGLES).values.theta).toBe(0);
+    expect(parseUrl('phi=1e300', DEFAULT_TOGGLES).values.phi).toBe(degToRad(-80));
+    const complex = parseUrl('ch=complex&z1=1,1e20', DEFAULT_TOGGLES).values.slices?.complex as {
+      z1: { re: number; im: number };
+    };
+    expect(Math.atan2(complex.z1.im, complex.z1.re)).toBeCloseTo(degToRad(-80), 14);
+  });
+
+  it('reads a lecture state’s huge angle the same way', () => {
+    const { values, issues } = parseUrl(
+      `seq=${encodeURIComponent('phi=1e20|phi=20')}`,
+      DEFAULT_TOGGLES,
+    );
+    expect(issues).toEqual([]);
+    expect(values.sequence?.[0]).toBe('phi=1e20');
+    const state = parseUrl(values.sequence?.[0] ?? '', DEFAULT_TOGGLES);
+    expect(state.values.phi).toBe(degToRad(-80));
+  });
+
+  it('writes a half turn as 180, also when it is stored just above −π', () => {
+    for (const phi of [Math.PI, -Math.PI + 1e-12]) {
+      const text = serializeUrl({ ...base, phi, theta: phi });
+      expect(text).toContain('phi=180&');
+      expect(text).toContain('theta=180&');
+      expect(parseUrl(text, DEFAULT_TOGGLES).values.phi).toBe(Math.PI);
+    }
+  });
+
+  it('writes z = −1 (also with a negative zero or tiny negative imaginary part) at 180', () => {
+    for (const z of [
+      { re: -1, im: -0 },
+      { re: -1, im: -1e-17 },
+    ]) {
+      const text = serializeUrl({
+        ...base,
+        chapter: 'complex',
+        slices: { complex: { ...complexDefaults, z1: z } },
+      });
+      expect(text).toContain('z1=1,180&');
+    }
+  });
+
+  it('keeps the typed angle of a zero modulus', () => {
+    const { values, issues } = parseUrl('ch=complex&z1=0,45', DEFAULT_TOGGLES);
+    expect(issues).toEqual([]);
+    const text = serializeUrl({ ...base, ...values });
+    expect(text).toContain('z1=0,45&');
+  });
+});

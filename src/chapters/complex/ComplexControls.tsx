@@ -1,36 +1,20 @@
-import { useEffect } from 'react';
+import { angleDegrees } from '../../components/format';
 import { NumberSlider } from '../../components/NumberSlider';
 import { useT } from '../../components/useT';
-import {
-  absComplex,
-  argComplex,
-  complex,
-  degToRad,
-  fromPolarComplex,
-  radToDeg,
-} from '../../quaternion';
+import { absComplex, complex, degToRad, fromPolarComplex } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
+import { parseDegreesText } from '../../state/inputs';
 import { resetChoices } from '../../state/store';
-import { useKeptAngle } from './model';
-import { complexState, MAX_MODULUS, setComplex, setComplexView } from './state';
+import { complexState, MAX_MODULUS, setComplex, setComplexAngle, setComplexView } from './state';
 
 type Which = 'z1' | 'z2';
 
-function keepAngle(which: Which, angle: number) {
-  if (useKeptAngle.getState()[which] !== angle) useKeptAngle.setState({ [which]: angle });
-}
-
-/** r and φ of one factor. At r = 0 the factor has no angle; the slider keeps the last one. */
+/** r and φ of one factor. At r = 0 the factor has no angle; the slice keeps the last one. */
 function FactorControls({ which, name, color }: { which: Which; name: string; color: string }) {
   const t = useT();
   const z = complexState.use((s) => s[which]);
-  const kept = useKeptAngle((s) => s[which]);
+  const angle = complexState.use((s) => s[`${which}Angle`]);
   const r = absComplex(z);
-  const phi = argComplex(z);
-  const angle = r > 0 ? phi : kept;
-  useEffect(() => {
-    if (r > 0) keepAngle(which, phi);
-  }, [which, r, phi]);
   return (
     <fieldset className="complex-factor">
       <legend className="control-label">
@@ -50,16 +34,14 @@ function FactorControls({ which, name, color }: { which: Which; name: string; co
       <NumberSlider
         label={t('complex.angle', { name })}
         inputLabel={t('complex.angleInput', { name })}
-        value={radToDeg(angle)}
+        value={angleDegrees(angle, 1)}
         min={-180}
         max={180}
         step={1}
         digits={1}
         unit="°"
-        onChange={(deg) => {
-          keepAngle(which, degToRad(deg));
-          if (r > 0) setComplex(which, fromPolarComplex(r, degToRad(deg)));
-        }}
+        parse={parseDegreesText}
+        onChange={(deg) => setComplexAngle(which, degToRad(deg))}
       />
     </fieldset>
   );

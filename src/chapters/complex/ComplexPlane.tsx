@@ -1,5 +1,5 @@
 import { useCallback, useId, useLayoutEffect, useRef, useState } from 'react';
-import { formatDegrees, formatNumber } from '../../components/format';
+import { formatAngle, formatNumber } from '../../components/format';
 import { useT } from '../../components/useT';
 import type { Complex } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
@@ -100,7 +100,7 @@ export function ComplexPlane() {
                     name: p.name,
                     value: formatComplex(p.z, 2),
                     r: formatNumber(p.r, 2),
-                    phi: formatDegrees(p.phi),
+                    phi: formatAngle(p.phi),
                   })}
                   modulus={p.r}
                   maxModulus={MAX_MODULUS}

@@ -1,6 +1,6 @@
 import { Formula } from '../../components/Formula';
-import { formatDegrees, formatNumber } from '../../components/format';
-import { texColor, texDegrees, texNumber } from '../../components/tex';
+import { formatAngle, formatDegrees, formatNumber } from '../../components/format';
+import { texAngle, texColor, texNumber } from '../../components/tex';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
 import { formatComplex, texComplex } from './formulas';
@@ -33,7 +33,7 @@ function ComplexItem(props: {
       <dd className="mono">
         {formatComplex(z)}{' '}
         <span className="complex-polar">
-          (r = {formatNumber(r)}, φ = {formatDegrees(phi)})
+          (r = {formatNumber(r)}, φ = {formatAngle(phi)})
         </span>
       </dd>
     </div>
@@ -48,7 +48,7 @@ export function ComplexReadouts() {
   const c = complexPicture(z1, z2);
   const zero = c.r1 === 0 || c.r2 === 0;
   const wrapped = Math.abs(c.phiSum - c.phiProduct) > 1e-9 && !zero;
-  const polar = (r: number, phi: number) => `${texNumber(r, 2)},\\ ${texDegrees(phi)}`;
+  const polar = (r: number, phi: number) => `${texNumber(r, 2)},\\ ${texAngle(phi)}`;
   return (
     <>
       <dl className="readouts">
@@ -73,7 +73,7 @@ export function ComplexReadouts() {
         <p className="hint">
           {t('complex.wrapped', {
             sum: formatDegrees(c.phiSum),
-            wrapped: formatDegrees(c.phiProduct),
+            wrapped: formatAngle(c.phiProduct),
           })}
         </p>
       )}
@@ -91,7 +91,7 @@ export function ComplexReadouts() {
         <Formula
           display
           cite="2.12"
-          tex={`\\begin{aligned}${R('z_1 z_2')} &= x + iy = r\\cos\\varphi + i\\,r \\sin\\varphi\\\\ &= ${R(texComplex(c.product))} = ${R(texNumber(c.rProduct, 2))}\\,e^{i\\,${R(texDegrees(c.phiProduct))}}\\end{aligned}`}
+          tex={`\\begin{aligned}${R('z_1 z_2')} &= x + iy = r\\cos\\varphi + i\\,r \\sin\\varphi\\\\ &= ${R(texComplex(c.product))} = ${R(texNumber(c.rProduct, 2))}\\,e^{i\\,${R(texAngle(c.phiProduct))}}\\end{aligned}`}
         />
         <Formula
           display
@@ -101,7 +101,7 @@ export function ComplexReadouts() {
         <Formula
           display
           cite="2.13"
-          tex={`\\begin{aligned}e^{i\\varphi_1} &= \\cos\\varphi_1 + i\\sin\\varphi_1\\\\ e^{i\\,${G(texDegrees(c.phi1))}} &= ${G(texComplex(c.euler1))}\\end{aligned}`}
+          tex={`\\begin{aligned}e^{i\\varphi_1} &= \\cos\\varphi_1 + i\\sin\\varphi_1\\\\ e^{i\\,${G(texAngle(c.phi1))}} &= ${G(texComplex(c.euler1))}\\end{aligned}`}
         />
       </div>
     </>

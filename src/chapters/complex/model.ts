@@ -2,7 +2,6 @@
  * The complex-numbers chapter's numbers, from the core. Its choices (the factors, the zoom,
  * the helpers drawn) live in the main store so that the link carries them.
  */
-import { create } from 'zustand';
 import {
   absComplex,
   argComplex,
@@ -15,15 +14,6 @@ import {
 import { MAX_MODULUS } from './state';
 
 export { COMPLEX_EXTENTS as EXTENTS } from './state';
-
-/**
- * The angle each factor keeps while its modulus is 0 (z = 0 has no angle, but its slider
- * should not jump). Not a choice: a link with r = 0 starts from angle 0.
- */
-export const useKeptAngle = create<{ readonly z1: number; readonly z2: number }>()(() => ({
-  z1: 0,
-  z2: 0,
-}));
 
 /** z with its modulus clamped into [0, MAX_MODULUS], direction kept. */
 export function clampModulus(z: Complex): Complex {

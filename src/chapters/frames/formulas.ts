@@ -1,5 +1,5 @@
 /** The live TeX of the special-frames chapter: numbers from the core, coloured by their owner. */
-import { texColor, texDegrees, texNumber, texQuat } from '../../components/tex';
+import { texAngle, texColor, texDegrees, texNumber, texQuat } from '../../components/tex';
 import type { Quat, SpecialForm, SpecialFrame } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { TURN_COLOR } from './model';
@@ -22,7 +22,7 @@ export function texQForm(phi: number, q: Quat): string {
   const sign = q.z < 0 && Number(texNumber(-q.z)) !== 0 ? '-' : '+';
   return (
     `\\begin{aligned} q' &= e^{k\\varphi} = \\cos\\varphi + k\\sin\\varphi \\\\ ` +
-    `&= e^{k\\,${g(texDegrees(phi))}} = ${g(texNumber(q.w))} ${sign} ${g(texNumber(Math.abs(q.z)))}\\,k \\end{aligned}`
+    `&= e^{k\\,${g(texAngle(phi))}} = ${g(texNumber(q.w))} ${sign} ${g(texNumber(Math.abs(q.z)))}\\,k \\end{aligned}`
   );
 }
 
@@ -49,8 +49,8 @@ export function texProductForm(phi: number, form: SpecialForm): string {
   const b = (body: string) => texColor(PALETTE.p, body);
   return (
     `\\begin{aligned} q'p' &= |p_{03}|\\,e^{k(\\varphi+\\theta_{03})} + j\\,p_2\\,e^{-k\\varphi} \\\\ ` +
-    `&= ${b(texNumber(form.p03Abs))}\\,e^{k(${g(texDegrees(phi))} ${texSum(form.theta03, b)})} + ` +
-    `${b(texNumber(form.p2))}\\,j\\,e^{-k\\,${g(texDegrees(phi))}} \\\\ ` +
+    `&= ${b(texNumber(form.p03Abs))}\\,e^{k(${g(texAngle(phi))} ${texSum(form.theta03, b)})} + ` +
+    `${b(texNumber(form.p2))}\\,j\\,e^{-k\\,${g(texAngle(phi))}} \\\\ ` +
     `&= ${r(texQuat(form.product))} \\end{aligned}`
   );
 }

@@ -1,4 +1,4 @@
-import { formatDegrees, formatNumber } from '../../components/format';
+import { formatAngle, formatDegrees, formatNumber, shownAngle } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
@@ -19,7 +19,7 @@ export function LeftReadouts() {
         <QuatReadout id="qp" name={t('readout.qp')} value={d.qp} color={PALETTE.product} />
       </dl>
       <p className="hint">
-        {t('readout.angles', { phi: formatDegrees(phi), twoPhi: formatDegrees(2 * phi) })}
+        {t('readout.angles', { phi: formatAngle(phi), twoPhi: formatDegrees(2 * shownAngle(phi)) })}
       </p>
       <dl className="invariant" aria-describedby="left-invariant-note">
         <div className="readout" data-testid="readout-radius" data-value={d.leftCylinder.radius}>

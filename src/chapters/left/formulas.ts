@@ -3,7 +3,7 @@
  * current numbers substituted and coloured by the object they belong to (q green, p blue, the
  * product red). The action's terms and invariant are src/components/actionTex.ts.
  */
-import { texColor, texDegrees, texNumber, texQuat } from '../../components/tex';
+import { texAngle, texColor, texNumber, texQuat } from '../../components/tex';
 import { type Derived, inFrame } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 
@@ -20,7 +20,7 @@ export function leftFrameTex(d: Derived, phi: number): readonly LeftFrameFormula
   const { q: qf, p: pf, qp: qpf } = inFrame(d, d.qFrame.rotation);
   const p03 = p(texNumber(Math.hypot(pf.w, pf.z)));
   const p2 = p(texNumber(pf.y));
-  const angle = q(texDegrees(phi));
+  const angle = q(texAngle(phi));
   const lines = (first: string, second: string) =>
     ['\\begin{aligned}', `${first} \\\\`, `&= ${second}`, '\\end{aligned}'].join('\n');
   return [

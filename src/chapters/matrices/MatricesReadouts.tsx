@@ -1,4 +1,4 @@
-import { formatDegrees } from '../../components/format';
+import { formatAngle, formatDegrees, shownAngle } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { formatSci } from '../../components/scientificNotation';
 import { useT } from '../../components/useT';
@@ -28,7 +28,7 @@ export function MatricesReadouts() {
         <QuatReadout id="qp" name={t('readout.qp')} value={d.qp} color={PALETTE.product} />
       </dl>
       <p className="hint">
-        {t('readout.angles', { phi: formatDegrees(phi), twoPhi: formatDegrees(2 * phi) })}
+        {t('readout.angles', { phi: formatAngle(phi), twoPhi: formatDegrees(2 * shownAngle(phi)) })}
       </p>
       <dl className="matrices-checks">
         {checks.map((c) => (

@@ -1,4 +1,4 @@
-import { formatDegrees, formatNumber } from '../../components/format';
+import { formatAngle, formatNumber } from '../../components/format';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
 import { selectDerived } from '../../state/derived';
@@ -33,14 +33,14 @@ export function PlanesFigure() {
     part.angle === null
       ? t('planes.atOrigin')
       : t('planes.pointAt', {
-          angle: formatDegrees(part.angle),
+          angle: formatAngle(part.angle),
           radius: formatNumber(part.radius, 3),
         });
 
   const panel = (plane: PlaneId) => {
     const parts = view.parts[plane];
     const by = view.turn[plane];
-    const turnText = by === null ? t('planes.noAngle') : formatDegrees(by);
+    const turnText = by === null ? t('planes.noAngle') : formatAngle(by);
     return (
       <PlanePanel
         key={plane}
@@ -57,7 +57,7 @@ export function PlanesFigure() {
         caption={
           by === null
             ? t('planes.turnNone')
-            : t('planes.turnCaption', { turn: turnText, phi: formatDegrees(s.phi) })
+            : t('planes.turnCaption', { turn: turnText, phi: formatAngle(s.phi) })
         }
         points={[
           { id: 'q', label: t('object.q'), color: PALETTE.q, value: parts.q.value },

@@ -1,4 +1,4 @@
-import { formatDegrees } from '../../components/format';
+import { formatAngle } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
@@ -9,7 +9,7 @@ import { FRAME_NAMES } from './PlanesFigure';
 
 const PLANE_NAMES = { wz: '(w, z)', xy: '(x, y)' } as const;
 
-const degreesOrDash = (rad: number | null) => (rad === null ? '—' : formatDegrees(rad));
+const degreesOrDash = (rad: number | null) => (rad === null ? '—' : formatAngle(rad));
 
 /**
  * q, p and qp in the chosen frame, then for each plane the angles of p and qp and the turn
@@ -20,7 +20,7 @@ export function PlanesReadouts() {
   const s = useLiveState();
   const view = planesView(selectDerived(s), s);
   const frameName = t(FRAME_NAMES[s.frame]);
-  const phi = formatDegrees(s.phi);
+  const phi = formatAngle(s.phi);
   const both = PLANE_IDS.every((id) => turnedByPhi(view.turn[id], s.phi));
   const check = both
     ? t('planes.checkHolds', { phi })

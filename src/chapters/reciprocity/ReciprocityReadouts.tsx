@@ -1,4 +1,4 @@
-import { formatDegrees, formatNumber } from '../../components/format';
+import { formatAngle, formatDegrees, formatNumber, shownAngle } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import type { MessageKey } from '../../i18n';
@@ -47,11 +47,11 @@ export function ReciprocityReadouts() {
         <QuatReadout id="qp" name={t('readout.qp')} value={d.qp} color={PALETTE.product} />
       </dl>
       <p className="hint">
-        {t('readout.angles', { phi: formatDegrees(phi), twoPhi: formatDegrees(2 * phi) })}
+        {t('readout.angles', { phi: formatAngle(phi), twoPhi: formatDegrees(2 * shownAngle(phi)) })}
         <br />
         {t('readout.anglesTheta', {
-          theta: formatDegrees(theta),
-          twoTheta: formatDegrees(2 * theta),
+          theta: formatAngle(theta),
+          twoTheta: formatDegrees(2 * shownAngle(theta)),
         })}
       </p>
       <dl className="invariant" aria-describedby="reciprocity-invariant-note">

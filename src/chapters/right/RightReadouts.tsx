@@ -1,7 +1,7 @@
-import { formatDegrees, formatNumber } from '../../components/format';
+import { formatAngle, formatDegrees, formatNumber, shownAngle } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
-import { rightDegeneracy, wrapAngle } from '../../quaternion';
+import { rightDegeneracy } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
@@ -23,8 +23,8 @@ export function RightReadouts() {
       </dl>
       <p className="hint">
         {t('readout.anglesTheta', {
-          theta: formatDegrees(theta),
-          twoTheta: formatDegrees(2 * theta),
+          theta: formatAngle(theta),
+          twoTheta: formatDegrees(2 * shownAngle(theta)),
         })}
       </p>
       <dl className="invariant" aria-describedby="right-invariant-note">
@@ -46,9 +46,7 @@ export function RightReadouts() {
           <dd className="mono">{turn === null ? t('right.turnNone') : formatDegrees(turn)}</dd>
         </div>
       </dl>
-      <p className="hint">
-        {t('right.turnNote', { minusTheta: formatDegrees(wrapAngle(-theta)) })}
-      </p>
+      <p className="hint">{t('right.turnNote', { minusTheta: formatAngle(-theta) })}</p>
       {degenerate !== 'none' && (
         <p className="degenerate" role="note">
           {t(degenerate === 'qIsScalar' ? 'right.degenerateQ' : 'right.degenerateRadius')}

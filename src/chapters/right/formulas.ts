@@ -4,7 +4,7 @@
  * product red). The action's terms and invariant are src/components/actionTex.ts.
  */
 import { signed } from '../../components/actionTex';
-import { texColor, texDegrees, texNumber, texQuat } from '../../components/tex';
+import { texAngle, texColor, texDegrees, texNumber, texQuat } from '../../components/tex';
 import { PALETTE } from '../../scene/palette';
 import type { RightFrameForm } from './model';
 
@@ -37,13 +37,13 @@ export function qInPFrameTex(f: RightFrameForm): string {
 
 /** (6.22): p in its own special frame. */
 export function pInPFrameTex(f: RightFrameForm): string {
-  return `${p('p')} = e^{k\\theta} = e^{k\\,${p(texDegrees(f.theta))}}`;
+  return `${p('p')} = e^{k\\theta} = e^{k\\,${p(texAngle(f.theta))}}`;
 }
 
 /** (6.23): the product in p's special frame, as a formula and as the product itself. */
 export function qpInPFrameTex(f: RightFrameForm): string {
   const mod = q(texNumber(f.q03Modulus));
-  const theta = p(texDegrees(f.theta));
+  const theta = p(texAngle(f.theta));
   return [
     '\\begin{aligned}',
     `qp &= |q_{03}|\\,e^{k(\\varphi_{03}+\\theta)} + j\\,q_2\\,e^{k\\theta} \\\\`,

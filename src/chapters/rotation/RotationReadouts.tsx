@@ -1,4 +1,4 @@
-import { formatDegrees, formatNumber } from '../../components/format';
+import { formatAngle, formatDegrees, formatNumber, shownAngle } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
@@ -64,7 +64,7 @@ export function RotationReadouts() {
         )}
       </dl>
       <p className="hint" data-testid="rotation-angles">
-        {t('readout.angles', { phi: formatDegrees(phi), twoPhi: formatDegrees(2 * phi) })}
+        {t('readout.angles', { phi: formatAngle(phi), twoPhi: formatDegrees(2 * shownAngle(phi)) })}
       </p>
       <dl className="invariant" aria-describedby="rotation-kept-note">
         <div className="readout" data-testid="readout-p0" data-value={d.p.w}>

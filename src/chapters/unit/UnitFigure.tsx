@@ -1,4 +1,4 @@
-import { formatDegrees, formatNumber } from '../../components/format';
+import { formatAngle, formatNumber } from '../../components/format';
 import { useT } from '../../components/useT';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
@@ -48,7 +48,7 @@ export function UnitFigure() {
         height={H}
         role="img"
         aria-label={t('unit.figure.alt', {
-          phi: formatDegrees(phi),
+          phi: formatAngle(phi),
           q0,
           r: formatNumber(v.ball.radius),
         })}

@@ -2,7 +2,7 @@
  * The TeX of the unit chapter's live formulas, (6.1), (6.31) and n from (5.1), and the pair
  * q, −q: numbers substituted and coloured by the object they belong to.
  */
-import { texColor, texDegrees, texNumber, texQuat, texVec } from '../../components/tex';
+import { texAngle, texColor, texNumber, texQuat, texVec } from '../../components/tex';
 import type { Derived } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { UNIT_COLORS } from './colors';
@@ -33,7 +33,7 @@ export function unitFormulas(d: Derived, v: UnitView, phi: number): readonly Uni
       cite: '6.31',
       tex:
         '\\begin{aligned}q &= \\cos\\varphi + \\vec n\\,\\sin\\varphi\\\\' +
-        `&= \\cos ${texDegrees(phi)} + ${texVec(n)}\\,\\sin ${texDegrees(phi)}\\\\` +
+        `&= \\cos ${texAngle(phi)} + ${texVec(n)}\\,\\sin ${texAngle(phi)}\\\\` +
         `&= ${Q(texQuat(q))}\\end{aligned}`,
     },
     {
