@@ -32,6 +32,22 @@ export function texDegrees(rad: number, digits = 1): string {
   return `${texNumber((rad * 180) / Math.PI, digits)}^\\circ`;
 }
 
+/**
+ * A part of the 2+2 split in polar form, r e^{k·angle}, in `paint`; just 0 when its angle is
+ * null (the part counts as 0, ZERO_PART): then it has no angle to show. `angle` is a TeX
+ * exponent body, or a function of the angle that writes one.
+ */
+export function texPolarPart(
+  modulus: number,
+  angle: number | null,
+  paint: (body: string) => string,
+  digits = 4,
+  exponent: (angle: number) => string = (a) => paint(texAngle(a)),
+): string {
+  if (angle === null) return paint('0');
+  return `${paint(texNumber(modulus, digits))},e^{k,${exponent(angle)}}`;
+}
+
 /** A wrapped angle (φ, θ, an argument) in degrees as TeX, in (−180°, 180°] as shown (shownAngle). */
 export function texAngle(rad: number, digits = 1): string {
   return texDegrees(shownAngle(rad, digits), digits);

@@ -164,6 +164,9 @@ export const commonEn = {
   'readout.angles': 'quaternion angle φ = {phi}; rotation angle 2φ = {twoPhi}',
   'readout.anglesTheta': 'quaternion angle θ = {theta}; rotation angle 2θ = {twoTheta}',
   'object.cylinderM': 'cylinder about m',
+  // A (w, z) part that counts as 0 (ZERO_PART) in a polar form.
+  'readout.wzAngleUndefined':
+    '{name}: angle undefined (the (w, z) part is 0), so its polar form is written 0.',
 } as const;
 
 export type CommonKey = keyof typeof commonEn;

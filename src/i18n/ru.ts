@@ -165,4 +165,7 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'readout.angles': 'угол кватерниона φ = {phi}; угол поворота 2φ = {twoPhi}',
   'readout.anglesTheta': 'угол кватерниона θ = {theta}; угол поворота 2θ = {twoTheta}',
   'object.cylinderM': 'цилиндр вокруг m',
+  // A (w, z) part that counts as 0 (ZERO_PART) in a polar form.
+  'readout.wzAngleUndefined':
+    '{name}: угол не определён (часть (w, z) равна 0), поэтому её полярная форма записана как 0.',
 };

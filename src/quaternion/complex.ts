@@ -1,5 +1,6 @@
 /** Complex numbers as readonly records, for §2 and for the 2+2 planes of §6. */
 import { wrapAngle } from './angles';
+import { ZERO_PART } from './tolerances';
 
 /** re + i·im. */
 export interface Complex {
@@ -46,4 +47,12 @@ export function absComplex(z: Complex): number {
 export function argComplex(z: Complex): number {
   // atan2 returns −π for im = −0 (as in conj(−1)) or a tiny negative im; wrapAngle maps it to π.
   return z.re === 0 && z.im === 0 ? 0 : wrapAngle(Math.atan2(z.im, z.re));
+}
+
+/**
+ * The angle of a part of the 2+2 split (6.7), in (−π, π], or null when the part counts as 0
+ * (shorter than ZERO_PART): then its polar form is 0 and it has no angle.
+ */
+export function partAngle(z: Complex): number | null {
+  return absComplex(z) < ZERO_PART ? null : argComplex(z);
 }

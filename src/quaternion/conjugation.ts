@@ -5,6 +5,7 @@
  * computation in q's special frame, step by step.
  */
 
+import { complex, partAngle } from './complex';
 import { turnQuat } from './frames';
 import { inv, mul, type Quat } from './quat';
 import { cross, dot, length, perpendicularPart, type Vec3 } from './vec3';
@@ -48,8 +49,8 @@ export interface FrameConjugation {
   readonly p: Quat;
   /** |p₀₃| = |p₀ + k p₃|, the size of p's (w, z) part. */
   readonly p03: number;
-  /** θ₀₃ = arg(p₀ + k p₃), radians in (−π, π]. */
-  readonly theta03: number;
+  /** θ₀₃ = arg(p₀ + k p₃), radians in (−π, π]; null when the part counts as 0 (ZERO_PART). */
+  readonly theta03: number | null;
   /** p₂, the j-component of p in the frame. */
   readonly p2: number;
   /**
@@ -78,7 +79,7 @@ export function conjugationInFrame(rotation: Quat, phi: number, p: Quat): FrameC
   return {
     p: pF,
     p03: Math.hypot(pF.w, pF.z),
-    theta03: Math.atan2(pF.z, pF.w),
+    theta03: partAngle(complex(pF.w, pF.z)),
     p2: pF.y,
     // (p₀ + k p₃) e^{−kφ}, and (i x + j y) e^{−kφ} = the (x, y) part turned by +φ.
     pqInv: {

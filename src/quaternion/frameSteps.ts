@@ -2,7 +2,7 @@
  * Walking to a special frame one turn at a time (§6, "Выбор специальных систем координат"),
  * and the simple form the product takes once there (6.16)–(6.18).
  */
-import { complex } from './complex';
+import { complex, partAngle } from './complex';
 import type { SpecialFrame } from './frames';
 import { IDENTITY, mul, type Quat } from './quat';
 
@@ -31,8 +31,8 @@ export function partialFrameRotation(frame: SpecialFrame, made: number): Quat {
 export interface SpecialForm {
   /** |p₀₃|: the modulus of p's (w, z) part p₀ + k p₃. */
   readonly p03Abs: number;
-  /** θ₀₃ = arg(p₀ + k p₃), radians in (−π, π]; 0 when |p₀₃| = 0. */
-  readonly theta03: number;
+  /** θ₀₃ = arg(p₀ + k p₃), radians in (−π, π]; null when the part counts as 0 (ZERO_PART). */
+  readonly theta03: number | null;
   /** p₂: p's y-component (≥ 0 in the special frame). */
   readonly p2: number;
   /** qp by (6.18): |p₀₃| e^{k(φ+θ₀₃)} + j p₂ e^{−kφ}, written out as w + xi + yj + zk. */
@@ -50,7 +50,7 @@ export function specialFormOfProduct(phi: number, p: Quat): SpecialForm {
   const { w: p0, y: p2, z: p3 } = p;
   const p03 = complex(p0, p3);
   const p03Abs = Math.hypot(p03.re, p03.im);
-  const theta03 = p03Abs > 0 ? Math.atan2(p03.im, p03.re) : 0;
+  const theta03 = partAngle(p03);
   const c = Math.cos(phi);
   const s = Math.sin(phi);
   return {

@@ -7,10 +7,8 @@ import { wrapAngle } from './angles';
 import { absComplex, argComplex } from './complex';
 import { splitTwoPlusTwo } from './planes';
 import type { Quat } from './quat';
+import { ZERO_PART } from './tolerances';
 import type { Vec3 } from './vec3';
-
-/** Below this modulus a plane part counts as zero: its angle is undefined. */
-export const PLANE_PART_EPSILON = 1e-9;
 
 /** The angle each plane turned by from `before` to `after`; null where a part is zero. */
 export interface PlaneTurn {
@@ -26,7 +24,7 @@ export interface PlaneTurn {
  * A plane whose part is shorter than `epsilon` in either quaternion has no angle: null.
  * In q's special frame, planeTurn(p, qp) = { wz: φ, xy: φ } modulo 2π (6.18).
  */
-export function planeTurn(before: Quat, after: Quat, epsilon = PLANE_PART_EPSILON): PlaneTurn {
+export function planeTurn(before: Quat, after: Quat, epsilon = ZERO_PART): PlaneTurn {
   const a = splitTwoPlusTwo(before);
   const b = splitTwoPlusTwo(after);
   const turn = (from: typeof a.wz, to: typeof a.wz) =>

@@ -10,3 +10,12 @@
  * readouts name the degenerate case. The readouts show 4 decimals, so such a radius reads 0.0000.
  */
 export const ZERO_RADIUS = 1e-4;
+
+/**
+ * A part of the 2+2 split (6.7), q₀₃ = w + k z or q₁₂ = x + k y, shorter than this counts as 0
+ * and has no angle: its polar form r e^{kθ} is written 0, with "angle undefined". Every chapter
+ * that shows such a polar form uses this one threshold. The readouts show 4 decimals, so a part
+ * this short reads 0.0000, and its angle would be rounding noise that a change in the sixth
+ * decimal of an axis turns by 180°.
+ */
+export const ZERO_PART = 5e-5;

@@ -10,7 +10,7 @@ import {
 } from '../../src/chapters/right/formulas';
 import { rightFrameForm } from '../../src/chapters/right/model';
 import { texDegrees, texNumber, texQuat } from '../../src/components/tex';
-import { degToRad, derive, quat, scale, vec3, wrapAngle } from '../../src/quaternion';
+import { degToRad, derive, quat, scale, vec3, wrapAngle, ZERO_PART } from '../../src/quaternion';
 import { angle, PROPERTY_RUNS, unitVec3 } from '../arbitraries';
 
 const state = fc.record({ n: unitVec3, phi: angle, m: unitVec3, theta: angle });
@@ -46,13 +46,15 @@ describe('rightFrameForm: the product in p’s special frame (6.21)–(6.23)', (
         expect(Math.abs(wrapAngle(f.theta - theta))).toBeLessThan(1e-12);
         expect(Math.abs(f.q.x)).toBeLessThan(1e-12);
         expect(f.q2).toBe(f.q.y);
+        // A part that counts as 0 has no angle; it rebuilds as 0, to within ZERO_PART.
+        const angle = f.q03Angle ?? 0;
         const rebuilt = quat(
-          f.q03Modulus * Math.cos(f.q03Angle),
+          f.q03Modulus * Math.cos(angle),
           0,
           f.q2,
-          f.q03Modulus * Math.sin(f.q03Angle),
+          f.q03Modulus * Math.sin(angle),
         );
-        expect(rebuilt).toEqualQuat(f.q, 1e-12);
+        expect(rebuilt).toEqualQuat(f.q, f.q03Angle === null ? 2 * ZERO_PART : 1e-12);
       }),
       PROPERTY_RUNS,
     );
@@ -62,14 +64,14 @@ describe('rightFrameForm: the product in p’s special frame (6.21)–(6.23)', (
     fc.assert(
       fc.property(state, (s) => {
         const f = rightFrameForm(derive(s));
-        const a = f.q03Angle + f.theta;
+        const a = (f.q03Angle ?? 0) + f.theta;
         const expected = quat(
           f.q03Modulus * Math.cos(a),
           f.q2 * Math.sin(f.theta),
           f.q2 * Math.cos(f.theta),
           f.q03Modulus * Math.sin(a),
         );
-        expect(f.qp).toEqualQuat(expected, 1e-12);
+        expect(f.qp).toEqualQuat(expected, f.q03Angle === null ? 2 * ZERO_PART : 1e-12);
       }),
       PROPERTY_RUNS,
     );

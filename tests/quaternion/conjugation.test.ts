@@ -20,6 +20,7 @@ import {
   X_AXIS,
   Y_AXIS,
   Z_AXIS,
+  ZERO_PART,
 } from '../../src/quaternion';
 import { angle, anyQuat, nonZeroVec3, PROPERTY_RUNS, unitQuat, unitVec3 } from '../arbitraries';
 
@@ -113,8 +114,11 @@ describe('conjugationInFrame: the article’s (6.25)–(6.29) in q’s special f
         const d = derive(input);
         const f = conjugationInFrame(d.qFrame.rotation, input.phi, d.p);
         expect(Math.abs(f.p.x)).toBeLessThan(1e-12);
-        expect(f.p03 * Math.cos(f.theta03)).toBeCloseTo(d.p.w, 12);
-        expect(f.p03 * Math.sin(f.theta03)).toBeCloseTo(f.p.z, 12);
+        if (f.theta03 === null) expect(f.p03).toBeLessThan(ZERO_PART);
+        else {
+          expect(f.p03 * Math.cos(f.theta03)).toBeCloseTo(d.p.w, 12);
+          expect(f.p03 * Math.sin(f.theta03)).toBeCloseTo(f.p.z, 12);
+        }
         expect(f.p2).toBe(f.p.y);
       }),
       PROPERTY_RUNS,

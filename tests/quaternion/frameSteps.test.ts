@@ -13,6 +13,7 @@ import {
   turnQuat,
   vec3,
   Z_AXIS,
+  ZERO_PART,
 } from '../../src/quaternion';
 import { angle, PROPERTY_RUNS, unitVec3 } from '../arbitraries';
 
@@ -90,8 +91,11 @@ describe('specialFormOfProduct: (6.16)–(6.18) in the q-frame', () => {
         const frame = specialFrame(fromVector(n), fromVector(m));
         const p = turnQuat(frame.rotation, fromPolar(m, theta));
         const form = specialFormOfProduct(0, p);
-        expect(form.p03Abs * Math.cos(form.theta03)).toBeCloseTo(p.w, 12);
-        expect(form.p03Abs * Math.sin(form.theta03)).toBeCloseTo(p.z, 12);
+        if (form.theta03 === null) expect(form.p03Abs).toBeLessThan(ZERO_PART);
+        else {
+          expect(form.p03Abs * Math.cos(form.theta03)).toBeCloseTo(p.w, 12);
+          expect(form.p03Abs * Math.sin(form.theta03)).toBeCloseTo(p.z, 12);
+        }
         expect(form.p2).toBe(p.y);
         expect(form.product).toEqualQuat({ ...p, x: 0 }, 1e-15);
       }),
@@ -110,9 +114,11 @@ describe('specialFormOfProduct: (6.16)–(6.18) in the q-frame', () => {
     expect(form.product.y).toBeCloseTo(0.6 * Math.cos(degToRad(40)), 14);
   });
 
-  it('gives θ₀₃ = 0 when p has no (w, z) part', () => {
+  it('gives no θ₀₃ when p has no (w, z) part, or one shorter than ZERO_PART', () => {
     const form = specialFormOfProduct(1, { w: 0, x: 0, y: 1, z: 0 });
     expect(form.p03Abs).toBe(0);
-    expect(form.theta03).toBe(0);
+    expect(form.theta03).toBeNull();
+    expect(specialFormOfProduct(1, { w: ZERO_PART / 2, x: 0, y: 1, z: 0 }).theta03).toBeNull();
+    expect(specialFormOfProduct(1, { w: 2 * ZERO_PART, x: 0, y: 1, z: 0 }).theta03).toBe(0);
   });
 });

@@ -1,5 +1,6 @@
 import { Formula } from '../../components/Formula';
 import { useT } from '../../components/useT';
+import { ZeroPartNote } from '../../components/ZeroPartNote';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
 import { texPForm, texProductForm, texQForm, texTurnsSoFar } from './formulas';
@@ -26,6 +27,7 @@ export function FramesReadouts() {
       <Formula tex={texQForm(s.phi, q)} display cite="6.16" />
       <Formula tex={texPForm(form)} display cite="6.17" />
       <Formula tex={texProductForm(s.phi, form)} display cite="6.18" />
+      {form.theta03 === null && <ZeroPartNote name="p′" />}
       <p className="hint">{t('frames.formNote')}</p>
       <p className="hint">{t('frames.builtFromAxes')}</p>
       {notes.firstIsOne && (

@@ -1,5 +1,12 @@
 /** The live TeX of the special-frames chapter: numbers from the core, coloured by their owner. */
-import { texAngle, texColor, texDegrees, texNumber, texQuat } from '../../components/tex';
+import {
+  texAngle,
+  texColor,
+  texDegrees,
+  texNumber,
+  texPolarPart,
+  texQuat,
+} from '../../components/tex';
 import type { Quat, SpecialForm, SpecialFrame } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { TURN_COLOR } from './model';
@@ -31,7 +38,7 @@ export function texPForm(form: SpecialForm): string {
   const b = (body: string) => texColor(PALETTE.p, body);
   return (
     `\\begin{aligned} p' &= |p_{03}|\\,e^{k\\theta_{03}} + j\\,p_2 \\\\ ` +
-    `&= ${b(texNumber(form.p03Abs))}\\,e^{k\\,${b(texDegrees(form.theta03))}} + ${b(texNumber(form.p2))}\\,j \\end{aligned}`
+    `&= ${texPolarPart(form.p03Abs, form.theta03, b)} + ${b(texNumber(form.p2))}\\,j \\end{aligned}`
   );
 }
 
@@ -47,9 +54,13 @@ export function texProductForm(phi: number, form: SpecialForm): string {
   const r = (body: string) => texColor(PALETTE.product, body);
   const g = (body: string) => texColor(PALETTE.q, body);
   const b = (body: string) => texColor(PALETTE.p, body);
+  const turned =
+    form.theta03 === null
+      ? b('0')
+      : `${b(texNumber(form.p03Abs))}\\,e^{k(${g(texAngle(phi))} ${texSum(form.theta03, b)})}`;
   return (
     `\\begin{aligned} q'p' &= |p_{03}|\\,e^{k(\\varphi+\\theta_{03})} + j\\,p_2\\,e^{-k\\varphi} \\\\ ` +
-    `&= ${b(texNumber(form.p03Abs))}\\,e^{k(${g(texAngle(phi))} ${texSum(form.theta03, b)})} + ` +
+    `&= ${turned} + ` +
     `${b(texNumber(form.p2))}\\,j\\,e^{-k\\,${g(texAngle(phi))}} \\\\ ` +
     `&= ${r(texQuat(form.product))} \\end{aligned}`
   );

@@ -6,12 +6,11 @@
 import { useEffect } from 'react';
 import {
   absComplex,
-  argComplex,
   type Complex,
   type Derived,
   inFrame,
-  PLANE_PART_EPSILON,
   type PlaneTurn,
+  partAngle,
   planeTurn,
   type Quat,
   splitTwoPlusTwo,
@@ -49,7 +48,7 @@ export interface PlanesView {
 
 function partOf(value: Complex): PlanePart {
   const radius = absComplex(value);
-  return { value, radius, angle: radius < PLANE_PART_EPSILON ? null : argComplex(value) };
+  return { value, radius, angle: partAngle(value) };
 }
 
 /** q, p and qp in the chosen frame, with their 2+2 parts and the turn of each plane. */

@@ -2,6 +2,7 @@ import { useState } from 'react';
 import { rightActionTex, rightInvariantTex } from '../../components/actionTex';
 import { Formula } from '../../components/Formula';
 import { useT } from '../../components/useT';
+import { ZeroPartNote } from '../../components/ZeroPartNote';
 import { rightActionTerms } from '../../quaternion';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
@@ -38,6 +39,7 @@ export function RightText() {
         <Formula tex={qInPFrameTex(form)} display cite="6.21" />
         <Formula tex={pInPFrameTex(form)} display cite="6.22" />
         <Formula tex={qpInPFrameTex(form)} display cite="6.23" />
+        {form.q03Angle === null && <ZeroPartNote name="q" />}
         <p>{t('right.signNote')}</p>
         <Formula tex={signFlipTex(form)} display />
       </div>

@@ -4,7 +4,14 @@
  * product red). The action's terms and invariant are src/components/actionTex.ts.
  */
 import { signed } from '../../components/actionTex';
-import { texAngle, texColor, texDegrees, texNumber, texQuat } from '../../components/tex';
+import {
+  texAngle,
+  texColor,
+  texDegrees,
+  texNumber,
+  texPolarPart,
+  texQuat,
+} from '../../components/tex';
 import { PALETTE } from '../../scene/palette';
 import type { RightFrameForm } from './model';
 
@@ -30,7 +37,7 @@ export function qInPFrameTex(f: RightFrameForm): string {
   return [
     '\\begin{aligned}',
     `${q('q')} &= |q_{03}|\\,e^{k\\varphi_{03}} + j\\,q_2 \\\\`,
-    `&= ${q(texNumber(f.q03Modulus))}\\,e^{k\\,${q(texDegrees(f.q03Angle))}} + j\\,(${q(texNumber(f.q2))})`,
+    `&= ${texPolarPart(f.q03Modulus, f.q03Angle, q)} + j\\,(${q(texNumber(f.q2))})`,
     '\\end{aligned}',
   ].join('\n');
 }
@@ -42,12 +49,15 @@ export function pInPFrameTex(f: RightFrameForm): string {
 
 /** (6.23): the product in p's special frame, as a formula and as the product itself. */
 export function qpInPFrameTex(f: RightFrameForm): string {
-  const mod = q(texNumber(f.q03Modulus));
   const theta = p(texAngle(f.theta));
+  const turned =
+    f.q03Angle === null
+      ? q('0')
+      : `${q(texNumber(f.q03Modulus))}\\,e^{k(${q(texAngle(f.q03Angle))} ${signedDegrees(f.theta, p)})}`;
   return [
     '\\begin{aligned}',
     `qp &= |q_{03}|\\,e^{k(\\varphi_{03}+\\theta)} + j\\,q_2\\,e^{k\\theta} \\\\`,
-    `&= ${mod}\\,e^{k(${q(texDegrees(f.q03Angle))} ${signedDegrees(f.theta, p)})} + j\\,(${q(texNumber(f.q2))})\\,e^{k\\,${theta}} \\\\`,
+    `&= ${turned} + j\\,(${q(texNumber(f.q2))})\\,e^{k\\,${theta}} \\\\`,
     `&= ${product(texQuat(f.qp))}`,
     '\\end{aligned}',
   ].join('\n');

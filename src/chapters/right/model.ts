@@ -7,6 +7,7 @@ import {
   argComplex,
   type Derived,
   inFrame,
+  partAngle,
   type Quat,
   splitTwoPlusTwo,
   wrapAngle,
@@ -20,7 +21,8 @@ export interface RightFrameForm {
   readonly qp: Quat;
   /** q = |q₀₃| e^{kφ₀₃} + j q₂ (6.21): the modulus and angle of q₀ + k q₃, and q₂. */
   readonly q03Modulus: number;
-  readonly q03Angle: number;
+  /** Null when q₀₃ counts as 0 (ZERO_PART): it has no angle. */
+  readonly q03Angle: number | null;
   readonly q2: number;
   /** p = e^{kθ} (6.22): θ read back from p in this frame, in (−π, π]. */
   readonly theta: number;
@@ -45,7 +47,7 @@ export function rightFrameForm(d: Derived): RightFrameForm {
     p,
     qp,
     q03Modulus: absComplex(qPlanes.wz),
-    q03Angle: argComplex(qPlanes.wz),
+    q03Angle: partAngle(qPlanes.wz),
     q2: q.y,
     theta: argComplex(splitTwoPlusTwo(p).wz),
     turn,

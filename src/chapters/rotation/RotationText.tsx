@@ -1,6 +1,7 @@
 import { useState } from 'react';
 import { Formula } from '../../components/Formula';
 import { useT } from '../../components/useT';
+import { ZeroPartNote } from '../../components/ZeroPartNote';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
 import { frameFormulas, stepFormulas, worldFormulas } from './formulas';
@@ -41,6 +42,7 @@ export function RotationText() {
         {frameFormulas(view, phi).map((f) => (
           <Formula key={f.cite} tex={f.tex} cite={f.cite} display />
         ))}
+        {view.frame.theta03 === null && <ZeroPartNote name="p" />}
         {step > 0 && (
           <>
             <p>{t('rotation.formulas.steps')}</p>

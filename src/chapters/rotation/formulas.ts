@@ -2,7 +2,14 @@
  * The TeX of the chapter's live formulas, (6.24)–(6.29), built from the derived geometry and
  * the chapter's model: numbers substituted and coloured by the object they belong to.
  */
-import { texColor, texDegrees, texNumber, texQuat } from '../../components/tex';
+import {
+  texAngle,
+  texColor,
+  texDegrees,
+  texNumber,
+  texPolarPart,
+  texQuat,
+} from '../../components/tex';
 import { type Derived, wrapAngle } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { ROTATION_COLORS } from './colors';
@@ -13,9 +20,9 @@ const P = (body: string) => texColor(PALETTE.p, body);
 const R = (body: string) => texColor(ROTATION_COLORS.qpqInv, body);
 const H = (body: string) => texColor(ROTATION_COLORS.pqInv, body);
 
-/** An angle as an exponent of e^{k·}: negative angles in parentheses. */
-function texTurn(rad: number): string {
-  const text = texDegrees(rad);
+/** An angle as an exponent of e^{k·}: negative angles in parentheses; φ and θ₀₃ as shown (texAngle). */
+function texTurn(rad: number, wrapped = true): string {
+  const text = wrapped ? texAngle(rad) : texDegrees(rad);
   return rad < 0 && text.startsWith('-') ? `(${text})` : text;
 }
 
@@ -41,8 +48,8 @@ export function worldFormulas(d: Derived, phi: number): readonly RotationTex[] {
 /** (6.16), (6.29) and (6.28): q and p in q's special frame, and the article's computation. */
 export function frameFormulas(view: RotationView, phi: number): readonly RotationTex[] {
   const f = view.frame;
-  const p03 = P(texNumber(f.p03, 3));
-  const theta03 = P(texTurn(f.theta03));
+  // |p₀₃| e^{kθ₀₃}, or 0 when p has no (w, z) part in the frame.
+  const p03 = texPolarPart(f.p03, f.theta03, P, 3, (a) => P(texTurn(a)));
   const p2 = P(texNumber(f.p2, 3));
   return [
     { cite: '6.16', tex: `q = e^{k\\varphi} = ${Q(`e^{k\\,${texTurn(phi)}}`)}` },
@@ -50,14 +57,14 @@ export function frameFormulas(view: RotationView, phi: number): readonly Rotatio
       cite: '6.29',
       tex:
         '\\begin{aligned}p &= |p_{03}|\\,e^{k\\theta_{03}} + j\\,p_2\\\\' +
-        `&= ${p03}\\,e^{k\\,${theta03}} + j\\,${p2}\\end{aligned}`,
+        `&= ${p03} + j\\,${p2}\\end{aligned}`,
     },
     {
       cite: '6.28',
       tex:
         '\\begin{aligned}q\\,p\\,q^{-1} &= e^{k\\varphi}\\,(|p_{03}|\\,e^{k\\theta_{03}} + j\\,p_2)\\,e^{-k\\varphi}\\\\' +
         '&= |p_{03}|\\,e^{k\\theta_{03}} + j\\,p_2\\,e^{-k\\,2\\varphi}\\\\' +
-        `&= ${p03}\\,e^{k\\,${theta03}} + j\\,${p2}\\,${Q(`e^{-k\\,${texTurn(2 * phi)}}`)}\\\\` +
+        `&= ${p03} + j\\,${p2}\\,${Q(`e^{-k\\,${texTurn(2 * phi, false)}}`)}\\\\` +
         `&= ${R(texQuat(f.qpqInv, 3))}\\end{aligned}`,
     },
   ];
@@ -66,14 +73,20 @@ export function frameFormulas(view: RotationView, phi: number): readonly Rotatio
 /** (6.25) and (6.26): the two steps in q's frame; the (w, z) part goes −φ and comes back. */
 export function stepFormulas(view: RotationView, phi: number): readonly RotationTex[] {
   const f = view.frame;
-  const p03 = P(texNumber(f.p03, 3));
+  const turned = texPolarPart(
+    f.p03,
+    f.theta03 === null ? null : wrapAngle(f.theta03 - phi),
+    P,
+    3,
+    (a) => texTurn(a),
+  );
   const p2 = P(texNumber(f.p2, 3));
   return [
     {
       cite: '6.25',
       tex:
         '\\begin{aligned}p\\,q^{-1} &= |p_{03}|\\,e^{k(\\theta_{03}-\\varphi)} + j\\,p_2\\,e^{-k\\varphi}\\\\' +
-        `&= ${p03}\\,e^{k\\,${texTurn(wrapAngle(f.theta03 - phi))}} + j\\,${p2}\\,e^{-k\\,${texTurn(phi)}}\\\\` +
+        `&= ${turned} + j\\,${p2}\\,e^{-k\\,${texTurn(phi)}}\\\\` +
         `&= ${H(texQuat(f.pqInv, 3))}\\end{aligned}`,
     },
     {
