@@ -1,8 +1,10 @@
 import { useRef, useState } from 'react';
+import type { MessageKey } from '../i18n';
 import { exportPng } from '../scene/view';
 import { addCurrentToSequence, clearSequence, setPresenting } from '../state/presenter';
 import { useStore } from '../state/store';
 import { currentLink } from '../state/sync';
+import { MAX_LECTURE_STATES } from '../state/url';
 import { copyText } from './clipboard';
 import { EmbedDialog } from './EmbedDialog';
 import { useT } from './useT';
@@ -30,12 +32,13 @@ export function ShareMenu() {
   const dialog = useRef<HTMLDialogElement>(null);
   const chapter = useStore((s) => s.chapter);
   const steps = useStore((s) => s.sequence.length);
-  const [status, setStatus] = useState('');
+  // A key, not a text: the message follows a switch of language while it is shown.
+  const [status, setStatus] = useState<MessageKey | null>(null);
   const [embedOpen, setEmbedOpen] = useState(false);
 
-  const say = (text: string) => {
-    setStatus(text);
-    window.setTimeout(() => setStatus(''), 2500);
+  const say = (key: MessageKey) => {
+    setStatus(key);
+    window.setTimeout(() => setStatus(null), 2500);
   };
 
   return (
@@ -46,7 +49,7 @@ export function ShareMenu() {
           <button
             type="button"
             onClick={async () =>
-              say((await copyText(currentLink())) ? t('share.linkCopied') : t('share.copyFailed'))
+              say((await copyText(currentLink())) ? 'share.linkCopied' : 'share.copyFailed')
             }
           >
             {t('share.copyLink')}
@@ -67,7 +70,7 @@ export function ShareMenu() {
               onClick={() => {
                 const png = exportPng(scale);
                 if (png) download(png, `quaternion-${chapter}@${scale}x.png`);
-                else say(t('share.noFigure'));
+                else say('share.noFigure');
               }}
             >
               {t('share.png', { scale })}
@@ -77,13 +80,19 @@ export function ShareMenu() {
             type="button"
             onClick={async () => {
               const tex = pageLatex();
-              say(tex && (await copyText(tex)) ? t('share.latexCopied') : t('share.copyFailed'));
+              say(tex && (await copyText(tex)) ? 'share.latexCopied' : 'share.copyFailed');
             }}
           >
             {t('share.latex')}
           </button>
-          <button type="button" onClick={addCurrentToSequence}>
-            {t('share.addStep', { count: steps })}
+          <button
+            type="button"
+            onClick={addCurrentToSequence}
+            disabled={steps >= MAX_LECTURE_STATES}
+          >
+            {steps >= MAX_LECTURE_STATES
+              ? t('share.lectureFull', { max: MAX_LECTURE_STATES })
+              : t('share.addStep', { count: steps })}
           </button>
           {steps > 0 && (
             <button type="button" onClick={clearSequence}>
@@ -96,7 +105,7 @@ export function ShareMenu() {
         </div>
       </details>
       <span className="share-status" role="status">
-        {status}
+        {status && t(status)}
       </span>
       <EmbedDialog dialog={dialog} open={embedOpen} onClose={() => setEmbedOpen(false)} />
     </div>

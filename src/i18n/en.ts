@@ -59,6 +59,8 @@ export const commonEn = {
   'share.addStep': 'Add this state to the lecture ({count} so far)',
   'share.clearSteps': 'Clear the lecture',
   'share.present': 'Presenter mode',
+  // A lecture's limit (seq=).
+  'share.lectureFull': 'The lecture is full: it holds at most {max} states',
   'present.toolbar': 'Lecture',
   'present.previous': 'Previous',
   'present.next': 'Next',
@@ -105,6 +107,9 @@ export const commonEn = {
   'url.tooLong': 'value too long',
   'url.notOneOf': 'must be one of: {list}',
   'url.notCell': 'not a row and a column of 1, i, j, k, such as ij',
+  // A lecture's limits (seq=).
+  'url.tooManyStates': 'a lecture holds at most {max} states, and this one has {count}',
+  'url.lectureTooLong': 'a lecture’s states may take at most {max} characters together',
 
   'object.q': 'q',
   'object.p': 'p',

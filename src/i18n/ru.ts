@@ -58,6 +58,8 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'share.addStep': 'Добавить это состояние в лекцию (пока {count})',
   'share.clearSteps': 'Очистить лекцию',
   'share.present': 'Режим докладчика',
+  // A lecture's limit (seq=).
+  'share.lectureFull': 'Лекция заполнена: в ней может быть не больше {max} состояний',
   'present.toolbar': 'Лекция',
   'present.previous': 'Назад',
   'present.next': 'Дальше',
@@ -104,6 +106,9 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'url.tooLong': 'слишком длинное значение',
   'url.notOneOf': 'должно быть одним из: {list}',
   'url.notCell': 'не строка и столбец из 1, i, j, k, например ij',
+  // A lecture's limits (seq=).
+  'url.tooManyStates': 'в лекции может быть не больше {max} состояний, а в этой их {count}',
+  'url.lectureTooLong': 'все состояния лекции вместе могут занимать не больше {max} символов',
 
   'object.q': 'q',
   'object.p': 'p',

@@ -14,7 +14,7 @@ import {
   useStore,
 } from './store';
 import { animateTo } from './tween';
-import { parseUrl, serializeUrl } from './url';
+import { MAX_LECTURE_STATES, parseUrl, serializeUrl } from './url';
 
 interface PresenterState {
   readonly active: boolean;
@@ -29,8 +29,9 @@ export function stateLink(c: Choices): string {
   return serializeUrl({ ...c, sequence: [], embed: false, embedControls: true, locked: false });
 }
 
-/** Adds the current state to the end of the sequence. */
+/** Adds the current state to the end of the sequence, unless it holds MAX_LECTURE_STATES already. */
 export function addCurrentToSequence(): void {
+  if (useStore.getState().sequence.length >= MAX_LECTURE_STATES) return;
   commitPlayhead();
   const s = useStore.getState();
   setSequence([...s.sequence, stateLink(choicesOf(s))]);

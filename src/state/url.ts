@@ -41,8 +41,8 @@ const MAX_PARAMS = 40;
 /** The camera's distance from the origin, as the orbit controls allow it. */
 export const MIN_CAMERA_DISTANCE = 1.5;
 export const MAX_CAMERA_DISTANCE = 12;
-/** Most states in a lecture sequence, and the longest sequence value read. */
-const MAX_SEQUENCE = 20;
+/** Most states in a lecture (`seq`), and the longest `seq` value read, in characters. */
+export const MAX_LECTURE_STATES = 20;
 const MAX_SEQUENCE_LENGTH = 8000;
 
 /** What one parameter sets: shared choices, or the objects to hide or show. */
@@ -81,7 +81,11 @@ function readCamera(raw: string): Reading<Choices['camera']> {
 
 function readSequence(raw: string): Reading<string[]> {
   const states = raw.split('|').filter((state) => state.length > 0);
-  if (states.length > MAX_SEQUENCE) return bad('url.tooMany', { max: String(MAX_SEQUENCE) });
+  if (states.length > MAX_LECTURE_STATES)
+    return bad('url.tooManyStates', {
+      max: String(MAX_LECTURE_STATES),
+      count: String(states.length),
+    });
   // Each state must itself be a clean link; one that is not is refused whole, not guessed at.
   if (states.some((state) => parseUrl(state, DEFAULT_TOGGLES).issues.length > 0))
     return bad('url.badSequence');
@@ -195,7 +199,15 @@ export function parseUrl(search: string, baseShow: Choices['show']): ParsedUrl {
       issues.push({ param: name, reason: 'url.duplicate' });
     } else if (raw.length > (name === 'seq' ? MAX_SEQUENCE_LENGTH : MAX_VALUE_LENGTH)) {
       seen.add(name);
-      issues.push({ param: name, reason: 'url.tooLong' });
+      issues.push(
+        name === 'seq'
+          ? {
+              param: name,
+              reason: 'url.lectureTooLong',
+              vars: { max: String(MAX_SEQUENCE_LENGTH) },
+            }
+          : { param: name, reason: 'url.tooLong' },
+      );
     } else {
       seen.add(name);
       const reading = read(raw, parsing);

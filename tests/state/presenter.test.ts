@@ -127,3 +127,19 @@ describe('stepping through the sequence', () => {
     expect(usePresenter.getState().index).toBe(1);
   });
 });
+
+describe('a lecture holds at most MAX_LECTURE_STATES states', () => {
+  it('adds no 21st state, so a lecture’s link always reopens', () => {
+    applyChoices({ ...defaultChoices('en'), chapter: 'left' });
+    clearSequence();
+    for (let i = 0; i < 25; i += 1) {
+      setPhi(degToRad(i));
+      addCurrentToSequence();
+    }
+    const { sequence } = useStore.getState();
+    expect(sequence).toHaveLength(20);
+    expect(
+      parseUrl(`seq=${encodeURIComponent(sequence.join('|'))}`, DEFAULT_TOGGLES).issues,
+    ).toEqual([]);
+  });
+});

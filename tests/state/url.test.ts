@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { algebraState } from '../../src/chapters/algebra/state';
 import { complexState } from '../../src/chapters/complex/state';
+import { translate } from '../../src/i18n';
 import { degToRad, normalizeVec3, vec3 } from '../../src/quaternion';
 import { type Choices, DEFAULT_TOGGLES, defaultChoices } from '../../src/state/store';
 import { parseUrl, serializeUrl } from '../../src/state/url';
@@ -265,5 +266,25 @@ describe('angles in a link: any size, reduced exactly, and 180 never written as 
     expect(issues).toEqual([]);
     const text = serializeUrl({ ...base, ...values });
     expect(text).toContain('z1=0,45&');
+  });
+});
+
+describe('a lecture’s limit', () => {
+  const states = (count: number) => Array.from({ length: count }, (_, i) => `phi=${i}`).join('|');
+
+  it('reads 20 states, and refuses 21 naming the limit of a lecture, not of parameters', () => {
+    expect(parseUrl(`seq=${encodeURIComponent(states(20))}`, DEFAULT_TOGGLES).issues).toEqual([]);
+    const { issues } = parseUrl(`seq=${encodeURIComponent(states(21))}`, DEFAULT_TOGGLES);
+    expect(issues).toEqual([
+      { param: 'seq', reason: 'url.tooManyStates', vars: { max: '20', count: '21' } },
+    ]);
+    expect(translate('en', 'url.tooManyStates', issues[0]?.vars)).toBe(
+      'a lecture holds at most 20 states, and this one has 21',
+    );
+  });
+
+  it('names the length limit of a lecture’s states', () => {
+    const { issues } = parseUrl(`seq=${'phi=1|'.repeat(1400)}`, DEFAULT_TOGGLES);
+    expect(issues).toEqual([{ param: 'seq', reason: 'url.lectureTooLong', vars: { max: '8000' } }]);
   });
 });
