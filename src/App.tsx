@@ -52,8 +52,10 @@ function NoWebGL({
   useEffect(() => {
     if (markReady) document.documentElement.dataset.ready = 'true';
   }, [markReady]);
+  // An alert only where it applies: inside a working canvas (markReady false) the same words
+  // are mere fallback content for a browser without canvas, and must not be announced.
   const message = (
-    <p className="no-webgl" role="alert">
+    <p className="no-webgl" role={markReady ? 'alert' : undefined}>
       {t('app.noWebgl')}
     </p>
   );

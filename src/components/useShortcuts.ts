@@ -39,6 +39,8 @@ export function useShortcuts(openHelp: () => void, mainAngle: 'phi' | 'theta'): 
   useEffect(() => {
     const onKey = (event: KeyboardEvent) => {
       if (event.ctrlKey || event.metaKey || event.altKey || event.defaultPrevented) return;
+      // An open dialog (the shortcut list, Embed) owns the keyboard; Escape closes it natively.
+      if (document.querySelector('dialog[open]')) return;
       if (ownedByTarget(event)) return;
       const s = useStore.getState();
       const presenting = usePresenter.getState().active;
