@@ -30,10 +30,12 @@ test.describe('huge angles are reduced exactly', () => {
   });
 });
 
-test('a half turn is 180, never −180: −180 in a link is shown and written as 180', async ({
+test('a half turn is 180, never −180: ← ten times from −170 shows and writes 180', async ({
   page,
 }) => {
-  await gotoApp(page, '?v=1&ch=left&lang=en&phi=-180&n=0,0,1&theta=60&m=1,2,3');
+  await gotoApp(page, '?v=1&ch=left&lang=en&phi=-170&n=0,0,1&theta=60&m=1,2,3');
+  // Ten steps of −1° land a hair above −π (rounding), which once read −180.0 and wrote phi=-180.
+  for (let i = 0; i < 10; i += 1) await page.keyboard.press('ArrowLeft');
   await expect(page.getByRole('slider', { name: 'Quaternion angle φ of q' })).toHaveValue('180');
   await expect(page.getByRole('textbox', { name: 'φ in degrees' })).toHaveValue('180.0');
   await expect.poll(() => linkParam(page, 'phi')).toBe('180');
@@ -138,7 +140,10 @@ test('with the shortcut list open, ] and r do nothing', async ({ page }) => {
 
 test('a working canvas holds no alert that WebGL could not start', async ({ page }) => {
   await gotoApp(page, LEFT);
-  await expect(page.locator('canvas')).toBeVisible();
+  const canvas = page.locator('canvas');
+  await expect(canvas).toBeVisible();
+  // The fallback content stays for a browser without canvas, but is no live alert.
+  await expect(canvas.getByText('could not start WebGL')).toHaveCount(1);
+  await expect(canvas.locator('[role="alert"]')).toHaveCount(0);
   await expect(page.getByRole('alert')).toHaveCount(0);
-  await expect(page.locator('canvas').getByText('could not start WebGL')).toHaveCount(1);
 });
