@@ -59,6 +59,8 @@ export const commonEn = {
   'share.addStep': 'Add this state to the lecture ({count} so far)',
   'share.clearSteps': 'Clear the lecture',
   'share.present': 'Presenter mode',
+  // A lecture's limit (seq=).
+  'share.lectureFull': 'The lecture is full: it holds at most {max} states',
   'present.toolbar': 'Lecture',
   'embed.toolbar': 'Play and lecture steps',
   'present.previous': 'Previous',
@@ -91,7 +93,7 @@ export const commonEn = {
   'url.unknownVersion': 'unknown version of the link format',
   'url.unknownChapter': 'no such chapter',
   'url.unknownLanguage': 'no such language',
-  'url.notDegrees': 'not a finite number of degrees',
+  'url.notDegrees': 'not a number of degrees',
   'url.zeroAxis': 'the zero axis has no direction',
   'url.notAxis': 'not three finite numbers',
   'url.notNumber': 'not a number',
@@ -110,6 +112,9 @@ export const commonEn = {
   'url.tooLong': 'value too long',
   'url.notOneOf': 'must be one of: {list}',
   'url.notCell': 'not a row and a column of 1, i, j, k, such as ij',
+  // A lecture's limits (seq=).
+  'url.tooManyStates': 'a lecture holds at most {max} states, and this one has {count}',
+  'url.lectureTooLong': 'a lecture’s states may take at most {max} characters together',
 
   'object.q': 'q',
   'object.p': 'p',
@@ -159,6 +164,9 @@ export const commonEn = {
   'error.axisFormat': 'Type three numbers separated by spaces or commas, such as 1 2 3.',
   'error.axisZero': 'The axis (0, 0, 0) has no direction. At least one component must be non-zero.',
   'error.axisNotFinite': 'Every component of the axis must be a finite number.',
+  // Angles of any size (README, "Controls"), and a lecture's limit.
+  'error.angleTooLong':
+    '“{value}” is longer than {max} characters. An angle of any size is read: write a long one in exponent notation, such as 1e20.',
 
   'readout.q': 'q = cos φ + n sin φ',
   'readout.p': 'p = cos θ + m sin θ',
@@ -166,6 +174,9 @@ export const commonEn = {
   'readout.angles': 'quaternion angle φ = {phi}; rotation angle 2φ = {twoPhi}',
   'readout.anglesTheta': 'quaternion angle θ = {theta}; rotation angle 2θ = {twoTheta}',
   'object.cylinderM': 'cylinder about m',
+  // A (w, z) part that counts as 0 (ZERO_PART) in a polar form.
+  'readout.wzAngleUndefined':
+    '{name}: angle undefined (the (w, z) part is 0), so its polar form is written 0.',
 } as const;
 
 export type CommonKey = keyof typeof commonEn;

@@ -58,6 +58,8 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'share.addStep': 'Добавить это состояние в лекцию (пока {count})',
   'share.clearSteps': 'Очистить лекцию',
   'share.present': 'Режим докладчика',
+  // A lecture's limit (seq=).
+  'share.lectureFull': 'Лекция заполнена: в ней может быть не больше {max} состояний',
   'present.toolbar': 'Лекция',
   'embed.toolbar': 'Воспроизведение и шаги лекции',
   'present.previous': 'Назад',
@@ -90,7 +92,7 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'url.unknownVersion': 'неизвестная версия формата ссылки',
   'url.unknownChapter': 'нет такой главы',
   'url.unknownLanguage': 'нет такого языка',
-  'url.notDegrees': 'не конечное число градусов',
+  'url.notDegrees': 'не число градусов',
   'url.zeroAxis': 'у нулевой оси нет направления',
   'url.notAxis': 'не три конечных числа',
   'url.notNumber': 'не число',
@@ -109,6 +111,9 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'url.tooLong': 'слишком длинное значение',
   'url.notOneOf': 'должно быть одним из: {list}',
   'url.notCell': 'не строка и столбец из 1, i, j, k, например ij',
+  // A lecture's limits (seq=).
+  'url.tooManyStates': 'в лекции может быть не больше {max} состояний, а в этой их {count}',
+  'url.lectureTooLong': 'все состояния лекции вместе могут занимать не больше {max} символов',
 
   'object.q': 'q',
   'object.p': 'p',
@@ -160,6 +165,9 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'error.axisZero':
     'У оси (0, 0, 0) нет направления. Хотя бы одна компонента должна быть ненулевой.',
   'error.axisNotFinite': 'Каждая компонента оси должна быть конечным числом.',
+  // Angles of any size (README, "Controls"), and a lecture's limit.
+  'error.angleTooLong':
+    '«{value}» длиннее {max} символов. Угол может быть любой величины: длинное число запишите в экспоненциальной форме, например 1e20.',
 
   'readout.q': 'q = cos φ + n sin φ',
   'readout.p': 'p = cos θ + m sin θ',
@@ -167,4 +175,7 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'readout.angles': 'угол кватерниона φ = {phi}; угол поворота 2φ = {twoPhi}',
   'readout.anglesTheta': 'угол кватерниона θ = {theta}; угол поворота 2θ = {twoTheta}',
   'object.cylinderM': 'цилиндр вокруг m',
+  // A (w, z) part that counts as 0 (ZERO_PART) in a polar form.
+  'readout.wzAngleUndefined':
+    '{name}: угол не определён (часть (w, z) равна 0), поэтому её полярная форма записана как 0.',
 };
