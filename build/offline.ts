@@ -39,6 +39,15 @@ const VERSION = __VERSION__;
 const ASSETS = __ASSETS__;
 const CACHE = 'qg-' + VERSION;
 
+/** Is this navigation's response the app's index.html (the scope itself, or index.html in it)? */
+function isAppPage(request, response) {
+  const path = new URL(request.url).pathname;
+  const scope = new URL(self.registration.scope).pathname;
+  const type = response.headers.get('content-type') || '';
+  return response.ok && response.type === 'basic' && type.startsWith('text/html') &&
+    (path === scope || path === scope + 'index.html');
+}
+
 self.addEventListener('install', (event) => {
   event.waitUntil(caches.open(CACHE).then((cache) => cache.addAll(['./', ...ASSETS])).then(() => self.skipWaiting()));
 });
@@ -56,11 +65,15 @@ self.addEventListener('fetch', (event) => {
   if (request.method !== 'GET' || new URL(request.url).origin !== self.location.origin) return;
   if (request.mode === 'navigate') {
     // The page itself: the network first, so a new deploy is seen at once; the cache offline.
+    // Only the app's own index.html is kept as the page: any other file of the site opened as
+    // a page (this worker, an asset) must not take its place.
     event.respondWith(
       fetch(request)
         .then((response) => {
-          const copy = response.clone();
-          if (response.ok) caches.open(CACHE).then((cache) => cache.put('./', copy));
+          if (isAppPage(request, response)) {
+            const copy = response.clone();
+            caches.open(CACHE).then((cache) => cache.put('./', copy));
+          }
           return response;
         })
         .catch(() => caches.match('./', { ignoreSearch: true }).then((hit) => hit || Response.error())),
