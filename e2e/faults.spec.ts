@@ -1,3 +1,4 @@
+import type { Page } from '@playwright/test';
 import { chapterFigure, chapterNav, expect, gotoApp, test } from './fixtures';
 import { differingPixels } from './pixels';
 
@@ -32,23 +33,49 @@ test('a lost WebGL context is said in words, and the scene comes back by itself'
   await expect.poll(async () => (await canvas.screenshot()).equals(before)).toBe(false);
 });
 
+/** Makes every WebGL context fail to start, as in a browser with WebGL turned off. */
+async function disableWebgl(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const original = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (
+      this: HTMLCanvasElement,
+      kind: string,
+      ...rest: unknown[]
+    ) {
+      if (kind.startsWith('webgl') || kind === 'experimental-webgl') return null;
+      return (original as (...a: unknown[]) => unknown).call(this, kind, ...rest);
+    } as typeof original;
+  });
+}
+
 test.describe('without WebGL', () => {
-  test.use({ allowedConsoleErrors: [/WebGL|THREE|context/i] });
+  test('Play moves φ and the flat picture; the slider keys step as usual; nothing is logged', async ({
+    page,
+  }) => {
+    await disableWebgl(page);
+    await gotoApp(page, '?v=1&ch=left&lang=en&phi=40');
+    await expect(
+      page.getByRole('alert').filter({ hasText: 'could not start WebGL' }),
+    ).toBeVisible();
+    const slider = page.getByRole('slider', { name: 'Quaternion angle φ of q' });
+    const flat = page.getByTestId('static-figure');
+    const tip = () => flat.getByTestId('static-arrow-product').locator('line').getAttribute('x2');
+    const tipBefore = await tip();
+    await page.getByRole('button', { name: 'Play φ' }).click();
+    await expect(page.getByRole('button', { name: 'Pause φ' })).toBeVisible();
+    await expect(slider).not.toHaveValue('40');
+    await expect.poll(tip).not.toBe(tipBefore);
+    await page.getByRole('button', { name: 'Pause φ' }).click();
+    const paused = Number(await slider.inputValue());
+    await slider.focus();
+    for (let i = 0; i < 7; i++) await slider.press('ArrowLeft');
+    await expect(slider).toHaveValue(String(paused - 7));
+  });
 
   test('the page still teaches: a message, the controls, the numbers and the formulas', async ({
     page,
   }) => {
-    await page.addInitScript(() => {
-      const original = HTMLCanvasElement.prototype.getContext;
-      HTMLCanvasElement.prototype.getContext = function (
-        this: HTMLCanvasElement,
-        kind: string,
-        ...rest: unknown[]
-      ) {
-        if (kind.startsWith('webgl') || kind === 'experimental-webgl') return null;
-        return (original as (...a: unknown[]) => unknown).call(this, kind, ...rest);
-      } as typeof original;
-    });
+    await disableWebgl(page);
     await gotoApp(page, '?v=1&ch=left&lang=en');
     await expect(
       page.getByRole('alert').filter({ hasText: 'could not start WebGL' }),

@@ -4,6 +4,7 @@ import { useChapter } from './chapters/useChapter';
 import { ChapterNav } from './components/ChapterNav';
 import { ChapterPager } from './components/ChapterPager';
 import { ErrorBoundary } from './components/ErrorBoundary';
+import { FlatPlayer } from './components/FlatPlayer';
 import type { FlatSceneSpec } from './components/flatPicture';
 import { LanguageSwitch } from './components/LanguageSwitch';
 import { PresenterBar } from './components/PresenterBar';
@@ -14,6 +15,7 @@ import { StatusNotice } from './components/StatusNotice';
 import { UrlNotice } from './components/UrlNotice';
 import { useShortcuts } from './components/useShortcuts';
 import { useT } from './components/useT';
+import { webglAvailable } from './scene/webglSupport';
 import type { ChapterId } from './state/chapters';
 import { usePresenter } from './state/presenter';
 import { useStore } from './state/store';
@@ -61,6 +63,7 @@ function NoWebGL({
   return (
     <div className="no-webgl-figure">
       {message}
+      <FlatPlayer />
       {chapter.flat && <StaticFigure spec={chapter.flat} alt={chapter.alt} />}
       {chapter.planes && (
         <Suspense fallback={null}>
@@ -110,6 +113,17 @@ export function App() {
   }, [pageTitle]);
 
   const Scene = chapter?.Scene;
+  // Asked before three.js is loaded: without WebGL it is never loaded, and logs nothing.
+  const [webgl] = useState(webglAvailable);
+  const noWebgl = (
+    <NoWebGL
+      chapter={{
+        flat: registry.flat(chapterId),
+        alt: chapter ? t(chapter.sceneAlt) : t('app.loading'),
+        planes: !chapter?.Figure,
+      }}
+    />
+  );
   // A chapter without a 3D scene is ready as soon as it has painted.
   useEffect(() => {
     if (!chapter || Scene) return;
@@ -151,28 +165,22 @@ export function App() {
           aria-labelledby="chapter-title"
         >
           <div className="scene-slot" hidden={!Scene}>
-            {/* WebGL that cannot start throws from the canvas: this boundary keeps the page. */}
-            <ErrorBoundary
-              fallback={() => (
-                <NoWebGL
-                  chapter={{
-                    flat: registry.flat(chapterId),
-                    alt: chapter ? t(chapter.sceneAlt) : t('app.loading'),
-                    planes: !chapter?.Figure,
-                  }}
-                />
+            {/* Without WebGL (asked first) the flat picture takes the canvas's place; a canvas
+                that fails to start all the same throws, and this boundary keeps the page. */}
+            {!webgl && noWebgl}
+            <ErrorBoundary fallback={() => noWebgl}>
+              {webgl && (
+                <Suspense fallback={<p className="hint scene-loading">{t('app.loading')}</p>}>
+                  <SceneCanvas
+                    label={chapter ? t(chapter.sceneAlt) : t('app.loading')}
+                    fallback={<NoWebGL markReady={false} />}
+                  >
+                    <ErrorBoundary key={chapter?.id} fallback={() => null}>
+                      {Scene && <Scene />}
+                    </ErrorBoundary>
+                  </SceneCanvas>
+                </Suspense>
               )}
-            >
-              <Suspense fallback={<p className="hint scene-loading">{t('app.loading')}</p>}>
-                <SceneCanvas
-                  label={chapter ? t(chapter.sceneAlt) : t('app.loading')}
-                  fallback={<NoWebGL markReady={false} />}
-                >
-                  <ErrorBoundary key={chapter?.id} fallback={() => null}>
-                    {Scene && <Scene />}
-                  </ErrorBoundary>
-                </SceneCanvas>
-              </Suspense>
             </ErrorBoundary>
           </div>
           {chapter?.Figure && (
