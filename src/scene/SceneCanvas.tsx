@@ -3,7 +3,7 @@ import { Canvas } from '@react-three/fiber';
 import type { ReactNode } from 'react';
 import { Object3D } from 'three';
 import { useStore } from '../state/store';
-import { MAX_CAMERA_DISTANCE, MIN_CAMERA_DISTANCE } from '../state/url';
+import { CAMERA_NEAR, MAX_CAMERA_DISTANCE, MIN_CAMERA_DISTANCE } from '../state/url';
 import { AdaptiveResolution } from './AdaptiveResolution';
 import { ContextLossWatch } from './ContextLossWatch';
 import { DebugHook } from './DebugHook';
@@ -39,7 +39,7 @@ export function SceneCanvas({ children, label, fallback }: SceneCanvasProps) {
       frameloop={playing ? 'always' : 'demand'}
       dpr={[1, 2]}
       gl={{ antialias: false, powerPreference: 'high-performance' }}
-      camera={{ position: [3.1, -3.9, 2.4], fov: BASE_FOV, near: 0.05, far: 100 }}
+      camera={{ position: [3.1, -3.9, 2.4], fov: BASE_FOV, near: CAMERA_NEAR, far: 100 }}
       fallback={fallback}
       // R3F measures its box through react-use-measure, whose ResizeObserver calls back through
       // the 50 ms scroll debounce: the first frame waited 50 ms for its size. Measured at once
@@ -51,9 +51,13 @@ export function SceneCanvas({ children, label, fallback }: SceneCanvasProps) {
       <color attach="background" args={[PALETTE.background]} />
       <ambientLight intensity={1.4} />
       <directionalLight position={[3, -2, 5]} intensity={1.6} />
+      {/* The view orbits about the origin, where every chapter's figure is, and dollies within
+          bounds: with no pan, no drag (right-drag, Shift-drag, two fingers) can move the figure
+          out of view, and the camera's position (the link's cam=) is the whole view. */}
       <OrbitControls
         makeDefault
         enableDamping={false}
+        enablePan={false}
         enableZoom={!embed}
         minDistance={MIN_CAMERA_DISTANCE}
         maxDistance={MAX_CAMERA_DISTANCE}

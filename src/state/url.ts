@@ -37,8 +37,14 @@ export const URL_VERSION = '1';
 const MAX_VALUE_LENGTH = 200;
 /** Parameters past this many are not read. */
 const MAX_PARAMS = 40;
-/** The camera's distance from the origin, as the orbit controls allow it. */
+/**
+ * The camera's distance from the origin, as the orbit controls allow it (they always look at
+ * the origin). At the least, the whole figure (the axes reach 1.35 from the origin, the
+ * cylinders less) is in front of the near plane, CAMERA_NEAR; at the most, the unit ball
+ * still spans a fifth of the view's height.
+ */
 export const MIN_CAMERA_DISTANCE = 1.5;
+export const CAMERA_NEAR = 0.05;
 export const MAX_CAMERA_DISTANCE = 12;
 /** Most states in a lecture sequence, and the longest sequence value read. */
 const MAX_SEQUENCE = 20;
