@@ -1,5 +1,12 @@
 import type { Page } from '@playwright/test';
-import { chapterFigure, chapterNav, expect, gotoApp, test } from './fixtures';
+import {
+  chapterFigure,
+  chapterNav,
+  expect,
+  expectFormulasTypeset,
+  gotoApp,
+  test,
+} from './fixtures';
 import { differingPixels } from './pixels';
 
 test('a lost WebGL context is said in words, and the scene comes back by itself', async ({
@@ -146,5 +153,79 @@ test.describe('a chapter that fails', () => {
     await slider.press('ArrowRight');
     await expect(slider).toHaveValue('41');
     await expect(page.getByTestId('readout-qp').locator('dd')).not.toContainText('NaN');
+  });
+});
+
+test.describe('a chunk that fails to load', () => {
+  // The app's service worker would answer from its cache, past the routes below.
+  test.use({
+    serviceWorkers: 'block',
+    allowedConsoleErrors: [/Failed to load resource|net::ERR_FAILED/],
+  });
+
+  /** Fails every request for the chunk `name` while `failing()` says so. */
+  async function failChunk(page: Page, name: string, failing: () => boolean): Promise<void> {
+    await page.route(new RegExp(`/assets/${name}-[A-Za-z0-9_-]+\\.js$`), (route) =>
+      failing() ? route.abort('failed') : route.continue(),
+    );
+  }
+
+  test('KaTeX: formulas are readable text meanwhile, and are typeset once it loads', async ({
+    page,
+    context,
+  }) => {
+    let failing = true;
+    await failChunk(page, 'katex', () => failing);
+    await gotoApp(page, '?v=1&ch=left&lang=en&phi=40');
+    await expect(page.getByRole('status').filter({ hasText: 'could not be loaded' })).toHaveText(
+      'Part of the page could not be loaded; retrying.',
+    );
+    const panel = page.getByRole('complementary', { name: 'Chapter panel' });
+    const first = panel.getByTestId('display-formula').first();
+    await expect(first).toContainText('cos φ');
+    await expect(first).not.toContainText('\\');
+    failing = false;
+    // Back online: it is tried again at once.
+    await context.setOffline(true);
+    await context.setOffline(false);
+    await expectFormulasTypeset(panel);
+    await expect(page.getByRole('status').filter({ hasText: 'could not be loaded' })).toBeHidden();
+  });
+
+  test('the 3D scene: the page says what failed, and the scene comes by itself', async ({
+    page,
+  }) => {
+    let failing = true;
+    await failChunk(page, 'SceneCanvas', () => failing);
+    await page.goto('./?v=1&ch=left&lang=en');
+    await expect(page.getByRole('status').filter({ hasText: 'could not be loaded' })).toHaveText(
+      'Part of the page could not be loaded; retrying.',
+    );
+    await expect(page.getByText('could not start WebGL')).toHaveCount(0);
+    failing = false;
+    await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+    await expect(page.getByRole('img', { name: /^Three arrows/ })).toBeVisible();
+    await expect(page.getByRole('status').filter({ hasText: 'could not be loaded' })).toBeHidden();
+  });
+
+  test('a chapter: its place says so, and the chapter opens by itself once it loads', async ({
+    page,
+  }) => {
+    let failing = true;
+    await failChunk(page, 'rotation', () => failing);
+    await gotoApp(page, '?v=1&ch=left&lang=en');
+    await chapterNav(page).getByRole('button', { name: 'Rotation q p q⁻¹' }).click();
+    await expect(page.getByRole('alert').filter({ hasText: 'could not be loaded' })).toBeVisible();
+    failing = false;
+    await expect(page.getByRole('heading', { level: 2 })).toContainText('Rotation');
+    await expect(page.getByRole('alert').filter({ hasText: 'could not be loaded' })).toBeHidden();
+  });
+
+  test('Русский: the notice is in the page’s language', async ({ page }) => {
+    await failChunk(page, 'katex', () => true);
+    await gotoApp(page, '?v=1&ch=left&lang=ru');
+    await expect(page.getByRole('status').filter({ hasText: 'не удалось' })).toHaveText(
+      'Часть страницы не удалось загрузить; пробуем ещё раз.',
+    );
   });
 });

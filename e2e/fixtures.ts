@@ -145,9 +145,9 @@ export function chapterTitle(page: Page): Locator {
 
 /**
  * Waits until every formula in `scope` is typeset: KaTeX loads lazily, and until then each
- * formula shows its TeX source as code. At least one formula must be there.
+ * formula shows itself as plain text (`formula-text`). At least one formula must be there.
  */
 export async function expectFormulasTypeset(scope: Locator): Promise<void> {
   await expect(scope.getByRole('math').first()).toBeAttached();
-  await expect(scope.getByRole('code')).toHaveCount(0);
+  await expect(scope.getByTestId('formula-text')).toHaveCount(0);
 }

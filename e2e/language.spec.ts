@@ -18,7 +18,7 @@ async function readableTexts(page: import('@playwright/test').Page, lang: Lang) 
   return page.evaluate((lang) => {
     const out: string[] = [];
     const skip = (el: Element | null) =>
-      !!el?.closest('.katex, .tex-source, script, style') ||
+      !!el?.closest('.katex, .formula-text, script, style') ||
       (el?.closest('[lang]')?.getAttribute('lang') ?? lang) !== lang;
     const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
     for (let node = walker.nextNode(); node; node = walker.nextNode()) {

@@ -18,6 +18,7 @@ import { useT } from './components/useT';
 import { webglAvailable } from './scene/webglSupport';
 import type { ChapterId } from './state/chapters';
 import { usePresenter } from './state/presenter';
+import { loadRetrying } from './state/retry';
 import { useStore } from './state/store';
 
 /**
@@ -26,9 +27,11 @@ import { useStore } from './state/store';
  * (for a browser without canvas at all); React mounts that on every load, so there it must not
  * mark the page ready before the first frame is drawn.
  */
-/** The 2+2 planes, for a browser without WebGL: loaded only when it is needed. */
+/** The 2+2 planes, for a browser without WebGL: loaded only when it is needed (and retried). */
 const PlanesFigure = lazy(() =>
-  registry.loadPlanesFigure().then((Figure) => ({ default: Figure ?? (() => null) })),
+  loadRetrying(() => registry.loadPlanesFigure()).loaded.then((Figure) => ({
+    default: Figure ?? (() => null),
+  })),
 );
 
 /** Starts loading a chapter's code before it is chosen; a failure is said when it is shown. */
@@ -74,9 +77,14 @@ function NoWebGL({
   );
 }
 
-/** three.js and react-three-fiber are most of the code: they load beside the page, not before it. */
+/**
+ * three.js and react-three-fiber are most of the code: they load beside the page, not before it.
+ * A failed load is tried again until it comes (the page says so meanwhile, state/retry.ts).
+ */
 const SceneCanvas = lazy(() =>
-  import('./scene/SceneCanvas').then((m) => ({ default: m.SceneCanvas })),
+  loadRetrying(() => import('./scene/SceneCanvas')).loaded.then((m) => ({
+    default: m.SceneCanvas,
+  })),
 );
 
 /**

@@ -1,11 +1,13 @@
 import { useEffect, useState } from 'react';
 import type { ChapterId } from '../state/chapters';
+import { loadRetrying } from '../state/retry';
 import type { Registry } from './buildRegistry';
 import type { Chapter } from './manifest';
 
 /**
  * The chapter to show for `id`: the loaded chapter, or, while it loads, the chapter shown before
- * (so the canvas and the panel never blank out), or null at the very start.
+ * (so the canvas and the panel never blank out), or null at the very start. A load that fails
+ * gives `error`, and is tried again until it succeeds.
  */
 export function useChapter(
   registry: Registry,
@@ -22,17 +24,15 @@ export function useChapter(
       setState({ chapter: ready, error: null });
       return;
     }
-    registry.load(id).then(
-      (chapter) => live && setState({ chapter, error: null }),
-      (error: unknown) =>
-        live &&
-        setState((s) => ({
-          ...s,
-          error: error instanceof Error ? error : new Error(String(error)),
-        })),
+    // A failed load is said, and tried again until it comes or another chapter is chosen.
+    const loading = loadRetrying(
+      () => registry.load(id),
+      (error) => live && setState((s) => ({ ...s, error })),
     );
+    loading.loaded.then((chapter) => live && setState({ chapter, error: null }));
     return () => {
       live = false;
+      loading.stop();
     };
   }, [registry, id]);
   return state;

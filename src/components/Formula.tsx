@@ -1,6 +1,8 @@
 import { type RefObject, useEffect, useRef, useState } from 'react';
+import { loadRetrying } from '../state/retry';
 import { useStore } from '../state/store';
 import { firstFrame } from './firstFrame';
+import { texToText } from './texToText';
 import { useOnScreen } from './useOnScreen';
 import './Formula.css';
 
@@ -10,11 +12,16 @@ let katexPromise: Promise<Katex> | null = null;
 
 /**
  * KaTeX and its stylesheet (with its fonts, bundled) load once, on the first formula shown,
- * after the first frame. Until then the formula's TeX source holds its place.
+ * after the first frame; a failed load is tried again until it comes (state/retry.ts). Until
+ * then the formula is shown as plain text.
  */
 function loadKatex(): Promise<Katex> {
   katexPromise ??= firstFrame()
-    .then(() => Promise.all([import('katex'), import('katex/dist/katex.min.css')]))
+    .then(
+      () =>
+        loadRetrying(() => Promise.all([import('katex'), import('katex/dist/katex.min.css')]))
+          .loaded,
+    )
     .then(([m]) => m.default);
   return katexPromise;
 }
@@ -60,8 +67,9 @@ interface FormulaProps {
 }
 
 /**
- * A formula typeset by KaTeX. Until KaTeX has loaded (it is split from the first-load bundle),
- * the TeX source is shown, so nothing jumps into an empty space. KaTeX writes MathML beside the
+ * A formula typeset by KaTeX. Until KaTeX has loaded (it is split from the first-load bundle,
+ * and its load may fail and be tried again), the formula is shown as readable plain text
+ * (texToText), so nothing jumps into an empty space and no raw TeX is shown. KaTeX writes MathML beside the
  * HTML, which screen readers read. A formula scrolled out of view while an angle plays keeps
  * what it shows, and catches up when it comes into view or the angles stop: no one reads it
  * there, and typesetting it would take time from the scene's frames.
@@ -101,7 +109,9 @@ export function Formula({ tex, display = false, cite, wrap = false }: FormulaPro
         // biome-ignore lint/security/noDangerouslySetInnerHtml: KaTeX output of our own TeX, with trust off
         <span dangerouslySetInnerHTML={{ __html: html }} />
       ) : (
-        <code className="tex-source">{shown}</code>
+        <span className="formula-text" data-testid="formula-text">
+          {texToText(shown)}
+        </span>
       )}
       {cite && <span className="eq-number">({cite})</span>}
     </Tag>

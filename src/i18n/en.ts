@@ -81,8 +81,10 @@ export const commonEn = {
   'app.contextLost': 'The 3D picture was interrupted by the graphics driver; it is being restored.',
   'app.loading': 'Loading the chapter…',
   'app.loadError':
-    'This chapter could not be loaded ({message}). Check the connection and choose it again.',
+    'This chapter could not be loaded ({message}). It is tried again by itself as soon as the connection allows.',
   'app.dismiss': 'Dismiss',
+  // Parts of the page loaded later (KaTeX, the 3D scene, a chapter) that failed and are retried
+  'app.retrying': 'Part of the page could not be loaded; retrying.',
 
   'url.unknownVersion': 'unknown version of the link format',
   'url.unknownChapter': 'no such chapter',

@@ -80,8 +80,10 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'app.contextLost': 'Графический драйвер прервал трёхмерную картинку; она восстанавливается.',
   'app.loading': 'Глава загружается…',
   'app.loadError':
-    'Эту главу не удалось загрузить ({message}). Проверьте соединение и выберите её снова.',
+    'Эту главу не удалось загрузить ({message}). Попытка повторится сама, как только позволит соединение.',
   'app.dismiss': 'Закрыть',
+  // Parts of the page loaded later (KaTeX, the 3D scene, a chapter) that failed and are retried
+  'app.retrying': 'Часть страницы не удалось загрузить; пробуем ещё раз.',
 
   'url.unknownVersion': 'неизвестная версия формата ссылки',
   'url.unknownChapter': 'нет такой главы',

@@ -1,4 +1,7 @@
-/** Facts about the page itself (not choices, not in the link): a new version, the WebGL context. */
+/**
+ * Facts about the page itself (not choices, not in the link): a new version, the WebGL context,
+ * parts of the page that could not be loaded.
+ */
 import { create } from 'zustand';
 
 interface PageStatus {
@@ -6,9 +9,12 @@ interface PageStatus {
   readonly updateReady: boolean;
   /** The WebGL context was lost and has not come back yet. */
   readonly contextLost: boolean;
+  /** How many lazily loaded parts failed to load and are being tried again (retry.ts). */
+  readonly retrying: number;
 }
 
 export const usePageStatus = create<PageStatus>()(() => ({
   updateReady: false,
   contextLost: false,
+  retrying: 0,
 }));
