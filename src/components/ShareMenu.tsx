@@ -5,6 +5,7 @@ import { useStore } from '../state/store';
 import { currentLink } from '../state/sync';
 import { copyText } from './clipboard';
 import { EmbedDialog } from './EmbedDialog';
+import { exportSvgFigure } from './svgExport';
 import { useT } from './useT';
 import './ShareMenu.css';
 
@@ -15,6 +16,14 @@ function pageLatex(): string {
     .map((a) => a.textContent?.trim() ?? '')
     .filter(Boolean)
     .join('\n\n');
+}
+
+/** The chapter's own 2D figure (where it has no 3D one) as a PNG; null if it is not a drawing. */
+async function exportFigure(scale: number): Promise<string | null> {
+  const figure = document.querySelector('main .figure-slot');
+  if (!figure) return null;
+  const background = getComputedStyle(document.body).backgroundColor;
+  return exportSvgFigure(figure, scale, background).catch(() => null);
 }
 
 function download(url: string, name: string): void {
@@ -64,8 +73,8 @@ export function ShareMenu() {
             <button
               key={scale}
               type="button"
-              onClick={() => {
-                const png = exportPng(scale);
+              onClick={async () => {
+                const png = exportPng(scale) ?? (await exportFigure(scale));
                 if (png) download(png, `quaternion-${chapter}@${scale}x.png`);
                 else say(t('share.noFigure'));
               }}

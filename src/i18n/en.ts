@@ -53,7 +53,8 @@ export const commonEn = {
   'share.copied': 'Copied',
   'share.close': 'Close',
   'share.png': 'PNG {scale}×',
-  'share.noFigure': 'This chapter has no 3D figure to export.',
+  'share.noFigure':
+    'This chapter’s figure is text and formulas, not a picture: copy them with “Copy formulas as LaTeX”.',
   'share.latex': 'Copy formulas as LaTeX',
   'share.latexCopied': 'Formulas copied as LaTeX.',
   'share.addStep': 'Add this state to the lecture ({count} so far)',

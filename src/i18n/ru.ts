@@ -52,7 +52,8 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'share.copied': 'Скопировано',
   'share.close': 'Закрыть',
   'share.png': 'PNG {scale}×',
-  'share.noFigure': 'В этой главе нет трёхмерного рисунка для экспорта.',
+  'share.noFigure':
+    'Рисунок этой главы — текст и формулы, а не картинка: скопируйте их кнопкой «Скопировать формулы в LaTeX».',
   'share.latex': 'Скопировать формулы в LaTeX',
   'share.latexCopied': 'Формулы скопированы в LaTeX.',
   'share.addStep': 'Добавить это состояние в лекцию (пока {count})',

@@ -39,12 +39,14 @@ export function setOrbitEnabled(enabled: boolean): void {
 
 /**
  * The current figure as a PNG data URL at `scale` × the canvas's CSS size, with its labels drawn
- * in (they are DOM text over the canvas). Null when there is no 3D figure to export.
+ * in (they are DOM text over the canvas). Null when no 3D figure is shown: the canvas stays
+ * mounted, hidden, in a 2D chapter, and would export an empty scene.
  */
 export function exportPng(scale: number): string | null {
   if (!view) return null;
   const { gl, scene, camera } = view;
   const canvas = gl.domElement;
+  if (!canvas.checkVisibility()) return null;
   const ratio = gl.getPixelRatio();
   gl.setPixelRatio(scale);
   gl.render(scene, camera);
