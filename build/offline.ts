@@ -6,11 +6,16 @@
 import { createHash } from 'node:crypto';
 import type { Plugin } from 'vite';
 
-/** Same-origin only; inline styles are needed by React style props and KaTeX. */
+/**
+ * Same-origin only. Style sheets come from the site; inline styles only as style attributes,
+ * which KaTeX's HTML needs (React sets its style props through the CSSOM, which no policy
+ * blocks). No inline <style> element or script is allowed.
+ */
 export const CSP = [
   "default-src 'self'",
   "script-src 'self'",
-  "style-src 'self' 'unsafe-inline'",
+  "style-src 'self'",
+  "style-src-attr 'unsafe-inline'",
   "img-src 'self' data: blob:",
   "font-src 'self' data:",
   "connect-src 'self'",
@@ -20,10 +25,29 @@ export const CSP = [
   "form-action 'none'",
 ].join('; ');
 
+/**
+ * The headers a host should send with every file, which a <meta> tag cannot set
+ * (frame-ancestors, in particular, is ignored there). Written to the build as `_headers`, the
+ * file Netlify and Cloudflare Pages read; README says what to set on other hosts. Framing is
+ * allowed from anywhere, as the explorer is made to be embedded in slides and course pages.
+ */
+export const HOST_HEADERS = `/*
+  Content-Security-Policy: ${CSP}; frame-ancestors *
+  X-Content-Type-Options: nosniff
+  Referrer-Policy: no-referrer
+  Permissions-Policy: camera=(), microphone=(), geolocation=()
+`;
+
+/** The name of the headers file in the build; it is not a file of the site itself. */
+export const HEADERS_FILE = '_headers';
+
 export function contentSecurityPolicy(): Plugin {
   return {
     name: 'qg-csp',
     apply: 'build',
+    generateBundle() {
+      this.emitFile({ type: 'asset', fileName: HEADERS_FILE, source: HOST_HEADERS });
+    },
     transformIndexHtml(html) {
       return html.replace(
         '<head>',
@@ -94,7 +118,7 @@ export function serviceWorker(): Plugin {
     enforce: 'post',
     generateBundle(_options, bundle) {
       const assets = Object.keys(bundle)
-        .filter((name) => name !== 'sw.js' && !name.endsWith('.map'))
+        .filter((name) => name !== 'sw.js' && name !== HEADERS_FILE && !name.endsWith('.map'))
         .filter((name) => {
           const item = bundle[name];
           return item?.type === 'asset' || (item?.type === 'chunk' && item.code.trim().length > 0);

@@ -1,5 +1,5 @@
 import type { Page } from '@playwright/test';
-import { expect, gotoApp, test } from './fixtures';
+import { expect, expectFormulasTypeset, gotoApp, test } from './fixtures';
 
 /** Waits until the service worker has precached the build and controls the page. */
 async function untilControlled(page: Page): Promise<void> {
@@ -63,4 +63,34 @@ test('a Content-Security-Policy allows only this origin', async ({ page }) => {
   expect(csp).toContain("default-src 'self'");
   expect(csp).toContain("script-src 'self'");
   expect(csp).not.toMatch(/https?:/);
+});
+
+test('inline styles are allowed only as attributes, and formulas render with no violation', async ({
+  page,
+}) => {
+  await page.addInitScript(() => {
+    const seen: string[] = [];
+    (window as unknown as { __cspViolations: string[] }).__cspViolations = seen;
+    document.addEventListener('securitypolicyviolation', (event) =>
+      seen.push(`${event.violatedDirective}: ${event.blockedURI}`),
+    );
+  });
+  await gotoApp(page, '?v=1&ch=left&lang=en');
+  const csp = await page
+    .locator('meta[http-equiv="Content-Security-Policy"]')
+    .getAttribute('content');
+  expect(csp).toContain("style-src 'self';");
+  expect(csp).toContain("style-src-attr 'unsafe-inline'");
+  const panel = page.getByRole('complementary', { name: 'Chapter panel' });
+  await expectFormulasTypeset(panel);
+  // KaTeX lays a formula out with style attributes: they apply (a blocked one would leave the
+  // element's inline style empty).
+  const styled = await panel.evaluate((root) => {
+    const box = root.querySelector<HTMLElement>('.katex-html [style*="height"]');
+    return box ? { attribute: box.style.height } : null;
+  });
+  expect(styled?.attribute).toBeTruthy();
+  expect(
+    await page.evaluate(() => (window as unknown as { __cspViolations: string[] }).__cspViolations),
+  ).toEqual([]);
 });

@@ -8,3 +8,9 @@ export declare const DEBUG_HOOK: string;
  * `dir` holds no script at all.
  */
 export declare function filesWithDebugHook(dir: string): string[];
+
+/**
+ * What is wrong with `dir`'s host headers file `_headers`, or null: it must exist and send
+ * index.html's Content-Security-Policy followed by frame-ancestors.
+ */
+export declare function headersProblem(dir: string): string | null;

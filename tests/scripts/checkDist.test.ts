@@ -2,7 +2,7 @@ import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterEach, describe, expect, it } from 'vitest';
-import { filesWithDebugHook } from '../../scripts/check-dist.mjs';
+import { filesWithDebugHook, headersProblem } from '../../scripts/check-dist.mjs';
 
 const made: string[] = [];
 
@@ -40,5 +40,32 @@ describe('scripts/check-dist.mjs', () => {
 
   it('refuses a folder without any script, so an empty build is not called clean', () => {
     expect(() => filesWithDebugHook(build({ 'index.html': '<p>' }))).toThrow(/no JavaScript/);
+  });
+});
+
+describe('scripts/check-dist.mjs, the host headers', () => {
+  const CSP = "default-src 'self'; style-src 'self'";
+  const page = `<meta http-equiv="Content-Security-Policy" content="${CSP}" />`;
+
+  it('accepts a _headers file that sends the page’s policy with frame-ancestors', () => {
+    const dir = build({
+      'index.html': page,
+      _headers: `/*\n  Content-Security-Policy: ${CSP}; frame-ancestors *\n`,
+    });
+    expect(headersProblem(dir)).toBeNull();
+  });
+
+  it('says what is wrong with a missing _headers, or one whose policy differs', () => {
+    expect(headersProblem(build({ 'index.html': page }))).toMatch(/no _headers/);
+    const other = build({
+      'index.html': page,
+      _headers: '/*\n  Content-Security-Policy: default-src *; frame-ancestors *\n',
+    });
+    expect(headersProblem(other)).toMatch(/differs/);
+    const unframed = build({
+      'index.html': page,
+      _headers: `/*\n  Content-Security-Policy: ${CSP}\n`,
+    });
+    expect(headersProblem(unframed)).toMatch(/frame-ancestors/);
   });
 });
