@@ -1,4 +1,12 @@
-import { chapterFigure, chapterNav, expect, gotoApp, test } from './fixtures';
+import type { Page } from '@playwright/test';
+import {
+  chapterFigure,
+  chapterNav,
+  expect,
+  expectFormulasTypeset,
+  gotoApp,
+  test,
+} from './fixtures';
 import { differingPixels } from './pixels';
 
 test('a lost WebGL context is said in words, and the scene comes back by itself', async ({
@@ -32,23 +40,49 @@ test('a lost WebGL context is said in words, and the scene comes back by itself'
   await expect.poll(async () => (await canvas.screenshot()).equals(before)).toBe(false);
 });
 
+/** Makes every WebGL context fail to start, as in a browser with WebGL turned off. */
+async function disableWebgl(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const original = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (
+      this: HTMLCanvasElement,
+      kind: string,
+      ...rest: unknown[]
+    ) {
+      if (kind.startsWith('webgl') || kind === 'experimental-webgl') return null;
+      return (original as (...a: unknown[]) => unknown).call(this, kind, ...rest);
+    } as typeof original;
+  });
+}
+
 test.describe('without WebGL', () => {
-  test.use({ allowedConsoleErrors: [/WebGL|THREE|context/i] });
+  test('Play moves φ and the flat picture; the slider keys step as usual; nothing is logged', async ({
+    page,
+  }) => {
+    await disableWebgl(page);
+    await gotoApp(page, '?v=1&ch=left&lang=en&phi=40');
+    await expect(
+      page.getByRole('alert').filter({ hasText: 'could not start WebGL' }),
+    ).toBeVisible();
+    const slider = page.getByRole('slider', { name: 'Quaternion angle φ of q' });
+    const flat = page.getByTestId('static-figure');
+    const tip = () => flat.getByTestId('static-arrow-product').locator('line').getAttribute('x2');
+    const tipBefore = await tip();
+    await page.getByRole('button', { name: 'Play φ' }).click();
+    await expect(page.getByRole('button', { name: 'Pause φ' })).toBeVisible();
+    await expect(slider).not.toHaveValue('40');
+    await expect.poll(tip).not.toBe(tipBefore);
+    await page.getByRole('button', { name: 'Pause φ' }).click();
+    const paused = Number(await slider.inputValue());
+    await slider.focus();
+    for (let i = 0; i < 7; i++) await slider.press('ArrowLeft');
+    await expect(slider).toHaveValue(String(paused - 7));
+  });
 
   test('the page still teaches: a message, the controls, the numbers and the formulas', async ({
     page,
   }) => {
-    await page.addInitScript(() => {
-      const original = HTMLCanvasElement.prototype.getContext;
-      HTMLCanvasElement.prototype.getContext = function (
-        this: HTMLCanvasElement,
-        kind: string,
-        ...rest: unknown[]
-      ) {
-        if (kind.startsWith('webgl') || kind === 'experimental-webgl') return null;
-        return (original as (...a: unknown[]) => unknown).call(this, kind, ...rest);
-      } as typeof original;
-    });
+    await disableWebgl(page);
     await gotoApp(page, '?v=1&ch=left&lang=en');
     await expect(
       page.getByRole('alert').filter({ hasText: 'could not start WebGL' }),
@@ -119,5 +153,79 @@ test.describe('a chapter that fails', () => {
     await slider.press('ArrowRight');
     await expect(slider).toHaveValue('41');
     await expect(page.getByTestId('readout-qp').locator('dd')).not.toContainText('NaN');
+  });
+});
+
+test.describe('a chunk that fails to load', () => {
+  // The app's service worker would answer from its cache, past the routes below.
+  test.use({
+    serviceWorkers: 'block',
+    allowedConsoleErrors: [/Failed to load resource|net::ERR_FAILED/],
+  });
+
+  /** Fails every request for the chunk `name` while `failing()` says so. */
+  async function failChunk(page: Page, name: string, failing: () => boolean): Promise<void> {
+    await page.route(new RegExp(`/assets/${name}-[A-Za-z0-9_-]+\\.js$`), (route) =>
+      failing() ? route.abort('failed') : route.continue(),
+    );
+  }
+
+  test('KaTeX: formulas are readable text meanwhile, and are typeset once it loads', async ({
+    page,
+    context,
+  }) => {
+    let failing = true;
+    await failChunk(page, 'katex', () => failing);
+    await gotoApp(page, '?v=1&ch=left&lang=en&phi=40');
+    await expect(page.getByRole('status').filter({ hasText: 'could not be loaded' })).toHaveText(
+      'Part of the page could not be loaded; retrying.',
+    );
+    const panel = page.getByRole('complementary', { name: 'Chapter panel' });
+    const first = panel.getByTestId('display-formula').first();
+    await expect(first).toContainText('cos φ');
+    await expect(first).not.toContainText('\\');
+    failing = false;
+    // Back online: it is tried again at once.
+    await context.setOffline(true);
+    await context.setOffline(false);
+    await expectFormulasTypeset(panel);
+    await expect(page.getByRole('status').filter({ hasText: 'could not be loaded' })).toBeHidden();
+  });
+
+  test('the 3D scene: the page says what failed, and the scene comes by itself', async ({
+    page,
+  }) => {
+    let failing = true;
+    await failChunk(page, 'SceneCanvas', () => failing);
+    await page.goto('./?v=1&ch=left&lang=en');
+    await expect(page.getByRole('status').filter({ hasText: 'could not be loaded' })).toHaveText(
+      'Part of the page could not be loaded; retrying.',
+    );
+    await expect(page.getByText('could not start WebGL')).toHaveCount(0);
+    failing = false;
+    await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+    await expect(page.getByRole('img', { name: /^Three arrows/ })).toBeVisible();
+    await expect(page.getByRole('status').filter({ hasText: 'could not be loaded' })).toBeHidden();
+  });
+
+  test('a chapter: its place says so, and the chapter opens by itself once it loads', async ({
+    page,
+  }) => {
+    let failing = true;
+    await failChunk(page, 'rotation', () => failing);
+    await gotoApp(page, '?v=1&ch=left&lang=en');
+    await chapterNav(page).getByRole('button', { name: 'Rotation q p q⁻¹' }).click();
+    await expect(page.getByRole('alert').filter({ hasText: 'could not be loaded' })).toBeVisible();
+    failing = false;
+    await expect(page.getByRole('heading', { level: 2 })).toContainText('Rotation');
+    await expect(page.getByRole('alert').filter({ hasText: 'could not be loaded' })).toBeHidden();
+  });
+
+  test('Русский: the notice is in the page’s language', async ({ page }) => {
+    await failChunk(page, 'katex', () => true);
+    await gotoApp(page, '?v=1&ch=left&lang=ru');
+    await expect(page.getByRole('status').filter({ hasText: 'не удалось' })).toHaveText(
+      'Часть страницы не удалось загрузить; пробуем ещё раз.',
+    );
   });
 });

@@ -5,6 +5,7 @@ import { ChapterNav } from './components/ChapterNav';
 import { ChapterPager } from './components/ChapterPager';
 import { EmbedOverlay } from './components/EmbedOverlay';
 import { ErrorBoundary } from './components/ErrorBoundary';
+import { FlatPlayer } from './components/FlatPlayer';
 import type { FlatSceneSpec } from './components/flatPicture';
 import { LanguageSwitch } from './components/LanguageSwitch';
 import { PresenterBar } from './components/PresenterBar';
@@ -15,8 +16,10 @@ import { StatusNotice } from './components/StatusNotice';
 import { UrlNotice } from './components/UrlNotice';
 import { useShortcuts } from './components/useShortcuts';
 import { useT } from './components/useT';
+import { webglAvailable } from './scene/webglSupport';
 import type { ChapterId } from './state/chapters';
 import { usePresenter } from './state/presenter';
+import { loadRetrying } from './state/retry';
 import { useStore } from './state/store';
 
 /**
@@ -25,9 +28,11 @@ import { useStore } from './state/store';
  * (for a browser without canvas at all); React mounts that on every load, so there it must not
  * mark the page ready before the first frame is drawn.
  */
-/** The 2+2 planes, for a browser without WebGL: loaded only when it is needed. */
+/** The 2+2 planes, for a browser without WebGL: loaded only when it is needed (and retried). */
 const PlanesFigure = lazy(() =>
-  registry.loadPlanesFigure().then((Figure) => ({ default: Figure ?? (() => null) })),
+  loadRetrying(() => registry.loadPlanesFigure()).loaded.then((Figure) => ({
+    default: Figure ?? (() => null),
+  })),
 );
 
 /** Starts loading a chapter's code before it is chosen; a failure is said when it is shown. */
@@ -64,6 +69,7 @@ function NoWebGL({
   return (
     <div className="no-webgl-figure">
       {message}
+      <FlatPlayer />
       {chapter.flat && <StaticFigure spec={chapter.flat} alt={chapter.alt} />}
       {chapter.planes && (
         <Suspense fallback={null}>
@@ -74,9 +80,14 @@ function NoWebGL({
   );
 }
 
-/** three.js and react-three-fiber are most of the code: they load beside the page, not before it. */
+/**
+ * three.js and react-three-fiber are most of the code: they load beside the page, not before it.
+ * A failed load is tried again until it comes (the page says so meanwhile, state/retry.ts).
+ */
 const SceneCanvas = lazy(() =>
-  import('./scene/SceneCanvas').then((m) => ({ default: m.SceneCanvas })),
+  loadRetrying(() => import('./scene/SceneCanvas')).loaded.then((m) => ({
+    default: m.SceneCanvas,
+  })),
 );
 
 /**
@@ -113,6 +124,17 @@ export function App() {
   }, [pageTitle]);
 
   const Scene = chapter?.Scene;
+  // Asked before three.js is loaded: without WebGL it is never loaded, and logs nothing.
+  const [webgl] = useState(webglAvailable);
+  const noWebgl = (
+    <NoWebGL
+      chapter={{
+        flat: registry.flat(chapterId),
+        alt: chapter ? t(chapter.sceneAlt) : t('app.loading'),
+        planes: !chapter?.Figure,
+      }}
+    />
+  );
   // A chapter without a 3D scene is ready as soon as it has painted.
   useEffect(() => {
     if (!chapter || Scene) return;
@@ -154,28 +176,22 @@ export function App() {
           aria-labelledby="chapter-title"
         >
           <div className="scene-slot" hidden={!Scene}>
-            {/* WebGL that cannot start throws from the canvas: this boundary keeps the page. */}
-            <ErrorBoundary
-              fallback={() => (
-                <NoWebGL
-                  chapter={{
-                    flat: registry.flat(chapterId),
-                    alt: chapter ? t(chapter.sceneAlt) : t('app.loading'),
-                    planes: !chapter?.Figure,
-                  }}
-                />
+            {/* Without WebGL (asked first) the flat picture takes the canvas's place; a canvas
+                that fails to start all the same throws, and this boundary keeps the page. */}
+            {!webgl && noWebgl}
+            <ErrorBoundary fallback={() => noWebgl}>
+              {webgl && (
+                <Suspense fallback={<p className="hint scene-loading">{t('app.loading')}</p>}>
+                  <SceneCanvas
+                    label={chapter ? t(chapter.sceneAlt) : t('app.loading')}
+                    fallback={<NoWebGL markReady={false} />}
+                  >
+                    <ErrorBoundary key={chapter?.id} fallback={() => null}>
+                      {Scene && <Scene />}
+                    </ErrorBoundary>
+                  </SceneCanvas>
+                </Suspense>
               )}
-            >
-              <Suspense fallback={<p className="hint scene-loading">{t('app.loading')}</p>}>
-                <SceneCanvas
-                  label={chapter ? t(chapter.sceneAlt) : t('app.loading')}
-                  fallback={<NoWebGL markReady={false} />}
-                >
-                  <ErrorBoundary key={chapter?.id} fallback={() => null}>
-                    {Scene && <Scene />}
-                  </ErrorBoundary>
-                </SceneCanvas>
-              </Suspense>
             </ErrorBoundary>
           </div>
           {chapter?.Figure && (

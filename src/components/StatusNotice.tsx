@@ -2,12 +2,13 @@ import { usePageStatus } from '../state/status';
 import { useT } from './useT';
 
 /**
- * Says when a new version is ready, when the 3D picture is being restored, and (once) when a
- * choice cannot be remembered here.
+ * Says when a new version is ready, when the 3D picture is being restored, when a part of the
+ * page failed to load and is being tried again, and (once) when a choice cannot be remembered
+ * here.
  */
 export function StatusNotice() {
   const t = useT();
-  const { updateReady, contextLost, storageBlocked } = usePageStatus();
+  const { updateReady, contextLost, retrying, storageBlocked } = usePageStatus();
   return (
     <>
       {updateReady && (
@@ -29,6 +30,11 @@ export function StatusNotice() {
       {contextLost && (
         <div className="notice" role="status">
           <span>{t('app.contextLost')}</span>
+        </div>
+      )}
+      {retrying > 0 && (
+        <div className="notice" role="status">
+          <span>{t('app.retrying')}</span>
         </div>
       )}
     </>

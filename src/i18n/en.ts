@@ -53,7 +53,8 @@ export const commonEn = {
   'share.copied': 'Copied',
   'share.close': 'Close',
   'share.png': 'PNG {scale}×',
-  'share.noFigure': 'This chapter has no 3D figure to export.',
+  'share.noFigure':
+    'This chapter’s figure is text and formulas, not a picture: copy them with “Copy formulas as LaTeX”.',
   'share.latex': 'Copy formulas as LaTeX',
   'share.latexCopied': 'Formulas copied as LaTeX.',
   'share.addStep': 'Add this state to the lecture ({count} so far)',
@@ -87,8 +88,10 @@ export const commonEn = {
     'Your language will not be remembered here: this browser does not let the page store anything.',
   'app.loading': 'Loading the chapter…',
   'app.loadError':
-    'This chapter could not be loaded ({message}). Check the connection and choose it again.',
+    'This chapter could not be loaded ({message}). It is tried again by itself as soon as the connection allows.',
   'app.dismiss': 'Dismiss',
+  // Parts of the page loaded later (KaTeX, the 3D scene, a chapter) that failed and are retried
+  'app.retrying': 'Part of the page could not be loaded; retrying.',
 
   'url.unknownVersion': 'unknown version of the link format',
   'url.unknownChapter': 'no such chapter',

@@ -52,7 +52,8 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'share.copied': 'Скопировано',
   'share.close': 'Закрыть',
   'share.png': 'PNG {scale}×',
-  'share.noFigure': 'В этой главе нет трёхмерного рисунка для экспорта.',
+  'share.noFigure':
+    'Рисунок этой главы — текст и формулы, а не картинка: скопируйте их кнопкой «Скопировать формулы в LaTeX».',
   'share.latex': 'Скопировать формулы в LaTeX',
   'share.latexCopied': 'Формулы скопированы в LaTeX.',
   'share.addStep': 'Добавить это состояние в лекцию (пока {count})',
@@ -86,8 +87,10 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
     'Здесь выбранный язык не запомнится: браузер не разрешает странице ничего сохранять.',
   'app.loading': 'Глава загружается…',
   'app.loadError':
-    'Эту главу не удалось загрузить ({message}). Проверьте соединение и выберите её снова.',
+    'Эту главу не удалось загрузить ({message}). Попытка повторится сама, как только позволит соединение.',
   'app.dismiss': 'Закрыть',
+  // Parts of the page loaded later (KaTeX, the 3D scene, a chapter) that failed and are retried
+  'app.retrying': 'Часть страницы не удалось загрузить; пробуем ещё раз.',
 
   'url.unknownVersion': 'неизвестная версия формата ссылки',
   'url.unknownChapter': 'нет такой главы',

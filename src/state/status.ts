@@ -1,4 +1,7 @@
-/** Facts about the page itself (not choices, not in the link): a new version, the WebGL context. */
+/**
+ * Facts about the page itself (not choices, not in the link): a new version, the WebGL context,
+ * parts of the page that could not be loaded.
+ */
 import { create } from 'zustand';
 
 interface PageStatus {
@@ -11,12 +14,15 @@ interface PageStatus {
    * blocked (a sandboxed or third-party frame, private mode) or full. Said once, until dismissed.
    */
   readonly storageBlocked: 'no' | 'say' | 'said';
+  /** How many lazily loaded parts failed to load and are being tried again (retry.ts). */
+  readonly retrying: number;
 }
 
 export const usePageStatus = create<PageStatus>()(() => ({
   updateReady: false,
   contextLost: false,
   storageBlocked: 'no',
+  retrying: 0,
 }));
 
 /** A remembered choice could not be stored: say so, unless it was said already. */
