@@ -57,6 +57,11 @@ interface FormulaProps {
    * where KaTeX allows such breaks; it looks the same as display mode when it fits.
    */
   readonly wrap?: boolean;
+  /**
+   * Plain text shown until KaTeX has loaded, instead of the TeX source: for a symbol inside a
+   * sentence, where TeX source would read as noise.
+   */
+  readonly fallback?: string;
 }
 
 /**
@@ -66,7 +71,7 @@ interface FormulaProps {
  * what it shows, and catches up when it comes into view or the angles stop: no one reads it
  * there, and typesetting it would take time from the scene's frames.
  */
-export function Formula({ tex, display = false, cite, wrap = false }: FormulaProps) {
+export function Formula({ tex, display = false, cite, wrap = false, fallback }: FormulaProps) {
   const [katex, setKatex] = useState<Katex | null>(null);
   useEffect(() => {
     let live = true;
@@ -100,6 +105,8 @@ export function Formula({ tex, display = false, cite, wrap = false }: FormulaPro
       {html ? (
         // biome-ignore lint/security/noDangerouslySetInnerHtml: KaTeX output of our own TeX, with trust off
         <span dangerouslySetInnerHTML={{ __html: html }} />
+      ) : fallback !== undefined ? (
+        fallback
       ) : (
         <code className="tex-source">{shown}</code>
       )}

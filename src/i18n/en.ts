@@ -161,6 +161,22 @@ export const commonEn = {
   'readout.angles': 'quaternion angle φ = {phi}; rotation angle 2φ = {twoPhi}',
   'readout.anglesTheta': 'quaternion angle θ = {theta}; rotation angle 2θ = {twoTheta}',
   'object.cylinderM': 'cylinder about m',
+
+  // Glossary: the definitions that chapter texts show beside a term ([[id|label]], prose.ts).
+  'glossary.vec':
+    'The vector part of a quaternion: for q = q₀ + i q₁ + j q₂ + k q₃ it is $\\vec q$ = (q₁, q₂, q₃), the arrow that the scene draws for q. For a unit quaternion q = cos φ + n sin φ it is $\\vec q$ = n sin φ.',
+  'glossary.qframe':
+    'The q-frame: coordinates in which the axis n of q points along +z and the axis m of p lies in the yz-plane. There q = cos φ + k sin φ. The chapter “Special frames” makes the three turns that lead there; turning space changes no product.',
+  'glossary.pframe':
+    'The p-frame: the same with the roles exchanged. The axis m of p points along +z and the axis n of q lies in the yz-plane, so p = cos θ + k sin θ.',
+  'glossary.p03':
+    'p₀₃ = p₀ + k p₃: the (w, z) part of p, a “complex number” with k as its imaginary unit, and |p₀₃| is its length. The rest of p is its (x, y) part p₁₂ = p₁ + k p₂, so that p = p₀₃ + p₁₂ i (6.8).',
+  'glossary.theta03':
+    'θ₀₃: the angle of p₀₃ in the (w, z) plane, so that p₀₃ = $|p_{03}|\\,e^{k\\theta_{03}}$. It is not θ, the angle of p itself: the two agree only when p has no (x, y) part.',
+  'glossary.dot':
+    '(u, v) = u₁v₁ + u₂v₂ + u₃v₃: the scalar (dot) product of the vector parts of u and v, also written $\\vec u \\cdot \\vec v$. It is a number, and (v, u) is the same number.',
+  'glossary.cross':
+    '[u, v]: the vector (cross) product of the vector parts of u and v, also written $\\vec u \\times \\vec v$. It is perpendicular to both, and it changes sign when they swap: [v, u] = −[u, v].',
 } as const;
 
 export type CommonKey = keyof typeof commonEn;

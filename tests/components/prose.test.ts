@@ -1,0 +1,53 @@
+import { describe, expect, it } from 'vitest';
+import {
+  parseInline,
+  parseProse,
+  proseToPlain,
+  proseWords,
+  texFallback,
+} from '../../src/components/prose';
+
+describe('parseProse', () => {
+  it('leaves a text without markup as one piece of words', () => {
+    expect(parseProse('q acts on p, by φ.')).toEqual([
+      { kind: 'text', text: 'q acts on p, by φ.' },
+    ]);
+  });
+
+  it('splits inline math from the words around it', () => {
+    expect(parseProse('the radius $|\\vec p_{\\perp n}|$ stays')).toEqual([
+      { kind: 'text', text: 'the radius ' },
+      { kind: 'math', tex: '|\\vec p_{\\perp n}|' },
+      { kind: 'text', text: ' stays' },
+    ]);
+  });
+
+  it('reads a glossary term with math in its label', () => {
+    expect(parseProse('where [[vec|$\\vec p$]] = 0')).toEqual([
+      { kind: 'text', text: 'where ' },
+      { kind: 'term', id: 'vec', label: [{ kind: 'math', tex: '\\vec p' }] },
+      { kind: 'text', text: ' = 0' },
+    ]);
+  });
+
+  it('keeps an unpaired $ and an unknown term as the characters they are', () => {
+    expect(parseInline('costs $5')).toEqual([{ kind: 'text', text: 'costs $5' }]);
+    expect(proseToPlain('a [[nonsense|word]] here')).toBe('a [[nonsense|word]] here');
+  });
+});
+
+describe('proseToPlain and proseWords', () => {
+  const text = 'in the [[qframe|q-frame]], $\\vec p$ turns';
+  it('give the text without its markup, and the words without their math', () => {
+    expect(proseToPlain(text)).toBe('in the q-frame, \\vec p turns');
+    expect(proseWords(text)).toBe('in the q-frame,   turns');
+  });
+});
+
+describe('texFallback', () => {
+  it('writes the symbols of prose as readable text', () => {
+    expect(texFallback('\\vec p')).toBe('p\u20d7');
+    expect(texFallback('|\\vec q_{\\perp m}|')).toBe('|q\u20d7⊥m|');
+    expect(texFallback('\\overrightarrow{qp}')).toBe('qp\u20d7');
+  });
+});
