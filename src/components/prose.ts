@@ -43,7 +43,8 @@ export function parseInline(text: string): InlinePiece[] {
   return pieces;
 }
 
-const TERM = /\[\[(\w+)\|([^\]]+)\]\]/g;
+/** `[[id|label]]`; the label may end in `]`, as in `[[cross|[u, v]]]`. */
+const TERM = /\[\[(\w+)\|(.+?)\]\](?!\])/g;
 
 /** Splits a text into words, math and glossary terms; an unknown term id is kept as text. */
 export function parseProse(text: string): ProsePiece[] {
@@ -91,4 +92,9 @@ export function texFallback(tex: string): string {
     .replace(/\\varphi|\\phi/g, 'φ')
     .replace(/\\,/g, ' ')
     .replace(/[_{}]/g, '');
+}
+
+/** The TeX of the vector part of a named quaternion: `\vec q`, or `\overrightarrow{qp}` for a product. */
+export function vecTex(name: string): string {
+  return name.length > 1 ? `\\overrightarrow{${name}}` : `\\vec ${name}`;
 }

@@ -28,7 +28,7 @@ export const commonEn = {
   'recap.intro':
     'The whole explorer rests on four ideas from the article. Each has a chapter where you can see it again:',
   'recap.frames':
-    'Pick the frame that suits the pair: with q along z and p in the yz-plane, multiplying p by q turns two planes, (w, z) and (x, y), each by φ.',
+    'Pick the frame that suits the pair: with q along z and p in the yz-plane, left-multiplying p by q (qp) turns two planes, (w, z) and (x, y), each by φ.',
   'recap.unit':
     'Think of unit quaternions, cos φ + n sin φ: a length is just a factor, and q and −q make the same rotation but different products.',
   'recap.planes':

@@ -51,3 +51,13 @@ describe('texFallback', () => {
     expect(texFallback('\\overrightarrow{qp}')).toBe('qp\u20d7');
   });
 });
+
+describe('a glossary term whose label ends in a bracket', () => {
+  it('keeps the bracket in its label', () => {
+    expect(parseProse('the [[cross|[u, v]]] here')).toEqual([
+      { kind: 'text', text: 'the ' },
+      { kind: 'term', id: 'cross', label: [{ kind: 'text', text: '[u, v]' }] },
+      { kind: 'text', text: ' here' },
+    ]);
+  });
+});

@@ -1,4 +1,5 @@
 import { useState } from 'react';
+import { Prose } from '../../components/Prose';
 import { useT } from '../../components/useT';
 
 /** What to try, what to notice and why; with a predict-then-reveal prompt. */
@@ -7,19 +8,29 @@ export function AlgebraText() {
   const [revealed, setRevealed] = useState(false);
   return (
     <div className="explanation">
-      <p>{t('algebra.try')}</p>
+      <p>
+        <Prose text={t('algebra.try')} />
+      </p>
       <div className="predict">
-        <p>{t('algebra.predict')}</p>
+        <p>
+          <Prose text={t('algebra.predict')} />
+        </p>
         {revealed ? (
-          <p className="answer">{t('algebra.answer')}</p>
+          <p className="answer">
+            <Prose text={t('algebra.answer')} />
+          </p>
         ) : (
           <button type="button" onClick={() => setRevealed(true)}>
             {t('algebra.reveal')}
           </button>
         )}
       </div>
-      <p>{t('algebra.notice')}</p>
-      <p>{t('algebra.why')}</p>
+      <p>
+        <Prose text={t('algebra.notice')} />
+      </p>
+      <p>
+        <Prose text={t('algebra.why')} />
+      </p>
     </div>
   );
 }

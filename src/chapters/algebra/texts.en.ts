@@ -3,7 +3,7 @@ import type { ChapterMetaKeys } from '../../i18n';
 /** The algebra chapter's English texts. Their keys are the chapter's message keys. */
 export const texts = {
   'chapter.algebra.alt':
-    'A 3D view. For the product formula: u = q (green) and v = p (blue), the three vector terms u₀v, v₀u and [u, v] placed head to tail, and their sum vec(uv) (red) from the origin. For the rotated basis: the arrows i′, j′, k′, the axis they were turned about, and a red marker at the computed product i′j′.',
+    'A 3D view. For the product formula: u = q (green) and v = p (blue), the three vector terms u₀v, v₀u and [u, v] placed head to tail, and their sum, the vector part of uv (red), from the origin. For the rotated basis: the arrows i′, j′, k′, the axis they were turned about, and a red marker at the computed product i′j′.',
   'algebra.scene.u': 'u = q',
   'algebra.scene.v': 'v = p',
   'algebra.scene.uv': 'vec(uv)',
@@ -46,16 +46,16 @@ export const texts = {
     'q has length 1, so its inverse is just its conjugate. To see the division by |a|², take a = s·q with s = {s}.',
   'algebra.inverse.check': 'a a⁻¹ differs from 1 by {miss}: the inverse undoes a.',
   'algebra.try':
-    'Pick a row and a column in the table, then swap them. Below the 3D view, drag φ and θ and watch the three coloured arrows: together they always reach the red tip of vec(uv).',
+    'Pick a row and a column in the table, then swap them. Then drag the φ and θ sliders in the controls and watch the three coloured arrows: together they always reach the red tip of $\\overrightarrow{uv}$, the [[vec|vector part]] of uv.',
   'algebra.predict':
     'Before you try it: set both axes equal (the preset “Parallel axes”). Which arrow of the product disappears?',
   'algebra.reveal': 'Show the answer',
   'algebra.answer':
-    'The amber [u, v]: the vector product of parallel vectors is zero. Then uv = vu, and the product works like a product of complex numbers.',
+    'The amber [[cross|[u, v]]]: the vector product of parallel vectors is zero. Then uv = vu, and the product works like a product of complex numbers.',
   'algebra.notice':
     'Swapping two different units flips the sign, but 1 commutes with everything. In the product formula only [u, v] notices the order of u and v; the other four terms are the same for vu.',
   'algebra.why':
-    'Multiply (u₀ + u₁i + u₂j + u₃k)(v₀ + v₁i + v₂j + v₃k) term by term with the table. Products with 1 give u₀v₀, u₀v and v₀u; squares give −u₁v₁ − u₂v₂ − u₃v₃ = −(u, v); the mixed products like ij = k and ji = −k pair up into the vector product [u, v]. Turning i, j, k together keeps their table, which is why the rotated basis multiplies in the same way.',
+    'Multiply (u₀ + u₁i + u₂j + u₃k)(v₀ + v₁i + v₂j + v₃k) term by term with the table. Products with 1 give u₀v₀, $u_0\\vec v$ and $v_0\\vec u$; squares give −u₁v₁ − u₂v₂ − u₃v₃ = −[[dot|(u, v)]], minus the scalar product; the mixed products like ij = k and ji = −k pair up into the vector product [[cross|[u, v]]]. Turning i, j, k together keeps their table, which is why the rotated basis multiplies in the same way.',
 } as const;
 
 declare module '../../i18n' {

@@ -1,4 +1,5 @@
 import { useState } from 'react';
+import { Prose } from '../../components/Prose';
 import { useT } from '../../components/useT';
 
 /** What to try, what to notice and why; with a predict-then-reveal prompt. */
@@ -7,20 +8,32 @@ export function ComplexText() {
   const [revealed, setRevealed] = useState(false);
   return (
     <div className="explanation">
-      <p>{t('complex.try')}</p>
+      <p>
+        <Prose text={t('complex.try')} />
+      </p>
       <div className="predict">
-        <p>{t('complex.predict')}</p>
+        <p>
+          <Prose text={t('complex.predict')} />
+        </p>
         {revealed ? (
-          <p className="answer">{t('complex.answer')}</p>
+          <p className="answer">
+            <Prose text={t('complex.answer')} />
+          </p>
         ) : (
           <button type="button" onClick={() => setRevealed(true)}>
             {t('complex.reveal')}
           </button>
         )}
       </div>
-      <p>{t('complex.notice')}</p>
-      <p>{t('complex.why')}</p>
-      <p>{t('complex.bridge')}</p>
+      <p>
+        <Prose text={t('complex.notice')} />
+      </p>
+      <p>
+        <Prose text={t('complex.why')} />
+      </p>
+      <p>
+        <Prose text={t('complex.bridge')} />
+      </p>
     </div>
   );
 }

@@ -28,7 +28,7 @@ export const texts = {
   'complex.zero':
     'A factor is 0: it has no angle, and the product is 0 whatever the other factor is.',
   'complex.try':
-    'Drag the green point z₁ and the blue point z₂, or set their distance r and angle φ with the sliders. Watch the red point z₁z₂.',
+    'Drag the green point z₁ and the blue point z₂, or set their modulus r (the distance from 0) and angle φ with the sliders. Watch the red point z₁z₂.',
   'complex.predict': 'Before you press “i (a quarter turn)”: where will z₁z₂ go when z₂ = i?',
   'complex.reveal': 'Show the answer',
   'complex.answer':

@@ -1,4 +1,5 @@
 import { useState } from 'react';
+import { Prose } from '../../components/Prose';
 import { useT } from '../../components/useT';
 
 /** What to try, what to notice and why; with a predict-then-reveal prompt. */
@@ -7,19 +8,29 @@ export function ExampleText() {
   const [revealed, setRevealed] = useState(false);
   return (
     <div className="explanation">
-      <p>{t('example.try')}</p>
+      <p>
+        <Prose text={t('example.try')} />
+      </p>
       <div className="predict">
-        <p>{t('example.predict')}</p>
+        <p>
+          <Prose text={t('example.predict')} />
+        </p>
         {revealed ? (
-          <p className="answer">{t('example.answer')}</p>
+          <p className="answer">
+            <Prose text={t('example.answer')} />
+          </p>
         ) : (
           <button type="button" onClick={() => setRevealed(true)}>
             {t('example.reveal')}
           </button>
         )}
       </div>
-      <p>{t('example.notice')}</p>
-      <p>{t('example.why')}</p>
+      <p>
+        <Prose text={t('example.notice')} />
+      </p>
+      <p>
+        <Prose text={t('example.why')} />
+      </p>
     </div>
   );
 }

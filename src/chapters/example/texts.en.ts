@@ -14,7 +14,8 @@ export const texts = {
   'example.step.result': 'Second product: q⁻¹ (p q)',
   'example.step.check': 'What this did to p',
   'example.article.pq': 'The article rounds this to −0.58 − 0.05i − 0.4j + 0.71k.',
-  'example.article.result': 'The article rounds this to −0.93i − 0.179j + 0.312k.',
+  'example.article.result':
+    'The article prints −0.93i − 0.179j + 0.312k. −0.93 and 0.312 are this result rounded, but −0.179 is a second slip of the article, not rounding: −0.176878 rounds to −0.177.',
   'example.scalarZero':
     'The scalar part is 0 up to rounding ({w}): the answer is a pure quaternion again, a point of space, and its length is {length}, so it is still on the unit sphere.',
   'example.turn':
@@ -42,7 +43,7 @@ export const texts = {
   'example.notice':
     'pq alone is not a point: it has a scalar part (−0.58 when φ = 70°). Only the second multiplication by q⁻¹ brings the scalar part back to 0 and returns a point on the sphere, at the same angle from the axis as p.',
   'example.why':
-    'Multiplying by q on one side turns the part of p across the axis by φ; the matching factor on the other side turns it by another φ and undoes the stretching into the scalar part. Two half-turns of φ make the rotation by 2φ, which is why a rotation by α uses the quaternion angle α/2.',
+    'Multiplying by q on one side turns the part of p across the axis by φ, and at the same time turns the part along the axis together with the scalar part by φ in the (w, n) plane: that is where the scalar part of pq comes from. The matching factor on the other side turns the part across the axis by another φ and turns the (w, n) part back, so the scalar part is 0 again. Two turns by φ make the rotation by 2φ, which is why a rotation by α uses the quaternion angle α/2.',
 } as const;
 
 declare module '../../i18n' {

@@ -1,4 +1,5 @@
 import { Formula } from '../../components/Formula';
+import { Prose } from '../../components/Prose';
 import { useT } from '../../components/useT';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
@@ -27,15 +28,17 @@ export function FramesReadouts() {
       <Formula tex={texPForm(form)} display cite="6.17" />
       <Formula tex={texProductForm(s.phi, form)} display cite="6.18" />
       <p className="hint">{t('frames.formNote')}</p>
-      <p className="hint">{t('frames.builtFromAxes')}</p>
+      <p className="hint">
+        <Prose text={t('frames.builtFromAxes')} />
+      </p>
       {notes.firstIsOne && (
         <p className="degenerate" role="note" data-testid="frames-first-one">
-          {t('frames.firstIsOne', { ...names, axis: AXIS_OF[notes.first] })}
+          <Prose text={t('frames.firstIsOne', { ...names, axis: AXIS_OF[notes.first] })} />
         </p>
       )}
       {notes.secondIsOne && (
         <p className="degenerate" role="note" data-testid="frames-second-one">
-          {t('frames.secondIsOne', { ...names, axis: AXIS_OF[notes.second] })}
+          <Prose text={t('frames.secondIsOne', { ...names, axis: AXIS_OF[notes.second] })} />
         </p>
       )}
       {notes.thirdFree && (

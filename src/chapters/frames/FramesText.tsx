@@ -1,5 +1,6 @@
 import { useState } from 'react';
 import { Formula } from '../../components/Formula';
+import { Prose } from '../../components/Prose';
 import { useT } from '../../components/useT';
 import { TEX_KEEPS_PRODUCT } from './formulas';
 
@@ -9,21 +10,31 @@ export function FramesText() {
   const [revealed, setRevealed] = useState(false);
   return (
     <div className="explanation frames-text">
-      <p>{t('frames.try')}</p>
+      <p>
+        <Prose text={t('frames.try')} />
+      </p>
       <div className="predict">
-        <p>{t('frames.predict')}</p>
+        <p>
+          <Prose text={t('frames.predict')} />
+        </p>
         {revealed ? (
-          <p className="answer">{t('frames.answer')}</p>
+          <p className="answer">
+            <Prose text={t('frames.answer')} />
+          </p>
         ) : (
           <button type="button" onClick={() => setRevealed(true)}>
             {t('frames.reveal')}
           </button>
         )}
       </div>
-      <p>{t('frames.notice')}</p>
+      <p>
+        <Prose text={t('frames.notice')} />
+      </p>
       <p>{t('frames.keepsProduct')}:</p>
       <Formula tex={TEX_KEEPS_PRODUCT} display cite="6.15" />
-      <p>{t('frames.why')}</p>
+      <p>
+        <Prose text={t('frames.why')} />
+      </p>
     </div>
   );
 }

@@ -31,11 +31,11 @@ export const texts = {
   'frames.switchNote':
     'Here the frame switch says where the turns lead, and goes there: World undoes every turn; q-frame makes the article’s three turns, which put q on the z-axis; p-frame makes the same three turns with p and q exchanged. The step buttons walk the way one turn at a time; from the world they lead to the q-frame.',
   'frames.builtFromAxes':
-    'The turns are computed from the axes n and m, not from vec q and vec p. So the frame stays still while φ and θ play, and it exists even when q = ±1. In the q-frame n points up the z-axis; for φ < 0, vec q = n sin φ points down it.',
+    'The turns are computed from the axes n and m, not from the vector parts [[vec|$\\vec q$]] and $\\vec p$. So the frame stays still while φ and θ play, and it exists even when q = ±1. In the q-frame n points up the z-axis; for φ < 0, $\\vec q$ = n sin φ points down it.',
   'frames.firstIsOne':
-    '{a} = ±1 now: vec {a} = 0, so every axis is an axis of {a}. The turns use the chosen axis {axis} instead, so they are still defined.',
+    '{a} = ±1 now: $\\vec {a} = 0$, so every axis is an axis of {a}. The turns use the chosen axis {axis} instead, so they are still defined.',
   'frames.secondIsOne':
-    '{b} = ±1 now: vec {b} = 0. The third turn uses {b}’s axis {axis} instead, so it is still defined.',
+    '{b} = ±1 now: $\\vec {b} = 0$. The third turn uses {b}’s axis {axis} instead, so it is still defined.',
   'frames.thirdFree':
     'The axis {axis} of {b} is along the z-axis after two turns, so any turn about z would do: the third turn is free, and it is made the identity (0°).',
   'frames.turnsSoFar': 'The turns made so far, the latest on the left',
@@ -44,7 +44,7 @@ export const texts = {
   'frames.formNote':
     'j p₂ exp(−kφ) = exp(kφ) j p₂: moved to the right of j, exp(kφ) changes the sign of its angle. So this part, too, is turned by +φ (see the chapter “2+2 planes”).',
   'frames.try':
-    'Step forward three times and watch the table: each turn is a turn of the whole picture about one fixed coordinate axis, and one more component becomes zero. Then press play on φ: in the q-frame only the red arrow moves.',
+    'Press “Step forward” three times and watch the table: each turn is a turn of the whole picture about one fixed coordinate axis, and one more component becomes zero. Then press “Play φ”. In the [[qframe|q-frame]] the blue arrow p stays still, the green arrow q only grows and shrinks along the z-axis (its vector part is k sin φ), and the red arrow qp turns about that axis.',
   'frames.predict':
     'Before you step: after the three turns, which components of q and p will be zero, and which column of the table will never change?',
   'frames.reveal': 'Show the answer',
@@ -53,7 +53,7 @@ export const texts = {
   'frames.notice':
     'The scene turns, the camera does not. The lengths of the arrows and the angles between them stay the same, and so does qp’s place relative to q and p: a turn of space cannot change how the product sits among its factors.',
   'frames.why':
-    'A turn R of space sends every quaternion a to R a R⁻¹: it keeps the scalar part and turns the vector part. Dot and cross products of turned vectors are the turned dot and cross products, so the product of two turned quaternions is the turned product. We may therefore pick the frame that makes the numbers simplest, multiply there, and read off the geometry.',
+    'A turn of space can itself be written with quaternions. For a unit quaternion R = cos α + u sin α, the map a ↦ R a R⁻¹ keeps the scalar part of a and turns its vector part $\\vec a$ by 2α about u: R on the left turns the part of $\\vec a$ across u by α and mixes its part along u with the scalar part, and R⁻¹ on the right turns it by another α and undoes the mixing (the chapter “Rotation q p q⁻¹” draws these two steps). Such a turn keeps every product, because R⁻¹R = 1 in the middle: (R a R⁻¹)(R b R⁻¹) = R (ab) R⁻¹. In the article’s terms (6.15), the dot and cross products of turned vectors are the turned dot and cross products. So we may pick the frame that makes the numbers simplest, multiply there, and read off the geometry.',
 } as const;
 
 declare module '../../i18n' {

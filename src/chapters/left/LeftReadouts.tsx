@@ -1,6 +1,8 @@
 import { formatDegrees, formatNumber } from '../../components/format';
+import { Prose } from '../../components/Prose';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
+import { leftDegeneracy } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
@@ -10,7 +12,7 @@ export function LeftReadouts() {
   const t = useT();
   const d = useLiveState(selectDerived);
   const phi = useLiveState((s) => s.phi);
-  const degenerate = d.leftCylinder.radius < 1e-4;
+  const degenerate = leftDegeneracy(d);
   return (
     <>
       <dl className="readouts">
@@ -23,7 +25,9 @@ export function LeftReadouts() {
       </p>
       <dl className="invariant" aria-describedby="left-invariant-note">
         <div className="readout" data-testid="readout-radius" data-value={d.leftCylinder.radius}>
-          <dt>{t('readout.radius')}</dt>
+          <dt>
+            <Prose text={t('readout.radius')} />
+          </dt>
           <dd className="mono">{formatNumber(d.leftCylinder.radius)}</dd>
         </div>
         <div className="readout" data-testid="readout-distance" data-value={d.qpDistanceToN}>
@@ -34,9 +38,11 @@ export function LeftReadouts() {
       <p id="left-invariant-note" className="hint">
         {t('readout.invariant')}
       </p>
-      {degenerate && (
+      {degenerate !== 'none' && (
         <p className="degenerate" role="note">
-          {t('left.degenerateRadius')}
+          <Prose
+            text={t(degenerate === 'pIsScalar' ? 'left.degenerateScalar' : 'left.degenerateRadius')}
+          />
         </p>
       )}
     </>

@@ -1,6 +1,7 @@
 import { useState } from 'react';
 import { leftActionTex, leftInvariantTex } from '../../components/actionTex';
 import { Formula } from '../../components/Formula';
+import { Prose } from '../../components/Prose';
 import { useT } from '../../components/useT';
 import { leftActionTerms } from '../../quaternion';
 import { selectDerived } from '../../state/derived';
@@ -16,24 +17,39 @@ export function LeftText() {
   const terms = leftActionTerms(d);
   return (
     <div className="explanation">
-      <p>{t('left.try')}</p>
+      <p>
+        <Prose text={t('left.try')} />
+      </p>
       <div className="predict">
-        <p>{t('left.predict')}</p>
+        <p>
+          <Prose text={t('left.predict')} />
+        </p>
         {revealed ? (
-          <p className="answer">{t('left.answer')}</p>
+          <p className="answer">
+            <Prose text={t('left.answer')} />
+          </p>
         ) : (
           <button type="button" onClick={() => setRevealed(true)}>
             {t('left.reveal')}
           </button>
         )}
       </div>
-      <p>{t('left.notice')}</p>
+      <p>
+        <Prose text={t('left.notice')} />
+      </p>
       <div>
         <Formula tex={leftActionTex(terms)} display cite="5.2" />
         <Formula tex={leftInvariantTex(d)} display />
       </div>
-      <p>{t('left.why')}</p>
-      <p>{t('left.frame')}</p>
+      <p>
+        <Prose text={t('left.why')} />
+      </p>
+      <p className="hint">
+        <Prose text={t('left.articleSign')} />
+      </p>
+      <p>
+        <Prose text={t('left.frame')} />
+      </p>
       {leftFrameTex(d, terms.phi).map((f) => (
         <Formula key={f.cite} tex={f.tex} display cite={f.cite} />
       ))}

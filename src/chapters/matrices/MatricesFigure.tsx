@@ -1,5 +1,6 @@
 import { type ReactNode, useId } from 'react';
 import { Formula } from '../../components/Formula';
+import { Prose } from '../../components/Prose';
 import { texSci } from '../../components/scientificNotation';
 import { texColor, texDegrees, texVec } from '../../components/tex';
 import { useT } from '../../components/useT';
@@ -65,7 +66,9 @@ export function MatricesFigure() {
           <Formula display tex={`R(q) = ${texRealMatrix(f.fromQ, G)}`} />
         </div>
         {check('rotation', '\\max_{ij} |M_{ij} - R_{ij}|', f.rotationDifference)}
-        <p>{t('matrices.applyIntro')}</p>
+        <p>
+          <Prose text={t('matrices.applyIntro')} />
+        </p>
         <Formula
           display
           cite="6.24"

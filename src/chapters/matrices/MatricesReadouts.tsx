@@ -1,4 +1,5 @@
 import { formatDegrees } from '../../components/format';
+import { Prose } from '../../components/Prose';
 import { QuatReadout } from '../../components/QuatReadout';
 import { formatSci } from '../../components/scientificNotation';
 import { useT } from '../../components/useT';
@@ -38,7 +39,9 @@ export function MatricesReadouts() {
             data-testid={`matrices-check-${c.id}`}
             data-value={c.value}
           >
-            <dt>{t(c.label)}</dt>
+            <dt>
+              <Prose text={t(c.label)} />
+            </dt>
             <dd className="mono">{formatSci(c.value)}</dd>
           </div>
         ))}

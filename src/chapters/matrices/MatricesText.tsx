@@ -1,4 +1,5 @@
 import { useState } from 'react';
+import { Prose } from '../../components/Prose';
 import { useT } from '../../components/useT';
 
 /** What to try, what to notice and why; with a predict-then-reveal prompt. */
@@ -7,19 +8,29 @@ export function MatricesText() {
   const [revealed, setRevealed] = useState(false);
   return (
     <div className="explanation">
-      <p>{t('matrices.try')}</p>
+      <p>
+        <Prose text={t('matrices.try')} />
+      </p>
       <div className="predict">
-        <p>{t('matrices.predict')}</p>
+        <p>
+          <Prose text={t('matrices.predict')} />
+        </p>
         {revealed ? (
-          <p className="answer">{t('matrices.answer')}</p>
+          <p className="answer">
+            <Prose text={t('matrices.answer')} />
+          </p>
         ) : (
           <button type="button" onClick={() => setRevealed(true)}>
             {t('matrices.reveal')}
           </button>
         )}
       </div>
-      <p>{t('matrices.notice')}</p>
-      <p>{t('matrices.why')}</p>
+      <p>
+        <Prose text={t('matrices.notice')} />
+      </p>
+      <p>
+        <Prose text={t('matrices.why')} />
+      </p>
     </div>
   );
 }

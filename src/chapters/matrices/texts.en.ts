@@ -11,12 +11,13 @@ export const texts = {
   'matrices.section.product': 'Matrix products are quaternion products',
   'matrices.withValues':
     'For the current q: n is its axis, and α = 2φ is the rotation it makes (φ is the quaternion angle). R(q) is the same rotation computed from the four components of q instead.',
-  'matrices.applyIntro': 'The matrix turns vec p exactly as the conjugation q p q⁻¹ does:',
+  'matrices.applyIntro':
+    'The matrix turns [[vec|$\\vec p$]], the vector part of p, exactly as the conjugation q p q⁻¹ does:',
   'matrices.productIntro':
     'Multiply the matrix of q by the matrix of p, and you get the matrix of qp: entry by entry, up to rounding.',
   'matrices.largestDifference': 'Largest difference:',
   'matrices.check.rotation': 'M(n, 2φ) against R(q)',
-  'matrices.check.apply': 'M·vec p against q p q⁻¹',
+  'matrices.check.apply': '$M\\vec p$ against q p q⁻¹',
   'matrices.check.complex': '2×2: [q][p] against [qp]',
   'matrices.check.real': '4×4: [q][p] against [qp]',
   'matrices.checksNote':

@@ -1,5 +1,6 @@
 import { CommonControls } from '../../components/CommonControls';
 import { FrameSwitch } from '../../components/FrameSwitch';
+import { Prose } from '../../components/Prose';
 import { QuatControls } from '../../components/QuatControls';
 import { ToggleList } from '../../components/ToggleList';
 import { useT } from '../../components/useT';
@@ -14,7 +15,9 @@ export function PlanesControls() {
       <QuatControls which="q" />
       <QuatControls which="p" />
       <FrameSwitch />
-      <p className="hint">{t('planes.frameNote')}</p>
+      <p className="hint">
+        <Prose text={t('planes.frameNote')} />
+      </p>
       <CommonControls />
       <ToggleList
         items={[

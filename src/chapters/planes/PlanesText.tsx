@@ -1,5 +1,6 @@
 import { useState } from 'react';
 import { Formula } from '../../components/Formula';
+import { Prose } from '../../components/Prose';
 import { useT } from '../../components/useT';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
@@ -14,27 +15,44 @@ export function PlanesText() {
   const view = planesView(selectDerived(s), s);
   return (
     <div className="explanation planes-text">
-      <p>{t('planes.try')}</p>
+      <p>
+        <Prose text={t('planes.try')} />
+      </p>
       <div className="predict">
-        <p>{t('planes.predict')}</p>
+        <p>
+          <Prose text={t('planes.predict')} />
+        </p>
         {revealed ? (
-          <p className="answer">{t('planes.answer')}</p>
+          <p className="answer">
+            <Prose text={t('planes.answer')} />
+          </p>
         ) : (
           <button type="button" onClick={() => setRevealed(true)}>
             {t('planes.reveal')}
           </button>
         )}
       </div>
+      <p>
+        <Prose text={t('planes.split')} />
+      </p>
       <Formula tex={TEX_SPLIT} display cite="6.7" />
       <Formula tex={texPolarForm(view, 'p')} display cite="6.8" />
       <Formula tex={texPolarForm(view, 'qp')} display />
-      <p>{t('planes.notice')}</p>
+      <p>
+        <Prose text={t('planes.notice')} />
+      </p>
       <h3 className="planes-heading">{t('planes.lawHeading')}</h3>
       <Formula tex={TEX_LAW} display cite="6.18" />
       <Formula tex={texTurns(view)} display />
-      <p className="hint">{t('planes.equivNote')}</p>
-      <p>{t('planes.why')}</p>
-      <p className="hint">{t('planes.signNote')}</p>
+      <p className="hint">
+        <Prose text={t('planes.equivNote')} />
+      </p>
+      <p>
+        <Prose text={t('planes.why')} />
+      </p>
+      <p className="hint">
+        <Prose text={t('planes.signNote')} />
+      </p>
     </div>
   );
 }

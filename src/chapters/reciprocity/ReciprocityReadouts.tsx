@@ -1,4 +1,5 @@
 import { formatDegrees, formatNumber } from '../../components/format';
+import { Prose } from '../../components/Prose';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import type { MessageKey } from '../../i18n';
@@ -24,7 +25,9 @@ function Value({ id, label, value }: { id: string; label: MessageKey; value: num
   const t = useT();
   return (
     <div className="readout" data-testid={`readout-${id}`} data-value={value}>
-      <dt>{t(label)}</dt>
+      <dt>
+        <Prose text={t(label)} />
+      </dt>
       <dd className="mono">{formatNumber(value)}</dd>
     </div>
   );
@@ -77,12 +80,12 @@ export function ReciprocityReadouts() {
       </p>
       {left !== 'none' && (
         <p className="degenerate" role="note">
-          {t(LEFT_NOTE[left])}
+          <Prose text={t(LEFT_NOTE[left])} />
         </p>
       )}
       {right !== 'none' && (
         <p className="degenerate" role="note">
-          {t(RIGHT_NOTE[right])}
+          <Prose text={t(RIGHT_NOTE[right])} />
         </p>
       )}
       <TriangleNotes d={d} />

@@ -6,6 +6,7 @@ import {
   rightInvariantTex,
 } from '../../components/actionTex';
 import { Formula } from '../../components/Formula';
+import { Prose } from '../../components/Prose';
 import { useT } from '../../components/useT';
 import { leftActionTerms, rightActionTerms } from '../../quaternion';
 import { selectDerived } from '../../state/derived';
@@ -18,19 +19,29 @@ export function ReciprocityText() {
   const d = useLiveState(selectDerived);
   return (
     <div className="explanation">
-      <p>{t('reciprocity.try')}</p>
+      <p>
+        <Prose text={t('reciprocity.try')} />
+      </p>
       <div className="predict">
-        <p>{t('reciprocity.predict')}</p>
+        <p>
+          <Prose text={t('reciprocity.predict')} />
+        </p>
         {revealed ? (
-          <p className="answer">{t('reciprocity.answer')}</p>
+          <p className="answer">
+            <Prose text={t('reciprocity.answer')} />
+          </p>
         ) : (
           <button type="button" onClick={() => setRevealed(true)}>
             {t('reciprocity.reveal')}
           </button>
         )}
       </div>
-      <p>{t('reciprocity.notice')}</p>
-      <p>{t('reciprocity.why')}</p>
+      <p>
+        <Prose text={t('reciprocity.notice')} />
+      </p>
+      <p>
+        <Prose text={t('reciprocity.why')} />
+      </p>
       <div className="reciprocity-formulas" data-testid="reciprocity-formulas">
         <h3>{t('reciprocity.formulas')}</h3>
         <Formula tex={leftActionTex(leftActionTerms(d))} display cite="6.19" />

@@ -1,3 +1,5 @@
+import { Prose } from '../../components/Prose';
+import { vecTex } from '../../components/prose';
 import { useT } from '../../components/useT';
 import type { Derived } from '../../quaternion';
 import { triangleOf } from './model';
@@ -7,13 +9,13 @@ export function TriangleNotes({ d }: { readonly d: Derived }) {
   const t = useT();
   const { missing, sides } = triangleOf(d);
   const notes = [
-    ...missing.map((name) => t('reciprocity.noDirection', { name })),
+    ...missing.map((name) => t('reciprocity.noDirection', { name, vec: vecTex(name) })),
     ...sides
       .filter((s) => s.kind === 'same' || s.kind === 'opposite')
       .map((s) =>
         t(s.kind === 'same' ? 'reciprocity.same' : 'reciprocity.opposite', {
-          from: s.from,
-          to: s.to,
+          from: vecTex(s.from),
+          to: vecTex(s.to),
         }),
       ),
   ];
@@ -21,7 +23,7 @@ export function TriangleNotes({ d }: { readonly d: Derived }) {
     <>
       {notes.map((note) => (
         <p key={note} className="degenerate" role="note">
-          {note}
+          <Prose text={note} />
         </p>
       ))}
     </>

@@ -11,31 +11,31 @@ export const texts = {
   'reciprocity.side': '{from}–{to}',
   'reciprocity.sideMissing': 'no arc',
   'reciprocity.try':
-    'Play φ, then θ, then both at once. Drag either axis by its knob. Turn on the unit sphere and the spherical triangle to follow the directions of vec q, vec p and vec(qp).',
+    'Play φ, then θ, then both at once. Drag either axis by its knob. Turn on the unit sphere and the spherical triangle to follow the directions of the vector parts [[vec|$\\vec q$]], $\\vec p$ and $\\overrightarrow{qp}$.',
   'reciprocity.predict':
-    'Press play on θ alone. The blue cylinder about m keeps its size. What will the green cylinder about n do, and will qp stay on it?',
+    'Press “Play θ” alone. The blue cylinder about m keeps its size. What will the green cylinder about n do, and will qp stay on it?',
   'reciprocity.reveal': 'Show the answer',
   'reciprocity.answer':
-    'It swells and shrinks, because its radius |vec p⊥n| belongs to p, and p is changing. Yet qp stays on it at every moment, and on the blue cylinder too.',
+    'It swells and shrinks, because its radius $|\\vec p_{\\perp n}|$ belongs to p, and p is changing. Yet qp stays on it at every moment, and on the blue cylinder too.',
   'reciprocity.notice':
     'The red arrow qp lies on both cylinders at once: its distance from n is the radius of the green cylinder and its distance from m is the radius of the blue one, whatever φ and θ are. The rings on the two cylinders always meet at its tip.',
   'reciprocity.why':
-    'One product, two readings. As q acting on p from the left (6.19), vec(qp)⊥n is vec p⊥n turned by +φ about n, so its distance from n is |vec p⊥n|. As p acting on q from the right (6.20), vec(qp)⊥m is vec q⊥m turned by −θ about m, so its distance from m is |vec q⊥m|. Both readings are true of the same arrow, so it sits where the two cylinders cross. The arcs on the unit sphere join the directions of the three vector parts: the spherical triangle, whose corners move as the angles play.',
+    'One product, two readings. As q acting on p from the left (6.19), $\\overrightarrow{qp}_{\\perp n}$ is $\\vec p_{\\perp n}$ turned by +φ about n, so its distance from n is $|\\vec p_{\\perp n}|$. As p acting on q from the right (6.20), $\\overrightarrow{qp}_{\\perp m}$ is $\\vec q_{\\perp m}$ turned by −θ about m, so its distance from m is $|\\vec q_{\\perp m}|$. (Here [[vec|$\\vec p$]] is the vector part of p, and $\\vec p_{\\perp n}$ its part perpendicular to n.) Both readings are true of the same arrow, so it sits where the two cylinders cross. The arcs on the unit sphere join the directions of the three vector parts: the spherical triangle, whose corners move as the angles play.',
   'reciprocity.formulas': 'The two readings, in numbers',
   'reciprocity.noDirection':
-    'vec {name} = 0 ({name} = ±1): it has no direction, so the arcs to it are left out.',
+    '$ {vec} = 0$ ({name} = ±1): it has no direction, so the arcs to {name} are left out.',
   'reciprocity.same':
-    'vec {from} and vec {to} point the same way: the arc between them is a single point.',
+    '$ {from}$ and $ {to}$ point the same way: the arc between them is a single point.',
   'reciprocity.opposite':
-    'vec {from} and vec {to} point opposite ways: every half great circle joins them, and one of them is drawn.',
+    '$ {from}$ and $ {to}$ point opposite ways: every half great circle joins them, and one of them is drawn.',
   'reciprocity.degenerateNScalar':
-    'p = ±1, so vec p = 0: the green cylinder about n has radius 0 and has shrunk to its axis line.',
+    'p = ±1, so $\\vec p = 0$: the green cylinder about n has radius 0 and has shrunk to its axis line.',
   'reciprocity.degenerateNAlong':
-    'vec p lies along the axis n of q, so the green cylinder has shrunk to its axis line.',
+    '$\\vec p$ lies along the axis n of q, so the green cylinder has shrunk to its axis line.',
   'reciprocity.degenerateMScalar':
-    'q = ±1, so vec q = 0: the blue cylinder about m has radius 0 and has shrunk to its axis line.',
+    'q = ±1, so $\\vec q = 0$: the blue cylinder about m has radius 0 and has shrunk to its axis line.',
   'reciprocity.degenerateMAlong':
-    'vec q lies along the axis m of p, so the blue cylinder has shrunk to its axis line.',
+    '$\\vec q$ lies along the axis m of p, so the blue cylinder has shrunk to its axis line.',
 } as const;
 
 declare module '../../i18n' {

@@ -1,4 +1,5 @@
 import { formatDegrees, formatNumber } from '../../components/format';
+import { Prose } from '../../components/Prose';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import { rightDegeneracy, wrapAngle } from '../../quaternion';
@@ -29,7 +30,9 @@ export function RightReadouts() {
       </p>
       <dl className="invariant" aria-describedby="right-invariant-note">
         <div className="readout" data-testid="readout-radius" data-value={d.rightCylinder.radius}>
-          <dt>{t('right.radius')}</dt>
+          <dt>
+            <Prose text={t('right.radius')} />
+          </dt>
           <dd className="mono">{formatNumber(d.rightCylinder.radius)}</dd>
         </div>
         <div className="readout" data-testid="readout-distance" data-value={d.qpDistanceToM}>
@@ -42,16 +45,25 @@ export function RightReadouts() {
       </p>
       <dl className="readouts">
         <div className="readout" data-testid="readout-turn" data-value={turn ?? ''}>
-          <dt>{t('right.turn')}</dt>
-          <dd className="mono">{turn === null ? t('right.turnNone') : formatDegrees(turn)}</dd>
+          <dt>
+            <Prose text={t('right.turn')} />
+          </dt>
+          <dd className="mono">
+            {turn === null ? <Prose text={t('right.turnNone')} /> : formatDegrees(turn)}
+          </dd>
         </div>
       </dl>
-      <p className="hint">
-        {t('right.turnNote', { minusTheta: formatDegrees(wrapAngle(-theta)) })}
-      </p>
+      {/* With no perpendicular part there is no turn, so no sense of turning to state. */}
+      {turn !== null && (
+        <p className="hint">
+          {t('right.turnNote', { minusTheta: formatDegrees(wrapAngle(-theta)) })}
+        </p>
+      )}
       {degenerate !== 'none' && (
         <p className="degenerate" role="note">
-          {t(degenerate === 'qIsScalar' ? 'right.degenerateQ' : 'right.degenerateRadius')}
+          <Prose
+            text={t(degenerate === 'qIsScalar' ? 'right.degenerateQ' : 'right.degenerateRadius')}
+          />
         </p>
       )}
     </>

@@ -1,6 +1,7 @@
 import { useState } from 'react';
 import { rightActionTex, rightInvariantTex } from '../../components/actionTex';
 import { Formula } from '../../components/Formula';
+import { Prose } from '../../components/Prose';
 import { useT } from '../../components/useT';
 import { rightActionTerms } from '../../quaternion';
 import { selectDerived } from '../../state/derived';
@@ -16,29 +17,46 @@ export function RightText() {
   const form = rightFrameForm(d);
   return (
     <div className="explanation">
-      <p>{t('right.try')}</p>
+      <p>
+        <Prose text={t('right.try')} />
+      </p>
       <div className="predict">
-        <p>{t('right.predict')}</p>
+        <p>
+          <Prose text={t('right.predict')} />
+        </p>
         {revealed ? (
-          <p className="answer">{t('right.answer')}</p>
+          <p className="answer">
+            <Prose text={t('right.answer')} />
+          </p>
         ) : (
           <button type="button" onClick={() => setRevealed(true)}>
             {t('right.reveal')}
           </button>
         )}
       </div>
-      <p>{t('right.notice')}</p>
-      <p>{t('right.why')}</p>
+      <p>
+        <Prose text={t('right.notice')} />
+      </p>
+      <p>
+        <Prose text={t('right.why')} />
+      </p>
+      <p className="hint">
+        <Prose text={t('right.articleSign')} />
+      </p>
       <div className="right-formulas" data-testid="right-formulas">
         <h3>{t('right.formulas')}</h3>
         <Formula tex={rightActionTex(rightActionTerms(d))} display cite="6.20" />
         <Formula tex={rightInvariantTex(d)} display />
         <Formula tex={rightTurnTex(form)} display />
-        <p>{t('right.frameIntro')}</p>
+        <p>
+          <Prose text={t('right.frameIntro')} />
+        </p>
         <Formula tex={qInPFrameTex(form)} display cite="6.21" />
         <Formula tex={pInPFrameTex(form)} display cite="6.22" />
         <Formula tex={qpInPFrameTex(form)} display cite="6.23" />
-        <p>{t('right.signNote')}</p>
+        <p>
+          <Prose text={t('right.signNote')} />
+        </p>
         <Formula tex={signFlipTex(form)} display />
       </div>
     </div>

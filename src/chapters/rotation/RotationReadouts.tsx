@@ -1,4 +1,5 @@
 import { formatDegrees, formatNumber } from '../../components/format';
+import { Prose } from '../../components/Prose';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
@@ -83,17 +84,17 @@ export function RotationReadouts() {
       <p className="hint">{t('rotation.table.note')}</p>
       {view.onAxis && (
         <p className="degenerate" role="note">
-          {t('rotation.degenerate.onAxis')}
+          <Prose text={t('rotation.degenerate.onAxis')} />
         </p>
       )}
       {view.pScalar && (
         <p className="degenerate" role="note">
-          {t('rotation.degenerate.pScalar')}
+          <Prose text={t('rotation.degenerate.pScalar')} />
         </p>
       )}
       {view.qScalar && (
         <p className="degenerate" role="note">
-          {t('rotation.degenerate.qScalar')}
+          <Prose text={t('rotation.degenerate.qScalar')} />
         </p>
       )}
     </>

@@ -1,5 +1,6 @@
 import { useState } from 'react';
 import { Formula } from '../../components/Formula';
+import { Prose } from '../../components/Prose';
 import { useT } from '../../components/useT';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
@@ -17,12 +18,16 @@ export function RotationText() {
   const view = rotationView(d, phi);
   return (
     <div className="explanation">
-      <p>{t('rotation.try')}</p>
+      <p>
+        <Prose text={t('rotation.try')} />
+      </p>
       <div className="predict">
-        <p>{t('rotation.predict')}</p>
+        <p>
+          <Prose text={t('rotation.predict')} />
+        </p>
         {revealed ? (
           <p className="answer" role="status">
-            {t('rotation.answer')}
+            <Prose text={t('rotation.answer')} />
           </p>
         ) : (
           <button type="button" onClick={() => setRevealed(true)}>
@@ -30,20 +35,30 @@ export function RotationText() {
           </button>
         )}
       </div>
-      <p>{t('rotation.notice')}</p>
-      <p>{t('rotation.why')}</p>
+      <p>
+        <Prose text={t('rotation.notice')} />
+      </p>
+      <p>
+        <Prose text={t('rotation.why')} />
+      </p>
       <div className="rotation-formulas">
-        <p>{t('rotation.formulas.world')}</p>
+        <p>
+          <Prose text={t('rotation.formulas.world')} />
+        </p>
         {worldFormulas(d, phi).map((f) => (
           <Formula key={f.cite} tex={f.tex} cite={f.cite} display />
         ))}
-        <p>{t('rotation.formulas.frame')}</p>
+        <p>
+          <Prose text={t('rotation.formulas.frame')} />
+        </p>
         {frameFormulas(view, phi).map((f) => (
           <Formula key={f.cite} tex={f.tex} cite={f.cite} display />
         ))}
         {step > 0 && (
           <>
-            <p>{t('rotation.formulas.steps')}</p>
+            <p>
+              <Prose text={t('rotation.formulas.steps')} />
+            </p>
             {stepFormulas(view, phi).map((f) => (
               <Formula key={f.cite} tex={f.tex} cite={f.cite} display />
             ))}

@@ -39,25 +39,25 @@ export const texts = {
   'rotation.table.note':
     'Turn: how far the part perpendicular to n has turned from that of p, in (−180°, 180°]; 2φ is taken modulo 360°.',
   'rotation.degenerate.onAxis':
-    'vec p lies on the axis n: the cone has shrunk to a line and q p q⁻¹ does not move at all, whatever φ is. There is nothing perpendicular to n to turn.',
+    '$\\vec p$ lies on the axis n: the cone has shrunk to a line and q p q⁻¹ does not move at all, whatever φ is. There is nothing perpendicular to n to turn.',
   'rotation.degenerate.pScalar':
     'p = ±1 has no vector part: there is nothing to rotate, and q p q⁻¹ = p.',
   'rotation.degenerate.qScalar':
     'q = ±1 (φ = 0° or 180°): the rotation angle 2φ is 0° or 360°, so q p q⁻¹ = p.',
   'rotation.try':
-    'Press play on φ, or drag it, and watch the red arrow q p q⁻¹. Then press “Next step” to make the same rotation in two moves, and tick the comparison to add q⁻¹ p and q⁻¹ p q.',
+    'Press “Play φ”, or drag φ, and watch the red arrow q p q⁻¹. Then press “Next step” to make the same rotation in two moves, and tick “compare with q⁻¹ p and q⁻¹ p q” to add those two products.',
   'rotation.predict':
-    'Before you press play: when the quaternion angle φ goes from 0° to 90°, how far round the axis n will q p q⁻¹ go?',
+    'Before you press “Play φ”: when the quaternion angle φ goes from 0° to 90°, how far round the axis n will q p q⁻¹ go?',
   'rotation.reveal': 'Show the answer',
   'rotation.answer':
     'Half a turn, 180°: the rotation angle is 2φ, twice the quaternion angle. At φ = 180° the arrow is back where it started, although q is now −1.',
   'rotation.notice':
     'The arrow sweeps a cone with its apex at the origin, and its tip runs on one circle of the cylinder about n, at the height of p. Its length, its height along n and the scalar part never change: compare p₀ with (q p q⁻¹)₀ in the numbers.',
   'rotation.why':
-    'Each multiplication moves p on the cylinder about n. q⁻¹ on the right turns the perpendicular part by +φ and turns the (w, z) part by −φ, so p q⁻¹ slides along the cylinder and its scalar part changes. q on the left turns the perpendicular part by another +φ but turns the (w, z) part by +φ, back to where it was. Together the perpendicular part has turned by 2φ and everything else is as in p. With q⁻¹ on the left (q⁻¹ p, then q⁻¹ p q) every turn goes the other way.',
+    'Each multiplication moves p on the cylinder about n. q⁻¹ on the right turns the part perpendicular to n by +φ and turns the (w, n) part (the scalar part with the height along n) by −φ, so p q⁻¹ slides along the cylinder and its scalar part changes. q on the left turns the perpendicular part by another +φ but turns the (w, n) part by +φ, back to where it was. Together the perpendicular part has turned by 2φ and everything else is as in p. With q⁻¹ on the left (q⁻¹ p, then q⁻¹ p q) every turn goes the other way.',
   'rotation.formulas.world': 'The product itself, with the current numbers:',
   'rotation.formulas.frame':
-    'The article’s computation, in q’s special frame (n along k and p with no i-part; choose “q-frame” to see the scene in it):',
+    'The article’s computation, in the [[qframe|q-frame]] (n along k and p with no i-part; choose “q-frame” to see the scene in it). There p = |p₀₃| e^(kθ₀₃) + j p₂, with [[p03|p₀₃]] = p₀ + k p₃ the (w, z) part of p and [[theta03|θ₀₃]] its angle:',
   'rotation.formulas.steps': 'The two steps in the same frame:',
 } as const;
 

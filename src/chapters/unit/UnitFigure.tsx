@@ -1,4 +1,5 @@
 import { formatDegrees, formatNumber } from '../../components/format';
+import { Prose } from '../../components/Prose';
 import { useT } from '../../components/useT';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
@@ -98,7 +99,7 @@ export function UnitFigure() {
       <figcaption>
         <p className="unit-figure-title">{t('unit.figure.title')}</p>
         <p className="mono" data-testid="figure-q0" data-value={d.q.w}>
-          {t('unit.figure.scalar', { r: formatNumber(v.ball.radius), q0 })}
+          <Prose text={t('unit.figure.scalar', { r: formatNumber(v.ball.radius), q0 })} />
         </p>
         <p className="hint">{t('unit.figure.choice', { other: formatNumber(-d.q.w) })}</p>
         {negate && (

@@ -1,4 +1,5 @@
 import { formatNumber } from '../../components/format';
+import { Prose } from '../../components/Prose';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
@@ -27,7 +28,9 @@ export function UnitReadouts() {
       <dl className="readouts">
         <QuatReadout id="q" name={t('readout.q')} value={d.q} color={UNIT_COLORS.q} />
         <div className="readout" data-testid="readout-radius" data-value={v.ball.radius}>
-          <dt>{t('unit.readout.radius')}</dt>
+          <dt>
+            <Prose text={t('unit.readout.radius')} />
+          </dt>
           <dd className="mono">{formatNumber(v.ball.radius)}</dd>
         </div>
         <div
@@ -35,15 +38,21 @@ export function UnitReadouts() {
           data-testid="readout-q0"
           data-value={v.ball.sign * v.ball.scalarSize}
         >
-          <dt>{t('unit.readout.scalar')}</dt>
+          <dt>
+            <Prose text={t('unit.readout.scalar')} />
+          </dt>
           <dd className="mono">
             {signText(v.ball.sign)}
             {formatNumber(v.ball.scalarSize)}
           </dd>
         </div>
         <div className="readout" data-testid="readout-axis">
-          <dt>{t('unit.readout.axis')}</dt>
-          <dd className="mono">{axis ? plainVec(axis) : t('unit.readout.axisUndefined')}</dd>
+          <dt>
+            <Prose text={t('unit.readout.axis')} />
+          </dt>
+          <dd className="mono">
+            {axis ? plainVec(axis) : <Prose text={t('unit.readout.axisUndefined')} />}
+          </dd>
         </div>
         {negate && (
           <QuatReadout
@@ -56,10 +65,14 @@ export function UnitReadouts() {
       </dl>
       {!axis && (
         <p className="degenerate" role="note">
-          {t('unit.degenerate.noAxis')}
+          <Prose text={t('unit.degenerate.noAxis')} />
         </p>
       )}
-      {axis && v.alongN < 0 && <p className="hint">{t('unit.readout.axisFlipped')}</p>}
+      {axis && v.alongN < 0 && (
+        <p className="hint">
+          <Prose text={t('unit.readout.axisFlipped')} />
+        </p>
+      )}
 
       <p className="unit-readout-group">{t('unit.readout.sameRotation')}</p>
       <dl className="readouts">

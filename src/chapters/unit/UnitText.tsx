@@ -1,5 +1,6 @@
 import { useState } from 'react';
 import { Formula } from '../../components/Formula';
+import { Prose } from '../../components/Prose';
 import { useT } from '../../components/useT';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
@@ -15,12 +16,16 @@ export function UnitText() {
   const v = unitView(d);
   return (
     <div className="explanation">
-      <p>{t('unit.try')}</p>
+      <p>
+        <Prose text={t('unit.try')} />
+      </p>
       <div className="predict">
-        <p>{t('unit.predict')}</p>
+        <p>
+          <Prose text={t('unit.predict')} />
+        </p>
         {revealed ? (
           <p className="answer" role="status">
-            {t('unit.answer')}
+            <Prose text={t('unit.answer')} />
           </p>
         ) : (
           <button type="button" onClick={() => setRevealed(true)}>
@@ -28,14 +33,24 @@ export function UnitText() {
           </button>
         )}
       </div>
-      <p>{t('unit.notice')}</p>
-      <p>{t('unit.why')}</p>
+      <p>
+        <Prose text={t('unit.notice')} />
+      </p>
+      <p>
+        <Prose text={t('unit.why')} />
+      </p>
       <div className="unit-formulas">
         {unitFormulas(d, v, phi).map((f) => (
           <Formula key={f.id} tex={f.tex} cite={f.cite} display />
         ))}
-        {!v.ball.axis && <p className="degenerate">{t('unit.degenerate.noAxis')}</p>}
-        <p>{t('unit.formulas.negation')}</p>
+        {!v.ball.axis && (
+          <p className="degenerate">
+            <Prose text={t('unit.degenerate.noAxis')} />
+          </p>
+        )}
+        <p>
+          <Prose text={t('unit.formulas.negation')} />
+        </p>
         {negationFormulas(d, v).map((f) => (
           <Formula key={f.id} tex={f.tex} display />
         ))}
