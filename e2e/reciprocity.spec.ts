@@ -112,7 +112,7 @@ test('with q = 1 the arcs to q are left out, and the page says why', async ({ pa
   await gotoApp(page, STATE);
   await page.getByRole('combobox', { name: 'Presets' }).selectOption('qOne');
   const notes = page.getByRole('note');
-  await expect(notes.filter({ hasText: 'vec q = 0 (q = ±1)' })).toHaveCount(1);
+  await expect(notes.filter({ hasText: '(q = ±1): it has no direction' })).toHaveCount(1);
   await expect(notes.filter({ hasText: 'blue cylinder about m has radius 0' })).toHaveCount(1);
   await expect(page.getByTestId('readout-sides')).toContainText('q–p no arc');
   await expect(page.getByTestId('readout-sides')).toContainText('qp–q no arc');

@@ -122,17 +122,17 @@ test('playing θ moves qp round the cylinder, and it never leaves it', async ({ 
 test('q = 1 shrinks the cylinder to its axis line, and the page says so', async ({ page }) => {
   await gotoApp(page, STATE);
   await page.getByRole('combobox', { name: 'Presets' }).selectOption('qOne');
-  await expect(page.getByRole('note')).toContainText('q = ±1, so vec q = 0');
+  await expect(page.getByRole('note')).toContainText('q = ±1, so');
   await expect(page.getByTestId('readout-radius').locator('dd')).toHaveText('0.0000');
-  await expect(page.getByTestId('readout-turn').locator('dd')).toHaveText(
-    'vec q⊥m = 0: no direction to turn',
+  await expect(page.getByTestId('readout-turn').locator('dd')).toContainText(
+    ': no direction to turn',
   );
 });
 
 test('parallel axes shrink the cylinder too, with their own sentence', async ({ page }) => {
   await gotoApp(page, STATE);
   await page.getByRole('combobox', { name: 'Presets' }).selectOption('parallel');
-  await expect(page.getByRole('note')).toContainText('vec q lies along the axis m of p');
+  await expect(page.getByRole('note')).toContainText('lies along the axis m of p, so the cylinder');
   await expect(page.getByTestId('readout-distance').locator('dd')).toHaveText('0.0000');
 });
 

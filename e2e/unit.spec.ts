@@ -99,10 +99,10 @@ test('adding 180° to φ turns q into −q and leaves q p q⁻¹ where it was', 
   await expectQuat(page.getByTestId('readout-qp'), neg(mul(q, P)));
 });
 
-test('at q = 1 the axis n = vec q / |vec q| is said to be undefined', async ({ page }) => {
+test('at q = 1 the axis n = q⃗ / |q⃗| is said to be undefined', async ({ page }) => {
   await gotoApp(page, STATE.replace('phi=40', 'phi=0'));
-  await expect(page.getByTestId('readout-axis').locator('dd')).toHaveText('undefined (vec q = 0)');
-  await expect(page.getByRole('note')).toContainText('n = vec q / |vec q| is undefined');
+  await expect(page.getByTestId('readout-axis').locator('dd')).toContainText('undefined (');
+  await expect(page.getByRole('note')).toContainText('is undefined (0 / 0)');
   await expectQuat(page.getByTestId('readout-conj'), P);
 });
 

@@ -3,7 +3,7 @@ import type { ChapterMetaKeys } from '../../i18n';
 /** The planes chapter's English texts. Their keys are the chapter's message keys. */
 export const texts = {
   'chapter.planes.alt':
-    'Three arrows from the origin, q (green), p (blue) and qp (red), shown in the chosen frame with the axis n, the path of qp and the unit circle of the (x, y) plane. Below, two flat panels show the (w, z) and (x, y) parts of the same three quaternions.',
+    'Three arrows from the origin, q (green), p (blue) and qp (red), shown in the chosen frame with the axis n, the path of qp and the unit circle of the (x, y) plane. Two flat panels show the (w, z) and (x, y) parts of the same three quaternions.',
   'planes.frameWorld': 'world frame',
   'planes.frameQ': 'q-frame',
   'planes.frameP': 'p-frame',
@@ -30,7 +30,7 @@ export const texts = {
   'planes.turned': 'turned by',
   'planes.checkHolds': 'Both planes turned by φ = {phi}, as (6.18) says.',
   'planes.checkQFrame':
-    'In the q-frame every plane with a part turns by φ = {phi}; here a plane has no part, so it has no angle.',
+    'In the q-frame each plane in which p has a part turns by φ = {phi}; here p has no part in one of them, so that plane has no angle.',
   'planes.checkOther':
     'In this frame the planes turned by {wz} and {xy}, which need not equal φ = {phi}. Switch to the q-frame, where q = exp(kφ), to see both turn by φ.',
   'planes.zeroPart':
@@ -42,7 +42,7 @@ export const texts = {
   'planes.try':
     'Press “Play φ” and watch the two panels: the red point runs round a circle in each. Then switch to the world and back to the q-frame, and change the axis of p.',
   'planes.predict':
-    'Before you press play in the q-frame: in which of the two planes will qp turn faster?',
+    'Before you press “Play φ” in the q-frame: in which of the two planes will qp turn faster?',
   'planes.reveal': 'Show the answer',
   'planes.answer':
     'In neither: both parts of qp turn at exactly the rate of φ, by the same angle φ. Only the radii differ: |p₀₃| in the (w, z) plane, |p₁₂| in the (x, y) plane.',
