@@ -1,5 +1,6 @@
+import type { Page } from '@playwright/test';
 import { CHAPTERS } from '../src/chapters/registry';
-import { expect, gotoApp, type Page, test } from './fixtures';
+import { expect, gotoApp, test } from './fixtures';
 
 const STATE = 'phi=40&n=-1,1,1&theta=60&m=1,2,3';
 
