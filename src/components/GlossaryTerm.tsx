@@ -8,6 +8,19 @@ import './GlossaryTerm.css';
 /** Room kept between a definition and the edge of the window, in pixels. */
 const EDGE = 8;
 
+/** The band of the window in which `el` can be seen: the window, cut by any scrolling parent. */
+function visibleBand(el: HTMLElement): { top: number; bottom: number } {
+  let top = 0;
+  let bottom = window.innerHeight;
+  for (let parent = el.parentElement; parent; parent = parent.parentElement) {
+    if (!/auto|scroll|hidden/.test(getComputedStyle(parent).overflowY)) continue;
+    const rect = parent.getBoundingClientRect();
+    top = Math.max(top, rect.top);
+    bottom = Math.min(bottom, rect.bottom);
+  }
+  return { top, bottom };
+}
+
 /**
  * A term of a chapter's text with its definition (`glossary.<id>`) in a small popover: shown
  * while the mouse is over the term or the definition, while the term has keyboard focus, and
@@ -38,14 +51,27 @@ export function GlossaryTerm({
     return () => document.removeEventListener('pointerdown', onDown);
   }, [state.pinned]);
 
-  // Kept inside the window: shifted left when it would stick out on the right.
+  // Kept inside the window: shifted left when it would stick out on the right, and put above
+  // the term when there is no room below it.
   useLayoutEffect(() => {
     const el = tip.current;
     if (!open || !el) return;
     el.style.transform = '';
-    const overflow = el.getBoundingClientRect().right - (window.innerWidth - EDGE);
-    const room = el.getBoundingClientRect().left - EDGE;
-    if (overflow > 0) el.style.transform = `translateX(${-Math.min(overflow, room)}px)`;
+    el.style.maxHeight = '';
+    delete el.dataset.above;
+    const rect = el.getBoundingClientRect();
+    const overflow = rect.right - (window.innerWidth - EDGE);
+    if (overflow > 0) el.style.transform = `translateX(${-Math.min(overflow, rect.left - EDGE)}px)`;
+    const term = box.current?.getBoundingClientRect();
+    if (!term) return;
+    const { top, bottom } = visibleBand(el);
+    const roomBelow = bottom - term.bottom;
+    const roomAbove = term.top - top;
+    const above = rect.height + EDGE > roomBelow && roomAbove > roomBelow;
+    if (above) el.dataset.above = 'true';
+    // Where neither side has room (a short panel on a phone), the definition scrolls.
+    const room = (above ? roomAbove : roomBelow) - 2 * EDGE;
+    if (rect.height > room) el.style.maxHeight = `${Math.max(room, 64)}px`;
   }, [open]);
 
   return (
