@@ -29,9 +29,12 @@ function visibleBand(el: HTMLElement): { top: number; bottom: number } {
  */
 export function GlossaryTerm({
   id,
+  name,
   children,
 }: {
   readonly id: GlossaryId;
+  /** The term's accessible name, when its label is math (which gives a button no name). */
+  readonly name?: string;
   readonly children: ReactNode;
 }) {
   const t = useT();
@@ -84,6 +87,7 @@ export function GlossaryTerm({
       <button
         type="button"
         className="term-trigger"
+        aria-label={name}
         aria-describedby={tipId}
         aria-expanded={open}
         onClick={() => send('tap')}

@@ -15,6 +15,12 @@ describe('Prose', () => {
     expect(html).toContain(translate('en', 'glossary.vec').slice(0, 24));
   });
 
+  it('names a term whose label is math, since typeset math gives a button no name', () => {
+    expect(html).toMatch(/<button[^>]*aria-label="p\u20d7"/);
+    const words = renderToStaticMarkup(<Prose text="in the [[qframe|q-frame]]" />);
+    expect(words).not.toContain('aria-label');
+  });
+
   it('shows math as readable text before KaTeX has loaded, never as TeX source', () => {
     expect(html).toContain('q\u20d7');
     expect(html).not.toContain('\\vec');
