@@ -13,6 +13,10 @@ import {
 } from '../src/quaternion';
 import { expect, expectFormulasTypeset, gotoApp, settle, test } from './fixtures';
 
+/** The frame buttons (a chapter's text may also hold a glossary term named q-frame). */
+const frameSwitch = (page: import('@playwright/test').Page) =>
+  page.getByRole('group', { name: 'Frame', exact: true });
+
 // A fixed state, so that the expected numbers come from the core and not from the page.
 const N = normalizeVec3(vec3(-1, 1, 1));
 const M = normalizeVec3(vec3(1, 2, 3));
@@ -55,7 +59,7 @@ test('stepping forward three times shows q’s x and y and p’s x as zeros', as
   await expectCell(cell(page, 'p-y'), p.y, false);
   await expectCell(cell(page, 'q-w'), Q.w, false);
   await expect(status).toHaveText('q-frame: all three turns made.');
-  await expect(page.getByRole('button', { name: 'q-frame' })).toHaveAttribute(
+  await expect(frameSwitch(page).getByRole('button', { name: 'q-frame' })).toHaveAttribute(
     'aria-pressed',
     'true',
   );
@@ -75,7 +79,10 @@ test('stepping back undoes the turns one at a time, back to the world', async ({
   await page.keyboard.press('Enter');
   await expectCell(cell(page, 'q-x'), Q.x, false);
   await expectCell(cell(page, 'p-x'), P.x, false);
-  await expect(page.getByRole('button', { name: 'World' })).toHaveAttribute('aria-pressed', 'true');
+  await expect(frameSwitch(page).getByRole('button', { name: 'World' })).toHaveAttribute(
+    'aria-pressed',
+    'true',
+  );
 });
 
 test('playing the turns walks through all three, pausing between them', async ({ page }) => {
@@ -96,7 +103,7 @@ test('playing the turns walks through all three, pausing between them', async ({
 
 test('the p-frame puts p on the z-axis and q’s x-component to zero', async ({ page }) => {
   await gotoApp(page, STATE);
-  const pFrame = page.getByRole('button', { name: 'p-frame' });
+  const pFrame = frameSwitch(page).getByRole('button', { name: 'p-frame' });
   await pFrame.focus();
   await page.keyboard.press('Space');
   await expect(pFrame).toHaveAttribute('aria-pressed', 'true');

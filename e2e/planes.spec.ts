@@ -3,6 +3,10 @@ import { formatDegrees } from '../src/components/format';
 import { degToRad, fromPolar, mul, normalizeVec3, planeTurn, vec3 } from '../src/quaternion';
 import { expect, expectFormulasTypeset, gotoApp, settle, test } from './fixtures';
 
+/** The frame buttons (a chapter's text may also hold a glossary term named q-frame). */
+const frameSwitch = (page: import('@playwright/test').Page) =>
+  page.getByRole('group', { name: 'Frame', exact: true });
+
 // A fixed state, so that the expected numbers come from the core and not from the page.
 const N = normalizeVec3(vec3(-1, 1, 1));
 const M = normalizeVec3(vec3(1, 2, 3));
@@ -16,7 +20,7 @@ async function expectTurn(page: Page, plane: 'wz' | 'xy', rad: number) {
 
 test('the chapter opens in the q-frame with both planes turned by φ', async ({ page }) => {
   await gotoApp(page, STATE);
-  await expect(page.getByRole('button', { name: 'q-frame' })).toHaveAttribute(
+  await expect(frameSwitch(page).getByRole('button', { name: 'q-frame' })).toHaveAttribute(
     'aria-pressed',
     'true',
   );
@@ -42,7 +46,7 @@ test('moving φ by the keyboard changes both turns to the new φ', async ({ page
 
 test('in the world frame the turns are the core’s, which need not be φ', async ({ page }) => {
   await gotoApp(page, STATE);
-  const world = page.getByRole('button', { name: 'World' });
+  const world = frameSwitch(page).getByRole('button', { name: 'World' });
   await world.focus();
   await page.keyboard.press('Enter');
   await expect(world).toHaveAttribute('aria-pressed', 'true');
