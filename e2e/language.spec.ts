@@ -93,13 +93,14 @@ for (const [lang, other] of [
   ['ru', 'en'],
   ['en', 'ru'],
 ] as const) {
-  test(`no chapter shows a text of the other language (${lang})`, async ({ page }) => {
-    const foreign = foreignTexts(dictionaries[other], dictionaries[lang]);
-    for (const chapter of CHAPTER_IDS) {
+  for (const chapter of CHAPTER_IDS) {
+    test(`${chapter} shows no text of the other language (${lang})`, async ({ page }) => {
+      const foreign = foreignTexts(dictionaries[other], dictionaries[lang]);
       await gotoApp(page, `?v=1&ch=${chapter}&lang=${lang}`);
       const explanation = page.getByRole('region', { name: dictionaries[lang]['app.explanation'] });
       await expect(explanation).not.toBeEmpty();
-      // Open every "reveal" (the explanation's only buttons) so that the answers are read too.
+      // Open every button of the explanation (its reveals and its glossary terms), so that the
+      // answers and the definitions are read too.
       for (const reveal of await explanation.getByRole('button').all()) await reveal.click();
       const shown = await readableTexts(page, lang);
       const wrong = shown.filter((text) => foreign.has(text));
@@ -108,6 +109,6 @@ for (const [lang, other] of [
         const cyrillic = shown.filter((text) => /[а-яё]/i.test(text));
         expect(cyrillic, `${chapter} in English`).toEqual([]);
       }
-    }
-  });
+    });
+  }
 }
