@@ -16,6 +16,8 @@ declare global {
   interface Window {
     __qgDebug?: DebugHook;
     __qgContexts?: number;
+    /** WebGL contexts made on canvases outside the document (leaks.spec.ts). */
+    __qgProbes?: WebGL2RenderingContext[];
   }
 }
 

@@ -99,9 +99,15 @@ for (const [lang, other] of [
       await gotoApp(page, `?v=1&ch=${chapter}&lang=${lang}`);
       const explanation = page.getByRole('region', { name: dictionaries[lang]['app.explanation'] });
       await expect(explanation).not.toBeEmpty();
-      // Open every button of the explanation (its reveals and its glossary terms), so that the
-      // answers and the definitions are read too.
-      for (const reveal of await explanation.getByRole('button').all()) await reveal.click();
+      // Open every reveal of the explanation, so that the answers are read too. A reveal goes
+      // away once clicked, which shifts the later ones, so each is held by its element. The
+      // glossary's definitions need no click: they are in the page, hidden, and read below.
+      const reveals = explanation.locator('button:not(.term-trigger)');
+      for (const reveal of await reveals.elementHandles()) {
+        if (await reveal.evaluate((el) => el.isConnected)) await reveal.click();
+      }
+      const revealLabel = (dictionaries[lang] as Record<string, string>)[`${chapter}.reveal`];
+      if (revealLabel) await expect(reveals.filter({ hasText: revealLabel })).toHaveCount(0);
       const shown = await readableTexts(page, lang);
       const wrong = shown.filter((text) => foreign.has(text));
       expect(wrong, `${chapter} in ${lang}`).toEqual([]);

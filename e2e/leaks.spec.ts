@@ -8,9 +8,12 @@ test('10 000 slider changes and 50 chapter switches leak no geometry, texture, c
   page,
 }) => {
   test.setTimeout(600_000);
-  // Count every WebGL context the page ever creates.
+  // Count every WebGL context the page ever creates on a canvas in the document, and keep the
+  // ones made on a canvas outside it: the page's question "is there WebGL 2?" makes one such
+  // probe, which it must release at once.
   await page.addInitScript(() => {
     window.__qgContexts = 0;
+    window.__qgProbes = [];
     const original = HTMLCanvasElement.prototype.getContext;
     HTMLCanvasElement.prototype.getContext = function (
       this: HTMLCanvasElement,
@@ -21,7 +24,8 @@ test('10 000 slider changes and 50 chapter switches leak no geometry, texture, c
       const context = (original as (...a: unknown[]) => unknown).call(this, kind, ...rest);
       if (context && !before && kind.startsWith('webgl')) {
         (this as unknown as { __qgHasContext?: boolean }).__qgHasContext = true;
-        window.__qgContexts = (window.__qgContexts ?? 0) + 1;
+        if (this.isConnected) window.__qgContexts = (window.__qgContexts ?? 0) + 1;
+        else window.__qgProbes?.push(context as WebGL2RenderingContext);
       }
       return context;
     } as typeof original;
@@ -71,6 +75,10 @@ test('10 000 slider changes and 50 chapter switches leak no geometry, texture, c
   expect(endMemory).toEqual(startMemory);
   expect(await page.evaluate(() => window.__qgContexts)).toBe(startContexts);
   expect(startContexts).toBe(1);
+  // The probe, once, and released: the page holds one live context, the canvas's.
+  expect(
+    await page.evaluate(() => window.__qgProbes?.map((probe) => probe.isContextLost())),
+  ).toEqual([true]);
   expect(await page.locator('canvas').count()).toBe(1);
   const growth = (await heap()) - startHeap;
   expect(growth).toBeLessThan(5 * 1024 * 1024);

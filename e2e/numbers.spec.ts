@@ -97,6 +97,26 @@ test.describe('typed boxes', () => {
     await expect.poll(() => linkParam(page, 'n')).not.toBe('0,0,1');
   });
 
+  test('a flood of 2000 slider inputs in one task is followed to the last one', async ({
+    page,
+  }) => {
+    // Each input of a controlled slider is committed at once. The typed box beside it must not
+    // answer every commit with an update of its own: React stops a page after 50 nested ones.
+    await gotoApp(page, LEFT);
+    await page.evaluate(() => {
+      const slider = document.querySelector<HTMLInputElement>('input[type="range"]');
+      const setValue = Object.getOwnPropertyDescriptor(HTMLInputElement.prototype, 'value')?.set;
+      if (!slider || !setValue) throw new Error('no slider');
+      for (let i = 0; i < 2000; i++) {
+        setValue.call(slider, String((i % 360) - 180));
+        slider.dispatchEvent(new Event('input', { bubbles: true }));
+      }
+    });
+    // The last input was (1999 mod 360) − 180 = 19.
+    await expect(page.getByRole('textbox', { name: 'φ in degrees' })).toHaveValue('19.0');
+    await expect.poll(() => linkParam(page, 'phi')).toBe('19');
+  });
+
   test('z1=0,45 keeps its angle: the link and the angle slider say 45', async ({ page }) => {
     await gotoApp(page, '?v=1&ch=complex&lang=en&z1=0,45&z2=1,30');
     await expect(page.getByRole('slider', { name: 'Angle φ of z₁, degrees' })).toHaveValue('45');

@@ -38,9 +38,11 @@ export function useDraft<V, U>(
     if (Object.is(shown.current, value)) return;
     shown.current = value;
     if (document.activeElement === inputRef.current) return;
-    setText(null);
-    setError(null);
-  }, [value]);
+    // Only a draft that exists is dropped: a slider's every input is committed at once, and an
+    // update answered to each commit would count as nested, which React stops after 50.
+    if (text !== null) setText(null);
+    if (error !== null) setError(null);
+  }, [value, text, error]);
 
   const submit = (event?: FormEvent) => {
     event?.preventDefault();
