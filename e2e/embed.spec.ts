@@ -1,4 +1,5 @@
-import { expect, test } from './fixtures';
+import { registry } from '../src/chapters/registry';
+import { expect, gotoApp, test } from './fixtures';
 
 const STATE = 'v=1&ch=left&lang=en&phi=40&n=0,0,1&theta=90&m=1,0,0';
 
@@ -46,6 +47,92 @@ test('the embed dialog builds a snippet that shows just the figure, locked, in a
   await page.mouse.move(400, 300);
   await page.mouse.wheel(0, 600);
   await expect.poll(() => page.evaluate(() => window.scrollY)).toBeGreaterThan(100);
+});
+
+test('the Embed dialog closes the Share menu, gives a responsive snippet and previews it', async ({
+  page,
+  baseURL,
+}) => {
+  await page.goto(`${baseURL}?${STATE}`);
+  await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+  await page.getByText('Share').click();
+  await expect(page.getByRole('button', { name: 'Copy link' })).toBeVisible();
+  await page.getByRole('button', { name: 'Embed…' }).click();
+  const dialog = page.getByRole('dialog', { name: 'Embed this figure' });
+  await expect(dialog).toBeVisible();
+  // The menu closed behind the dialog.
+  await expect(page.getByRole('button', { name: 'Copy link' })).toBeHidden();
+
+  const snippetBox = dialog.getByRole('textbox', { name: 'HTML to paste into a slide or a page' });
+  // As a browser reads the snippet: one iframe, the slide's width at 16:9, the state's address.
+  const parsed = async () =>
+    page.evaluate(
+      (html) => {
+        const frame = new DOMParser().parseFromString(html, 'text/html').querySelector('iframe');
+        return {
+          src: frame?.getAttribute('src') ?? '',
+          width: frame?.getAttribute('width') ?? null,
+          style: frame?.getAttribute('style') ?? '',
+        };
+      },
+      await snippetBox.inputValue(),
+    );
+  const responsive = await parsed();
+  expect(responsive.width).toBeNull();
+  expect(responsive.style).toContain('aspect-ratio:16/9');
+  expect(responsive.style).toContain('width:100%');
+  expect(new URL(responsive.src).searchParams.get('embed')).toBe('1');
+  expect(new URL(responsive.src).searchParams.get('phi')).toBe('40');
+
+  await dialog.getByLabel('Size').selectOption({ label: '800 × 450' });
+  expect((await parsed()).width).toBe('800');
+
+  // The preview is the embed itself, drawn, and it follows the options.
+  const preview = dialog.frameLocator('iframe');
+  await expect(preview.locator('html')).toHaveAttribute('data-ready', 'true', { timeout: 30_000 });
+  await expect(preview.getByRole('slider', { name: 'Quaternion angle φ of q' })).toBeEnabled();
+  await dialog.getByLabel('Lock the parameters').check();
+  await expect(preview.getByRole('slider', { name: 'Quaternion angle φ of q' })).toBeDisabled({
+    timeout: 30_000,
+  });
+  await dialog.getByRole('button', { name: 'Close' }).click();
+  await expect(dialog).toBeHidden();
+  // Closed, the preview is gone with its copy of the page.
+  await expect(page.locator('dialog iframe')).toHaveCount(0);
+});
+
+test('an embed that plays on load starts when its slide is shown, not when it is preloaded', async ({
+  page,
+  baseURL,
+}) => {
+  const src = `${baseURL}?${STATE}&embed=1&play=phi`;
+  // The figure waits below the fold, as an iframe on a later slide does.
+  await page.route(`${baseURL}later.html`, (route) =>
+    route.fulfill({
+      contentType: 'text/html',
+      body: `<!doctype html><html><head><link rel="icon" href="data:,"></head><body style="margin:0">
+        <div style="height:3000px">this slide</div>
+        <iframe id="figure" src="${src}" width="800" height="450" style="border:0" title="Quaternion Geometry"></iframe>
+        </body></html>`,
+    }),
+  );
+  await page.goto(`${baseURL}later.html`);
+  const frame = page.frameLocator('#figure');
+  await expect(frame.locator('html')).toHaveAttribute('data-ready', 'true', { timeout: 30_000 });
+  const slider = frame.getByRole('slider', { name: 'Quaternion angle φ of q' });
+  await expect(frame.getByRole('button', { name: 'Pause φ' })).toBeAttached();
+  // Sixty frames of the host (a second) pass with the angle still where the link put it.
+  await page.evaluate(
+    () =>
+      new Promise<void>((resolve) => {
+        let frames = 0;
+        const tick = () => (++frames >= 60 ? resolve() : requestAnimationFrame(tick));
+        requestAnimationFrame(tick);
+      }),
+  );
+  await expect(slider).toHaveValue('40');
+  await page.locator('#figure').scrollIntoViewIfNeeded();
+  await expect.poll(() => slider.inputValue(), { timeout: 15_000 }).not.toBe('40');
 });
 
 test('an embed without controls shows only the figure', async ({ page, baseURL }) => {
@@ -139,4 +226,36 @@ test('a locked figure-only embed still plays and pauses from its overlay', async
   await pause.click();
   await expect.poll(() => new URL(page.url()).searchParams.get('phi')).not.toBe('40');
   await expect(overlay.getByRole('button', { name: '▶ Play φ' })).toBeVisible();
+});
+
+test.describe('an 800 × 450 embed with its controls', () => {
+  test.use({ viewport: { width: 800, height: 450 } });
+  for (const lang of ['en', 'ru'] as const) {
+    test(`fits its panel in every chapter, sliders at a usable width (${lang})`, async ({
+      page,
+    }) => {
+      test.setTimeout(240_000);
+      for (const chapter of registry.ids) {
+        await gotoApp(page, `?v=1&ch=${chapter}&lang=${lang}&embed=1`);
+        const overflow = await page.evaluate(() => {
+          const panel = document.querySelector<HTMLElement>('.panel');
+          if (!panel) return ['no panel'];
+          const box = panel.getBoundingClientRect();
+          const out: string[] = [];
+          if (panel.scrollWidth > panel.clientWidth + 1)
+            out.push(`scrolls sideways by ${panel.scrollWidth - panel.clientWidth}px`);
+          for (const el of panel.querySelectorAll<HTMLElement>('input, button, select, textarea')) {
+            const r = el.getBoundingClientRect();
+            if (r.width === 0 && r.height === 0) continue;
+            const name = el.getAttribute('aria-label') ?? el.textContent?.trim() ?? el.id;
+            if (r.right > box.right + 1 || r.left < box.left - 1) out.push(`${name} sticks out`);
+            if (el.matches('input[type="range"]') && r.width < 80)
+              out.push(`${name} is ${r.width}px wide`);
+          }
+          return out;
+        });
+        expect(overflow, `${chapter} in ${lang}`).toEqual([]);
+      }
+    });
+  }
 });

@@ -203,3 +203,86 @@ test('each chapter’s own choices are written to the link and restored by a rel
     page.getByRole('radio', { name: 'φ = 35°: the 70° rotation that was meant' }),
   ).toBeChecked();
 });
+
+test('the lecture builder collects, titles, reorders and presents steps, never by hand', async ({
+  page,
+}) => {
+  await gotoApp(page, `?${STATE}`);
+  const phi = page.getByRole('slider', { name: 'Quaternion angle φ of q' });
+  const openBuilder = async () => {
+    await page.getByText('Share').click();
+    await page.getByRole('button', { name: 'Edit the lecture…' }).click();
+  };
+  await openBuilder();
+  const builder = page.getByRole('dialog', { name: 'The lecture' });
+  await expect(builder).toContainText('No steps yet');
+  // The Share menu closed behind it.
+  await expect(page.getByRole('button', { name: 'Copy link' })).toBeHidden();
+  await builder.getByRole('button', { name: 'Add this view' }).click();
+  await builder.getByRole('button', { name: 'Close' }).click();
+  // A second view, in another chapter.
+  await phi.focus();
+  await phi.press('PageUp');
+  await expect(phi).toHaveValue('76');
+  await chapterNav(page).getByRole('button', { name: 'Right multiplication' }).click();
+  await openBuilder();
+  await builder.getByRole('button', { name: 'Add this view' }).click();
+  await expect(builder.getByRole('listitem')).toHaveCount(2);
+  await expect(builder.getByRole('listitem').nth(0)).toContainText('Left multiplication');
+  await expect(builder.getByRole('listitem').nth(1)).toContainText('Right multiplication');
+
+  // Titles are typed as words, with their blanks; a note keeps its line break.
+  await builder
+    .getByRole('textbox', { name: 'Title of step 1' })
+    .pressSequentially('The cylinder of qp');
+  await builder
+    .getByRole('textbox', { name: 'Note for step 1' })
+    .fill('Drag φ.\nWatch the red arrow.');
+  await builder.getByRole('textbox', { name: 'Title of step 2' }).fill('θ turns the other way');
+  // Step 2 goes first; its button keeps the focus.
+  await builder.getByRole('button', { name: 'Move step 2 up' }).click();
+  await expect(builder.getByRole('listitem').nth(0)).toContainText('Right multiplication');
+  await expect(builder.getByRole('textbox', { name: 'Title of step 1' })).toHaveValue(
+    'θ turns the other way',
+  );
+  await expect(builder.getByRole('button', { name: 'Move step 1 down' })).toBeFocused();
+
+  // The link carries the lecture: reopened, it holds both steps in the new order with their words.
+  await expect
+    .poll(async () => new URL(page.url()).searchParams.get('seq')?.split('|').length)
+    .toBe(2);
+  const seq = new URL(page.url()).searchParams.get('seq')?.split('|') ?? [];
+  expect(new URLSearchParams(seq[0]).get('ch')).toBe('right');
+  expect(new URLSearchParams(seq[0]).get('title')).toBe('θ turns the other way');
+  expect(new URLSearchParams(seq[1]).get('ch')).toBe('left');
+  expect(new URLSearchParams(seq[1]).get('title')).toBe('The cylinder of qp');
+  expect(new URLSearchParams(seq[1]).get('note')).toBe('Drag φ.\nWatch the red arrow.');
+
+  // Presenting starts on step 1 and shows its title; step 2 shows its own and its note.
+  await builder.getByRole('button', { name: 'Present it' }).click();
+  await expect(builder).toBeHidden();
+  const bar = page.getByRole('toolbar', { name: 'Lecture' });
+  await expect(bar).toContainText('Step 1 of 2');
+  await expect(bar).toContainText('θ turns the other way');
+  await bar.getByRole('button', { name: /Next/ }).click();
+  await expect(bar).toContainText('Step 2 of 2');
+  await expect(bar).toContainText('The cylinder of qp');
+  await expect(bar).toContainText('Watch the red arrow.');
+  await expect(phi).toHaveValue('76');
+  await bar.getByRole('button', { name: 'Leave presenter mode' }).click();
+
+  // The embed of the lecture carries it, and removing a step leaves the other.
+  await openBuilder();
+  await builder.getByRole('button', { name: 'Embed the lecture…' }).click();
+  const embed = page.getByRole('dialog', { name: 'Embed this figure' });
+  await expect(embed).toBeVisible();
+  await expect(builder).toBeHidden();
+  await expect(
+    embed.getByRole('textbox', { name: 'HTML to paste into a slide or a page' }),
+  ).toHaveValue(/seq=/);
+  await embed.getByRole('button', { name: 'Close' }).click();
+  await openBuilder();
+  await builder.getByRole('button', { name: 'Remove step 1' }).click();
+  await expect(builder.getByRole('listitem')).toHaveCount(1);
+  await expect(builder.getByRole('listitem')).toContainText('Left multiplication');
+});

@@ -14,6 +14,7 @@ import { ShortcutOverlay } from './components/ShortcutOverlay';
 import { StaticFigure } from './components/StaticFigure';
 import { StatusNotice } from './components/StatusNotice';
 import { UrlNotice } from './components/UrlNotice';
+import { useHoldOffscreen } from './components/useHoldOffscreen';
 import { useShortcuts } from './components/useShortcuts';
 import { useT } from './components/useT';
 import { webglAvailable } from './scene/webglSupport';
@@ -107,6 +108,7 @@ export function App() {
   const help = useRef<HTMLDialogElement>(null);
   const openHelp = useCallback(() => help.current?.showModal(), []);
   useShortcuts(openHelp, chapter?.mainAngle ?? 'phi');
+  useHoldOffscreen(embed);
 
   const chapterFailed = (error: Error, retry: () => void) => (
     <div className="chapter-error" role="alert">
@@ -156,7 +158,7 @@ export function App() {
             <p className="tagline">{t('app.tagline')}</p>
           </div>
           <div className="header-tools">
-            <ShareMenu />
+            <ShareMenu titleOf={registry.title} />
             <button type="button" className="help-button" onClick={openHelp} aria-keyshortcuts="?">
               <span aria-hidden="true">?</span>
               <span className="visually-hidden">{t('keys.title')}</span>

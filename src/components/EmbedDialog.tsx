@@ -1,9 +1,17 @@
-import { useId, useRef, useState } from 'react';
+import { useEffect, useId, useRef, useState } from 'react';
 import { LANGS, type Lang } from '../i18n';
 import { useLiveState } from '../state/live';
 import { stateLink } from '../state/presenter';
 import { choicesOf } from '../state/store';
 import { copyText } from './clipboard';
+import {
+  EMBED_SIZES,
+  type EmbedSize,
+  iframeSnippet,
+  sizeAspect,
+  sizeFromKey,
+  sizeKey,
+} from './embedSnippet';
 import { useT } from './useT';
 import './EmbedDialog.css';
 
@@ -19,9 +27,55 @@ interface EmbedDialogProps {
   readonly onClose: () => void;
 }
 
+/** How long the options must rest before the preview reloads: each load starts a whole copy. */
+const PREVIEW_DELAY_MS = 600;
+
+/** `value`, once it has not changed for `delay` ms. */
+function useSettled<T>(value: T, delay: number): T {
+  const [settled, setSettled] = useState(value);
+  useEffect(() => {
+    const timer = window.setTimeout(() => setSettled(value), delay);
+    return () => window.clearTimeout(timer);
+  }, [value, delay]);
+  return settled;
+}
+
+/**
+ * The embed as it will look: the iframe at its real size (a fixed size, or 960 px wide for a
+ * responsive one), scaled down to the dialog's width, so that what fits there fits in the slide.
+ */
+function EmbedPreview({ src, size, title }: { src: string; size: EmbedSize; title: string }) {
+  const box = useRef<HTMLDivElement>(null);
+  const [scale, setScale] = useState(0.5);
+  const width = size.kind === 'fixed' ? size.width : 960;
+  const height = Math.round(width / sizeAspect(size));
+  useEffect(() => {
+    const el = box.current;
+    if (!el) return;
+    const fitToBox = () => setScale(el.clientWidth / width);
+    fitToBox();
+    const observer = new ResizeObserver(fitToBox);
+    observer.observe(el);
+    return () => observer.disconnect();
+  }, [width]);
+  return (
+    <div ref={box} className="embed-preview" style={{ aspectRatio: `${width} / ${height}` }}>
+      <iframe
+        src={src}
+        title={title}
+        width={width}
+        height={height}
+        tabIndex={-1}
+        style={{ transform: `scale(${scale})` }}
+      />
+    </div>
+  );
+}
+
 /**
  * Builds an <iframe> snippet for the current chapter and state, with options: controls shown or
- * hidden, parameters locked, language, autoplay. A native <dialog>: focus is trapped and
+ * hidden, parameters locked, language, autoplay, and the size (responsive or fixed), with a live
+ * preview of the embed. A native <dialog>: focus is trapped and
  * Escape closes it. Its content follows the whole state, so it is rendered only while the
  * dialog is open: closed, it must not re-render with every change of the state.
  */
@@ -43,6 +97,7 @@ function EmbedOptions({ id, close }: { readonly id: string; readonly close: () =
   const [lock, setLock] = useState(false);
   const [autoplay, setAutoplay] = useState(false);
   const [lang, setLang] = useState<Lang>(state.lang);
+  const [size, setSize] = useState<EmbedSize>(EMBED_SIZES[0] as EmbedSize);
   const [copied, setCopied] = useState(false);
   const area = useRef<HTMLTextAreaElement>(null);
 
@@ -54,7 +109,8 @@ function EmbedOptions({ id, close }: { readonly id: string; readonly close: () =
   });
   const extra = `&embed=1${controls ? '' : '&controls=0'}${lock ? '&lock=1' : ''}${c.sequence.length ? `&seq=${encodeURIComponent(c.sequence.join('|'))}` : ''}`;
   const src = `${pageAddress()}?${query}${extra}`;
-  const snippet = `<iframe src="${src.replace(/&/g, '&amp;')}" width="800" height="500" style="border:0" title="${t('app.title')}" loading="lazy" allow="fullscreen"></iframe>`;
+  const snippet = iframeSnippet(src, t('app.title'), size);
+  const previewSrc = useSettled(src, PREVIEW_DELAY_MS);
 
   return (
     <>
@@ -88,6 +144,20 @@ function EmbedOptions({ id, close }: { readonly id: string; readonly close: () =
           ))}
         </select>
       </label>
+      <label className="toggle">
+        {t('share.embedSize')}
+        <select value={sizeKey(size)} onChange={(e) => setSize(sizeFromKey(e.currentTarget.value))}>
+          {EMBED_SIZES.map((option) => (
+            <option key={sizeKey(option)} value={sizeKey(option)}>
+              {option.kind === 'responsive'
+                ? t('share.embedResponsive', { ratio: option.ratio.replace('/', ':') })
+                : `${option.width} × ${option.height}`}
+            </option>
+          ))}
+        </select>
+      </label>
+      <p className="control-label">{t('share.embedPreview')}</p>
+      <EmbedPreview src={previewSrc} size={size} title={t('share.embedPreview')} />
       <label htmlFor={`${id}-snippet`} className="control-label">
         {t('share.embedSnippet')}
       </label>

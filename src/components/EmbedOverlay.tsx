@@ -1,4 +1,4 @@
-import { nextStep, previousStep, usePresenter } from '../state/presenter';
+import { nextStep, previousStep, shownStep, usePresenter } from '../state/presenter';
 import { setPlaying, useStore } from '../state/store';
 import { useT } from './useT';
 import './EmbedOverlay.css';
@@ -17,6 +17,7 @@ export function EmbedOverlay({ mainAngle }: { readonly mainAngle: 'phi' | 'theta
   const playing = useStore((s) => s.playing[mainAngle]);
   const steps = useStore((s) => s.sequence.length);
   const index = usePresenter((s) => s.index);
+  const title = useStore((s) => shownStep(s.sequence, index)?.title ?? '');
   if (!embed || (!figureOnly && steps === 0)) return null;
   const name = SYMBOL[mainAngle];
   return (
@@ -43,6 +44,7 @@ export function EmbedOverlay({ mainAngle }: { readonly mainAngle: 'phi' | 'theta
           >
             {index + 1} / {steps}
           </span>
+          {title && <span className="embed-step-title">{title}</span>}
           <button
             type="button"
             onClick={nextStep}

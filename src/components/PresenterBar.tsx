@@ -1,4 +1,4 @@
-import { nextStep, previousStep, setPresenting, usePresenter } from '../state/presenter';
+import { nextStep, previousStep, setPresenting, shownStep, usePresenter } from '../state/presenter';
 import { useStore } from '../state/store';
 import { useT } from './useT';
 import './PresenterBar.css';
@@ -7,10 +7,18 @@ import './PresenterBar.css';
 export function PresenterBar() {
   const t = useT();
   const { active, index } = usePresenter();
-  const steps = useStore((s) => s.sequence.length);
+  const sequence = useStore((s) => s.sequence);
+  const steps = sequence.length;
   if (!active) return null;
+  const step = shownStep(sequence, index);
   return (
     <div className="presenter-bar" role="toolbar" aria-label={t('present.toolbar')}>
+      {step && (step.title || step.note) && (
+        <div className="presenter-step">
+          {step.title && <strong className="presenter-step-title">{step.title}</strong>}
+          {step.note && <p className="presenter-step-note">{step.note}</p>}
+        </div>
+      )}
       {steps > 0 && (
         <>
           <button type="button" onClick={previousStep} disabled={index <= 0}>

@@ -1,12 +1,14 @@
 import { useRef, useState } from 'react';
 import type { MessageKey } from '../i18n';
 import { exportPng } from '../scene/view';
+import type { ChapterId } from '../state/chapters';
 import { addCurrentToSequence, clearSequence, setPresenting } from '../state/presenter';
 import { useStore } from '../state/store';
 import { currentLink, flushLink } from '../state/sync';
-import { MAX_LECTURE_STATES } from '../state/url';
+import { MAX_LECTURE_STATES, MAX_SEQUENCE_LENGTH } from '../state/url';
 import { copyText } from './clipboard';
 import { EmbedDialog } from './EmbedDialog';
+import { LectureDialog } from './LectureDialog';
 import { exportSvgFigure } from './svgExport';
 import { useT } from './useT';
 import './ShareMenu.css';
@@ -35,15 +37,31 @@ function download(url: string, name: string): void {
   a.click();
 }
 
-/** Copy link, embed, export (PNG 1× and 2×, LaTeX), and the lecture sequence with presenter mode. */
-export function ShareMenu() {
+/**
+ * Copy link, embed, export (PNG 1× and 2×, LaTeX), and the lecture: add a state, edit the
+ * lecture in its builder, presenter mode. `titleOf` names a chapter (for the lecture's steps).
+ */
+export function ShareMenu({ titleOf }: { readonly titleOf: (id: ChapterId) => MessageKey }) {
   const t = useT();
   const dialog = useRef<HTMLDialogElement>(null);
+  const lectureDialog = useRef<HTMLDialogElement>(null);
+  const menu = useRef<HTMLDetailsElement>(null);
   const chapter = useStore((s) => s.chapter);
   const steps = useStore((s) => s.sequence.length);
   // A key, not a text: the message follows a switch of language while it is shown.
   const [status, setStatus] = useState<MessageKey | null>(null);
   const [embedOpen, setEmbedOpen] = useState(false);
+  const [lectureOpen, setLectureOpen] = useState(false);
+
+  const openEmbed = () => {
+    // The snippet and the address bar then start from the same state.
+    flushLink();
+    // The menu would stay open behind the dialog, and over the page after it.
+    if (menu.current) menu.current.open = false;
+    lectureDialog.current?.close();
+    setEmbedOpen(true);
+    dialog.current?.showModal();
+  };
 
   const say = (key: MessageKey) => {
     setStatus(key);
@@ -52,7 +70,7 @@ export function ShareMenu() {
 
   return (
     <div className="share-menu">
-      <details>
+      <details ref={menu}>
         <summary>{t('share.menu')}</summary>
         <div className="share-items">
           <button
@@ -63,15 +81,7 @@ export function ShareMenu() {
           >
             {t('share.copyLink')}
           </button>
-          <button
-            type="button"
-            onClick={() => {
-              // The snippet and the address bar then start from the same state.
-              flushLink();
-              setEmbedOpen(true);
-              dialog.current?.showModal();
-            }}
-          >
+          <button type="button" onClick={openEmbed}>
             {t('share.embed')}
           </button>
           {[1, 2].map((scale) => (
@@ -98,12 +108,24 @@ export function ShareMenu() {
           </button>
           <button
             type="button"
-            onClick={addCurrentToSequence}
+            onClick={() => {
+              if (!addCurrentToSequence()) say('lecture.tooLong');
+            }}
             disabled={steps >= MAX_LECTURE_STATES}
           >
             {steps >= MAX_LECTURE_STATES
               ? t('share.lectureFull', { max: MAX_LECTURE_STATES })
               : t('share.addStep', { count: steps })}
+          </button>
+          <button
+            type="button"
+            onClick={() => {
+              if (menu.current) menu.current.open = false;
+              setLectureOpen(true);
+              lectureDialog.current?.showModal();
+            }}
+          >
+            {t('share.editLecture')}
           </button>
           {steps > 0 && (
             <button type="button" onClick={clearSequence}>
@@ -116,9 +138,16 @@ export function ShareMenu() {
         </div>
       </details>
       <span className="share-status" role="status">
-        {status && t(status)}
+        {status && t(status, { max: MAX_SEQUENCE_LENGTH })}
       </span>
       <EmbedDialog dialog={dialog} open={embedOpen} onClose={() => setEmbedOpen(false)} />
+      <LectureDialog
+        dialog={lectureDialog}
+        open={lectureOpen}
+        onClose={() => setLectureOpen(false)}
+        onEmbed={openEmbed}
+        titleOf={titleOf}
+      />
     </div>
   );
 }

@@ -49,6 +49,10 @@ export const commonEn = {
   'share.embedLock': 'Lock the parameters',
   'share.embedAutoplay': 'Play φ on load',
   'share.embedSnippet': 'HTML to paste into a slide or a page',
+  // embed dialog: size and preview
+  'share.embedSize': 'Size',
+  'share.embedResponsive': 'The slide’s width, {ratio}',
+  'share.embedPreview': 'Preview',
   'share.copySnippet': 'Copy HTML',
   'share.copied': 'Copied',
   'share.close': 'Close',
@@ -62,6 +66,27 @@ export const commonEn = {
   'share.present': 'Presenter mode',
   // A lecture's limit (seq=).
   'share.lectureFull': 'The lecture is full: it holds at most {max} states',
+  // the lecture builder
+  'share.editLecture': 'Edit the lecture…',
+  'lecture.title': 'The lecture',
+  'lecture.intro':
+    'Collect the views you want to show, in order. Each step can have a title and a note, which presenter mode and a lecture embed show with it. The lecture travels in the link, so nothing is stored anywhere else.',
+  'lecture.empty': 'No steps yet. Set up a view, then add it here.',
+  'lecture.add': 'Add this view',
+  'lecture.copyLink': 'Copy the lecture’s link',
+  'lecture.embed': 'Embed the lecture…',
+  'lecture.present': 'Present it',
+  'lecture.clearConfirm': 'Click again to remove every step',
+  'lecture.show': 'Show',
+  'lecture.showStep': 'Show step {n}',
+  'lecture.moveUp': 'Move step {n} up',
+  'lecture.moveDown': 'Move step {n} down',
+  'lecture.remove': 'Remove step {n}',
+  'lecture.stepTitle': 'Title of step {n}',
+  'lecture.stepNote': 'Note for step {n}',
+  'lecture.budget': '{steps} of {maxSteps} steps; {used} of {max} characters of the link',
+  'lecture.tooLong':
+    'The link cannot hold more: a lecture takes at most {max} characters. Shorten a note or remove a step.',
   'present.toolbar': 'Lecture',
   'embed.toolbar': 'Play and lecture steps',
   'present.previous': 'Previous',
@@ -116,6 +141,7 @@ export const commonEn = {
   'url.notOneOf': 'must be one of: {list}',
   'url.notCell': 'not a row and a column of 1, i, j, k, such as ij',
   // A lecture's limits (seq=).
+  'url.stepTooLong': 'a step’s title or note is too long (at most {title} and {note} characters)',
   'url.tooManyStates': 'a lecture holds at most {max} states, and this one has {count}',
   'url.lectureTooLong': 'a lecture’s states may take at most {max} characters together',
 

@@ -48,6 +48,10 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'share.embedLock': 'Закрепить параметры',
   'share.embedAutoplay': 'Запускать φ сразу после загрузки',
   'share.embedSnippet': 'HTML для слайда или страницы',
+  // embed dialog: size and preview
+  'share.embedSize': 'Размер',
+  'share.embedResponsive': 'По ширине слайда, {ratio}',
+  'share.embedPreview': 'Как это будет выглядеть',
   'share.copySnippet': 'Скопировать HTML',
   'share.copied': 'Скопировано',
   'share.close': 'Закрыть',
@@ -61,6 +65,27 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'share.present': 'Режим докладчика',
   // A lecture's limit (seq=).
   'share.lectureFull': 'Лекция заполнена: в ней может быть не больше {max} состояний',
+  // the lecture builder
+  'share.editLecture': 'Редактировать лекцию…',
+  'lecture.title': 'Лекция',
+  'lecture.intro':
+    'Соберите виды, которые хотите показать, в нужном порядке. У каждого шага может быть заголовок и заметка: их показывают режим докладчика и встроенная лекция. Лекция хранится в самой ссылке и больше нигде.',
+  'lecture.empty': 'Шагов пока нет. Настройте вид и добавьте его сюда.',
+  'lecture.add': 'Добавить этот вид',
+  'lecture.copyLink': 'Скопировать ссылку на лекцию',
+  'lecture.embed': 'Встроить лекцию…',
+  'lecture.present': 'Показать',
+  'lecture.clearConfirm': 'Нажмите ещё раз, чтобы удалить все шаги',
+  'lecture.show': 'Показать',
+  'lecture.showStep': 'Показать шаг {n}',
+  'lecture.moveUp': 'Поднять шаг {n}',
+  'lecture.moveDown': 'Опустить шаг {n}',
+  'lecture.remove': 'Удалить шаг {n}',
+  'lecture.stepTitle': 'Заголовок шага {n}',
+  'lecture.stepNote': 'Заметка к шагу {n}',
+  'lecture.budget': 'Шагов: {steps} из {maxSteps}; знаков ссылки: {used} из {max}',
+  'lecture.tooLong':
+    'Больше в ссылку не поместится: лекция занимает не больше {max} знаков. Сократите заметку или удалите шаг.',
   'present.toolbar': 'Лекция',
   'embed.toolbar': 'Воспроизведение и шаги лекции',
   'present.previous': 'Назад',
@@ -117,6 +142,8 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'url.notOneOf': 'должно быть одним из: {list}',
   'url.notCell': 'не строка и столбец из 1, i, j, k, например ij',
   // A lecture's limits (seq=).
+  'url.stepTooLong':
+    'заголовок или заметка шага слишком длинные (не больше {title} и {note} знаков)',
   'url.tooManyStates': 'в лекции может быть не больше {max} состояний, а в этой их {count}',
   'url.lectureTooLong': 'все состояния лекции вместе могут занимать не больше {max} символов',
 

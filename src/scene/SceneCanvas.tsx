@@ -1,7 +1,8 @@
 import { OrbitControls } from '@react-three/drei';
 import { Canvas } from '@react-three/fiber';
-import type { ReactNode } from 'react';
+import { type ReactNode, useSyncExternalStore } from 'react';
 import { Object3D } from 'three';
+import { playheadHeld, subscribePlayheadHeld } from '../state/playhead';
 import { useStore } from '../state/store';
 import { CAMERA_NEAR, MAX_CAMERA_DISTANCE, MIN_CAMERA_DISTANCE } from '../state/url';
 import { AdaptiveResolution } from './AdaptiveResolution';
@@ -28,15 +29,17 @@ interface SceneCanvasProps {
 
 /**
  * The one WebGL canvas of the page. It renders on demand (frameloop "demand"), and every
- * frame while an angle plays. MSAA is off: in software WebGL it costs 3–5× the frame rate.
+ * frame while an angle plays and the figure is on screen. MSAA is off: in software WebGL it costs 3–5× the frame rate.
  */
 export function SceneCanvas({ children, label, fallback }: SceneCanvasProps) {
   const playing = useStore((s) => s.playing.phi || s.playing.theta);
+  // Off screen (held), a playing angle stands still, and the canvas need not draw every frame.
+  const held = useSyncExternalStore(subscribePlayheadHeld, playheadHeld);
   // Embedded in a slide, the wheel must scroll the host page, so the figure does not zoom.
   const embed = useStore((s) => s.embed);
   return (
     <Canvas
-      frameloop={playing ? 'always' : 'demand'}
+      frameloop={playing && !held ? 'always' : 'demand'}
       dpr={[1, 2]}
       gl={{ antialias: false, powerPreference: 'high-performance' }}
       camera={{ position: [3.1, -3.9, 2.4], fov: BASE_FOV, near: CAMERA_NEAR, far: 100 }}

@@ -28,6 +28,9 @@ let values: PlayheadValues | null = null;
 let overlaid: { readonly base: AppState; readonly values: PlayheadValues; state: AppState } | null =
   null;
 const listeners = new Set<() => void>();
+/** While held, time stands still for the playing angles: the figure is not on screen. */
+let held = false;
+const heldListeners = new Set<() => void>();
 
 const isPlaying = (p: AppState['playing']) => p.phi || p.theta;
 
@@ -63,7 +66,7 @@ export function followStore(state: AppState, previous?: AppState): void {
  * Nothing happens at rest.
  */
 export function advancePlayhead(dt: number): void {
-  if (!values || !(dt > 0)) return;
+  if (!values || held || !(dt > 0)) return;
   const step = speed * Math.min(dt, MAX_FRAME_SECONDS);
   let { phi, theta, phiTrace, thetaTrace } = values;
   if (playing.phi) phi = wrapAngle(phi + step);
@@ -104,5 +107,29 @@ export function subscribePlayhead(listener: () => void): () => void {
   listeners.add(listener);
   return () => {
     listeners.delete(listener);
+  };
+}
+
+/**
+ * Holds time while the figure cannot be seen (an embed on a slide the deck has preloaded but
+ * not shown): the playing angles stay where they are, still playing, and go on once released.
+ * The canvas then draws on demand only.
+ */
+export function setPlayheadHeld(next: boolean): void {
+  if (held === next) return;
+  held = next;
+  for (const listener of heldListeners) listener();
+}
+
+/** Whether time is held (see setPlayheadHeld). */
+export function playheadHeld(): boolean {
+  return held;
+}
+
+/** Calls `listener` when time is held or released. Returns the unsubscribe function. */
+export function subscribePlayheadHeld(listener: () => void): () => void {
+  heldListeners.add(listener);
+  return () => {
+    heldListeners.delete(listener);
   };
 }

@@ -4,6 +4,7 @@
  * about q and p, so it is not written to the link.
  */
 import { create } from 'zustand';
+import { type LectureStep, readStep } from './lectureSteps';
 import {
   applyChoices,
   type Choices,
@@ -15,7 +16,7 @@ import {
   useStore,
 } from './store';
 import { animateTo } from './tween';
-import { MAX_LECTURE_STATES, parseUrl, serializeUrl } from './url';
+import { MAX_LECTURE_STATES, MAX_SEQUENCE_LENGTH, parseUrl, serializeUrl } from './url';
 
 interface PresenterState {
   readonly active: boolean;
@@ -30,12 +31,18 @@ export function stateLink(c: Choices): string {
   return serializeUrl({ ...c, sequence: [], embed: false, embedControls: true, locked: false });
 }
 
-/** Adds the current state to the end of the sequence, unless it holds MAX_LECTURE_STATES already. */
-export function addCurrentToSequence(): void {
-  if (useStore.getState().sequence.length >= MAX_LECTURE_STATES) return;
+/**
+ * Adds the current state to the end of the sequence, unless it holds MAX_LECTURE_STATES already
+ * or the link could not carry one more (MAX_SEQUENCE_LENGTH). Returns whether it was added.
+ */
+export function addCurrentToSequence(): boolean {
+  if (useStore.getState().sequence.length >= MAX_LECTURE_STATES) return false;
   commitPlayhead();
   const s = useStore.getState();
-  setSequence([...s.sequence, stateLink(choicesOf(s))]);
+  const next = [...s.sequence, stateLink(choicesOf(s))];
+  if (next.join('|').length > MAX_SEQUENCE_LENGTH) return false;
+  setSequence(next);
+  return true;
 }
 
 export function clearSequence(): void {
@@ -51,7 +58,7 @@ export function goToStep(index: number, jump = false): void {
   const s = useStore.getState();
   const link = s.sequence[index];
   if (link === undefined) return;
-  const { values } = parseUrl(link, DEFAULT_TOGGLES);
+  const { values } = parseUrl(readStep(link).state, DEFAULT_TOGGLES);
   const base = choicesOf(s);
   (jump ? applyChoices : animateTo)({
     ...defaultChoices(s.lang),
@@ -93,4 +100,10 @@ export function setPresenting(active: boolean): void {
   const doc = document;
   if (active && !doc.fullscreenElement) doc.documentElement.requestFullscreen?.().catch(() => {});
   if (!active && doc.fullscreenElement) doc.exitFullscreen?.().catch(() => {});
+}
+
+/** The step shown now, with its title and note; null before the first or without a lecture. */
+export function shownStep(sequence: readonly string[], index: number): LectureStep | null {
+  const link = sequence[index];
+  return link === undefined ? null : readStep(link);
 }

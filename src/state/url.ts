@@ -4,11 +4,13 @@
  * other parameter still applies. The shared parameters are read here; each chapter's own are
  * read by its slice (./slices.ts). See README, "URL parameters".
  */
+
 import { isLang, type Lang } from '../i18n';
 import { degToRad, radToDeg } from '../quaternion';
 import { installedSlices, isChapterId } from './chapters';
 import { MAX_SPEED, MIN_SPEED } from './defaults';
 import { parseNumber } from './inputs';
+import { MAX_STEP_NOTE, MAX_STEP_TITLE, readStep, stepFits } from './lectureSteps';
 import {
   bad,
   formatAngle,
@@ -49,7 +51,7 @@ export const CAMERA_NEAR = 0.05;
 export const MAX_CAMERA_DISTANCE = 12;
 /** Most states in a lecture (`seq`), and the longest `seq` value read, in characters. */
 export const MAX_LECTURE_STATES = 20;
-const MAX_SEQUENCE_LENGTH = 8000;
+export const MAX_SEQUENCE_LENGTH = 8000;
 
 /** What one parameter sets: shared choices, or the objects to hide or show. */
 type Values = { -readonly [K in keyof Choices]?: Choices[K] } & {
@@ -92,9 +94,12 @@ function readSequence(raw: string): Reading<string[]> {
       max: String(MAX_LECTURE_STATES),
       count: String(states.length),
     });
-  // Each state must itself be a clean link; one that is not is refused whole, not guessed at.
-  if (states.some((state) => parseUrl(state, DEFAULT_TOGGLES).issues.length > 0))
+  // Each state must itself be a clean link (its title and note aside); one that is not is
+  // refused whole, not guessed at.
+  if (states.some((state) => parseUrl(readStep(state).state, DEFAULT_TOGGLES).issues.length > 0))
     return bad('url.badSequence');
+  if (states.some((state) => !stepFits(state)))
+    return bad('url.stepTooLong', { title: String(MAX_STEP_TITLE), note: String(MAX_STEP_NOTE) });
   return ok(states);
 }
 

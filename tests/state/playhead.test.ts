@@ -3,8 +3,11 @@ import { vec3 } from '../../src/quaternion';
 import {
   advancePlayhead,
   MAX_FRAME_SECONDS,
+  playheadHeld,
   playheadValues,
+  setPlayheadHeld,
   subscribePlayhead,
+  subscribePlayheadHeld,
   withPlayhead,
 } from '../../src/state/playhead';
 import {
@@ -178,5 +181,31 @@ describe('a user action while an angle plays', () => {
     advancePlayhead(0.05);
     expect(live().phi).toBeCloseTo(0.8, 12);
     expect(live().theta).toBeCloseTo(-0.45, 12);
+  });
+});
+
+describe('time held while the figure is off screen', () => {
+  afterEach(() => setPlayheadHeld(false));
+
+  it('keeps a playing angle where it is, still playing, and goes on once released', () => {
+    start({ phi: true, theta: false }, 0.5);
+    setPlayheadHeld(true);
+    for (let i = 0; i < 60; i++) advancePlayhead(1 / 60);
+    expect(live().phi).toBe(0.5);
+    expect(useStore.getState().playing.phi).toBe(true);
+    setPlayheadHeld(false);
+    for (let i = 0; i < 30; i++) advancePlayhead(1 / 60);
+    expect(live().phi).toBeCloseTo(1, 12);
+  });
+
+  it('tells its listeners of each change, and only of a change', () => {
+    const heard: boolean[] = [];
+    const stop = subscribePlayheadHeld(() => heard.push(playheadHeld()));
+    setPlayheadHeld(true);
+    setPlayheadHeld(true);
+    setPlayheadHeld(false);
+    stop();
+    setPlayheadHeld(true);
+    expect(heard).toEqual([true, false]);
   });
 });
