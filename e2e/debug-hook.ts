@@ -10,6 +10,11 @@ export interface DebugHook {
   programs(): string[];
   /** Where the scene object of this name (a knob: "axis n of q") is drawn, in page pixels. */
   screenPoint(name: string): { x: number; y: number } | null;
+  /**
+   * Where the scene object of this name is, in the scene's drawn coordinates (those of its still
+   * coordinate axes): "axis z" (the z label), "line n" (the tip of n's line), "tip p" (p's arrow).
+   */
+  worldPoint(name: string): { x: number; y: number; z: number } | null;
 }
 
 declare global {

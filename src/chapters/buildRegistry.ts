@@ -74,6 +74,9 @@ export function buildRegistry<const M extends readonly ChapterManifest[]>(
     names.add(param.name);
   }
   const ids = manifests.map((m) => m.id as ChapterId);
+  for (const m of manifests)
+    if (m.frames && !m.frames.offered.includes(m.frames.opensIn))
+      throw new Error(`Chapter "${m.id}" opens in a frame it does not offer.`);
   const ends = manifests.filter((m) => m.endsPath);
   if (ends.length > 1) throw new Error('Only one chapter can end the reading path.');
   installChapters(
@@ -81,6 +84,7 @@ export function buildRegistry<const M extends readonly ChapterManifest[]>(
     options.start as ChapterId,
     manifests.flatMap((m) => (m.state ? [m.state] : [])),
     Object.fromEntries(manifests.flatMap((m) => (m.plays ? [[m.id, m.plays]] : []))),
+    Object.fromEntries(manifests.flatMap((m) => (m.frames ? [[m.id, m.frames]] : []))),
   );
 
   const list: ChapterEntry[] = ids.map((id) => ({

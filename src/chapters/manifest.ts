@@ -6,7 +6,7 @@
 import type { ComponentType } from 'react';
 import type { FlatSceneSpec } from '../components/flatPicture';
 import type { Lang, MessageKey, TextSource } from '../i18n';
-import type { ChapterId } from '../state/chapters';
+import type { ChapterFrames, ChapterId } from '../state/chapters';
 import type { AnySlice } from '../state/slices';
 import type { AngleId } from '../state/store';
 
@@ -48,6 +48,11 @@ export interface ChapterManifest<Id extends string = string> {
   readonly parts: () => Promise<ChapterParts>;
   /** The 3D picture drawn flat for a browser without WebGL (chapters with a scene). */
   readonly flat?: FlatSceneSpec;
+  /**
+   * The frames its scene offers (its switch shows them in this order) and the one it opens in;
+   * absent for a chapter without a frame choice. The link writes the frame unless it is `opensIn`.
+   */
+  readonly frames?: ChapterFrames;
   /** The chapter's own choices, kept in the store and the link (its folder's state.ts). */
   readonly state?: AnySlice;
   /** The reading path ends here: the article's recap (§8) follows this chapter's text. */

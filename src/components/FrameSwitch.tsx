@@ -1,12 +1,17 @@
-import { FRAME_IDS, type FrameId, setFrame, useStore } from '../state/store';
+import { offeredFrames } from '../state/chapters';
+import { type FrameId, setFrame, useStore } from '../state/store';
 import { useT } from './useT';
 
 const LABELS = { world: 'frame.world', q: 'frame.q', p: 'frame.p' } as const;
 
-/** World, q-frame or p-frame: the whole scene turns smoothly; the camera does not move. */
-export function FrameSwitch({ frames = FRAME_IDS }: { readonly frames?: readonly FrameId[] }) {
+/**
+ * The frames the current chapter offers (its manifest's `frames`): the scene turns smoothly into
+ * the chosen one, and the labelled axes are that frame's axes; the camera does not move.
+ */
+export function FrameSwitch() {
   const t = useT();
   const current = useStore((s) => s.frame);
+  const frames: readonly FrameId[] = offeredFrames(useStore((s) => s.chapter));
   return (
     <fieldset className="frame-switch">
       <legend className="control-label">{t('control.frame')}</legend>

@@ -24,7 +24,7 @@ interface ArrowProps {
   readonly visible?: boolean;
 }
 
-/** An arrow from the origin to a vector's tip, with a label at the tip. */
+/** An arrow from the origin to a vector's tip, with a label at the tip (named `tip <label>`). */
 export function Arrow({ pick, color, label, visible = true }: ArrowProps) {
   const body = useRef<Group>(null);
   const shaft = useRef<Mesh>(null);
@@ -72,7 +72,7 @@ export function Arrow({ pick, color, label, visible = true }: ArrowProps) {
         <sphereGeometry args={[0.035, 12, 8]} />
         <meshLambertMaterial color={color} />
       </mesh>
-      <group ref={tip}>
+      <group ref={tip} name={`tip ${label}`}>
         <SceneLabel color={color} text={label} />
       </group>
     </group>

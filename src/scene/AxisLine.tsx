@@ -26,7 +26,7 @@ interface AxisLineProps {
   readonly visible?: boolean;
 }
 
-/** A line through the origin along an axis, labelled at its positive end. */
+/** A line through the origin along an axis, labelled at its positive end (named `line <label>`). */
 export function AxisLine({ pick, color, label, visible = true }: AxisLineProps) {
   const frame = useRef<Group>(null);
   const end = useRef<Group>(null);
@@ -60,7 +60,7 @@ export function AxisLine({ pick, color, label, visible = true }: AxisLineProps) 
   return (
     <group ref={frame} visible={visible}>
       <primitive object={line} />
-      <group ref={end}>
+      <group ref={end} name={`line ${label}`}>
         <SceneLabel text={label} color={color} offset={[0, 0.08, 0]} />
       </group>
     </group>

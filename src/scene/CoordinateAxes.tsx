@@ -5,7 +5,10 @@ import { SceneLabel } from './SceneLabel';
 
 const EXTENT = 1.35;
 
-/** The x, y and z axes (i, j, k) as thin lines with labels at their positive ends. */
+/**
+ * The x, y and z axes (i, j, k) as thin lines with labels at their positive ends (named
+ * "axis x", "axis y", "axis z" in the scene, for the e2e tests).
+ */
 export function CoordinateAxes({ visible = true }: { readonly visible?: boolean }) {
   const geometry = useMemo(() => {
     const g = new BufferGeometry();
@@ -24,13 +27,13 @@ export function CoordinateAxes({ visible = true }: { readonly visible?: boolean 
       <lineSegments geometry={geometry}>
         <lineBasicMaterial color={PALETTE.axis} transparent opacity={0.7} />
       </lineSegments>
-      <group position={[EXTENT, 0, 0]}>
+      <group name="axis x" position={[EXTENT, 0, 0]}>
         <SceneLabel text="x (i)" color={PALETTE.axis} offset={[0.08, 0, 0]} />
       </group>
-      <group position={[0, EXTENT, 0]}>
+      <group name="axis y" position={[0, EXTENT, 0]}>
         <SceneLabel text="y (j)" color={PALETTE.axis} offset={[0, 0.08, 0]} />
       </group>
-      <group position={[0, 0, EXTENT]}>
+      <group name="axis z" position={[0, 0, EXTENT]}>
         <SceneLabel text="z (k)" color={PALETTE.axis} offset={[0, 0, 0.08]} />
       </group>
     </group>

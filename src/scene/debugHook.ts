@@ -48,6 +48,17 @@ function screenPoint(name: string): { x: number; y: number } | null {
   };
 }
 
+/**
+ * Where the scene object named `name` is, in the coordinates the scene is drawn in (those of its
+ * still coordinate axes, so in the q-frame n's tip is along +z); null if absent.
+ */
+function worldPoint(name: string): { x: number; y: number; z: number } | null {
+  const object = current?.scene.getObjectByName(name);
+  if (!object) return null;
+  object.getWorldPosition(point);
+  return { x: point.x, y: point.y, z: point.z };
+}
+
 /** Defines `window.__qgDebug` (once). */
 export function installDebugHook(): void {
   const hook = {
@@ -59,6 +70,7 @@ export function installDebugHook(): void {
     pixelRatio: () => current?.gl.getPixelRatio() ?? window.devicePixelRatio,
     nonFinite: () => (current ? nonFinite(current.scene) : 0),
     screenPoint,
+    worldPoint,
   };
   Object.defineProperty(window, '__qgDebug', { value: Object.freeze(hook), configurable: true });
 }

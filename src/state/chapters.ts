@@ -4,7 +4,7 @@
  * `ChapterId` is the union of the registered ids (the registry adds them to `KnownChapters` by
  * declaration merging).
  */
-import type { AngleId } from './choices';
+import type { AngleId, FrameId } from './choices';
 import type { AnySlice } from './slices';
 
 // biome-ignore lint/suspicious/noEmptyInterface: filled by declaration merging
@@ -15,24 +15,47 @@ let ids: readonly ChapterId[] = [];
 let start: ChapterId | undefined;
 let slices: readonly AnySlice[] = [];
 let playable: Readonly<Record<string, readonly AngleId[]>> = {};
+let frameChoices: Readonly<Record<string, ChapterFrames>> = {};
 const EVERY_ANGLE: readonly AngleId[] = ['phi', 'theta'];
+/**
+ * The frames a chapter's scene can be shown in (DESIGN.md, Views: one meaning of "frame"), and
+ * the one it opens in. A chapter without it has no frame choice and is shown in the world.
+ */
+export interface ChapterFrames {
+  readonly offered: readonly FrameId[];
+  readonly opensIn: FrameId;
+}
+
 /** Which angles play (as in the store's `playing`). */
 type Playing = { readonly [A in AngleId]: boolean };
 
 /**
  * Called by the registry before the link is read: the ids in reading order, where a bare link
- * opens, the chapters' slices, and the angles of the chapters that cannot play every angle.
+ * opens, the chapters' slices, the angles of the chapters that cannot play every angle, and the
+ * frames of the chapters that offer a frame choice.
  */
 export function installChapters(
   list: readonly ChapterId[],
   startAt: ChapterId,
   chapterSlices: readonly AnySlice[],
   chapterPlays: Readonly<Record<string, readonly AngleId[]>> = {},
+  chapterFrames: Readonly<Record<string, ChapterFrames>> = {},
 ): void {
   ids = list;
   start = startAt;
   slices = chapterSlices;
   playable = chapterPlays;
+  frameChoices = chapterFrames;
+}
+
+/** The frames chapter `id` offers, in the order its switch shows them; none without a choice. */
+export function offeredFrames(id: string): readonly FrameId[] {
+  return Object.hasOwn(frameChoices, id) ? (frameChoices[id]?.offered ?? []) : [];
+}
+
+/** The frame chapter `id` opens in: the one it declares, else the world. */
+export function openingFrame(id: string): FrameId {
+  return Object.hasOwn(frameChoices, id) ? (frameChoices[id]?.opensIn ?? 'world') : 'world';
 }
 
 /** The angles chapter `id` has a play and pause control for: every angle, unless it says less. */

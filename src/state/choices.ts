@@ -5,7 +5,7 @@
  */
 import type { Lang, MessageKey } from '../i18n';
 import type { AngleRange, Vec3 } from '../quaternion';
-import { type ChapterId, startChapter } from './chapters';
+import { type ChapterId, openingFrame, startChapter } from './chapters';
 import { DEFAULT_M, DEFAULT_N, DEFAULT_PHI, DEFAULT_SPEED, DEFAULT_THETA } from './defaults';
 
 export type { ChapterId } from './chapters';
@@ -95,9 +95,10 @@ export const DEFAULT_TOGGLES: Toggles = {
   labels: true,
 };
 
-export function defaultChoices(lang: Lang): Choices {
+/** The choices of a fresh page showing `chapter` (the start chapter unless named). */
+export function defaultChoices(lang: Lang, chapter: ChapterId = startChapter()): Choices {
   return {
-    chapter: startChapter(),
+    chapter,
     lang,
     n: DEFAULT_N,
     phi: DEFAULT_PHI,
@@ -106,7 +107,7 @@ export function defaultChoices(lang: Lang): Choices {
     playing: { phi: false, theta: false },
     speed: DEFAULT_SPEED,
     show: DEFAULT_TOGGLES,
-    frame: 'world',
+    frame: openingFrame(chapter),
     camera: null,
     embed: false,
     embedControls: true,

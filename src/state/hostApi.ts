@@ -20,9 +20,9 @@
 import { translate } from '../i18n';
 import { ANGLE_IDS, type AngleId, choicesOf } from './choices';
 import { goToStep, nextStep, previousStep, usePresenter } from './presenter';
-import { commitPlayhead, DEFAULT_TOGGLES, defaultChoices, setPlaying, useStore } from './store';
+import { commitPlayhead, DEFAULT_TOGGLES, setPlaying, useStore } from './store';
 import { animateTo } from './tween';
-import { parseUrl, serializeUrl } from './url';
+import { choicesFromLink, parseUrl, serializeUrl } from './url';
 
 export const SOURCE = 'quaternion-geometry';
 /** How long the state must be still before `statechange` tells it: the link's write delay. */
@@ -67,9 +67,7 @@ function applyState(query: unknown): Outcome {
   }
   const base = choicesOf(s);
   animateTo({
-    ...defaultChoices(s.lang),
-    ...parsed.values,
-    lang: parsed.values.lang ?? s.lang,
+    ...choicesFromLink(parsed.values, parsed.values.lang ?? s.lang),
     embed: base.embed,
     embedControls: base.embedControls,
     locked: base.locked,

@@ -10,12 +10,11 @@ import {
   choicesOf,
   commitPlayhead,
   DEFAULT_TOGGLES,
-  defaultChoices,
   setSequence,
   useStore,
 } from './store';
 import { animateTo } from './tween';
-import { MAX_LECTURE_STATES, parseUrl, serializeUrl } from './url';
+import { choicesFromLink, MAX_LECTURE_STATES, parseUrl, serializeUrl } from './url';
 
 interface PresenterState {
   readonly active: boolean;
@@ -54,9 +53,7 @@ export function goToStep(index: number, jump = false): void {
   const { values } = parseUrl(link, DEFAULT_TOGGLES);
   const base = choicesOf(s);
   (jump ? applyChoices : animateTo)({
-    ...defaultChoices(s.lang),
-    ...values,
-    lang: s.lang,
+    ...choicesFromLink(values, s.lang),
     sequence: s.sequence,
     embed: base.embed,
     embedControls: base.embedControls,

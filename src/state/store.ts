@@ -6,7 +6,7 @@
 import { create } from 'zustand';
 import type { Lang } from '../i18n';
 import { extendRange, startRange, type Vec3, wrapAngle } from '../quaternion';
-import { type ChapterId, playableIn } from './chapters';
+import { type ChapterId, openingFrame, playableIn } from './chapters';
 import {
   type AngleId,
   type AppState,
@@ -157,13 +157,15 @@ export function setLang(lang: Lang): void {
 }
 
 /**
- * Opens a chapter. An angle that plays and that the chapter has no control for is paused where
+ * Opens a chapter, in the frame it opens in. An angle that plays and that the chapter has no control for is paused where
  * it has got to (nothing may go on where nothing can stop it).
  */
 export function setChapter(chapter: ChapterId): void {
   const playing = playableIn(chapter, get().playing);
-  if (playing === get().playing) set({ chapter });
-  else setFromNow({ chapter, playing });
+  // Every chapter opens in its own frame (the world, or the q-frame of the 2+2 planes).
+  const frame = openingFrame(chapter);
+  if (playing === get().playing) set({ chapter, frame });
+  else setFromNow({ chapter, playing, frame });
 }
 
 export function setFrame(frame: FrameId): void {
@@ -196,6 +198,6 @@ export function dismissUrlIssues(): void {
 /** Back to the default choices, keeping the language and the chapter. */
 export function resetChoices(): void {
   const { lang, chapter } = get();
-  const choices = { ...defaultChoices(lang), chapter };
+  const choices = defaultChoices(lang, chapter);
   changeParams({ ...choices, ...freshTraces(choices), urlIssues: [] });
 }

@@ -10,15 +10,8 @@
  */
 import { browserLang, isLang, type Lang } from '../i18n';
 import { noteStorageBlocked } from './status';
-import {
-  applyChoices,
-  choicesOf,
-  commitPlayhead,
-  DEFAULT_TOGGLES,
-  defaultChoices,
-  useStore,
-} from './store';
-import { parseUrl, serializeUrl } from './url';
+import { applyChoices, choicesOf, commitPlayhead, DEFAULT_TOGGLES, useStore } from './store';
+import { choicesFromLink, parseUrl, serializeUrl } from './url';
 
 const LANG_KEY = 'quaternion-geometry.lang';
 const WRITE_DELAY_MS = 250;
@@ -65,7 +58,7 @@ function rememberLang(lang: Lang): void {
 function applyLink(): void {
   const parsed = parseUrl(window.location.search, DEFAULT_TOGGLES);
   const lang = parsed.lang ?? rememberedLang() ?? browserLang(navigator.languages);
-  const choices = { ...defaultChoices(lang), ...parsed.values, lang };
+  const choices = choicesFromLink(parsed.values, lang);
   // Autoplay from a link waits for a person to press play when they asked for less motion.
   const calm =
     typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;

@@ -6,7 +6,13 @@
  */
 import { isLang, type Lang } from '../i18n';
 import { degToRad, radToDeg } from '../quaternion';
-import { installedSlices, isChapterId } from './chapters';
+import {
+  installedSlices,
+  isChapterId,
+  offeredFrames,
+  openingFrame,
+  startChapter,
+} from './chapters';
 import { MAX_SPEED, MIN_SPEED } from './defaults';
 import { parseNumber } from './inputs';
 import {
@@ -27,6 +33,7 @@ import {
   type AngleId,
   type Choices,
   DEFAULT_TOGGLES,
+  defaultChoices,
   FRAME_IDS,
   TOGGLE_IDS,
   type ToggleId,
@@ -154,6 +161,18 @@ function readerOf(name: string): ((raw: string, into: Parsing) => Reading<unknow
   return undefined;
 }
 
+/**
+ * A frame that the link's chapter does not offer (Rotation has no p-frame) is refused by name,
+ * so that the link never says one thing while the scene shows another. A chapter without a frame
+ * choice ignores the frame: its scene is the same in every frame.
+ */
+function refuseFrameNotOffered(values: Values, issues: UrlIssue[]): void {
+  const offered = offeredFrames(values.chapter ?? startChapter());
+  if (values.frame === undefined || offered.length === 0 || offered.includes(values.frame)) return;
+  issues.push({ param: 'frame', reason: 'url.notOneOf', vars: { list: offered.join(', ') } });
+  delete values.frame;
+}
+
 interface Parsing {
   readonly values: Values;
   /** Each chapter's patch of its slice, merged over its defaults at the end. */
@@ -226,6 +245,7 @@ export function parseUrl(search: string, baseShow: Choices['show']): ParsedUrl {
         });
     }
   }
+  refuseFrameNotOffered(parsing.values, issues);
   const { hide, reveal, ...chosen } = parsing.values;
   const result: Partial<Choices> = {
     ...chosen,
@@ -244,6 +264,15 @@ export function parseUrl(search: string, baseShow: Choices['show']): ParsedUrl {
   return result.lang ? { values: result, issues, lang: result.lang } : { values: result, issues };
 }
 
+/**
+ * The whole state a link stands for: its values over the defaults of the chapter it names (so a
+ * link without `frame` opens in that chapter's own frame). Used for the page's link, Back and
+ * Forward, a lecture's step and the host's setState alike.
+ */
+export function choicesFromLink(values: Partial<Choices>, lang: Lang): Choices {
+  return { ...defaultChoices(lang, values.chapter ?? startChapter()), ...values, lang };
+}
+
 /** Writes the choices as a query string (without "?"). Values equal to a neutral default are left out. */
 export function serializeUrl(c: Choices): string {
   const params = new URLSearchParams();
@@ -257,7 +286,9 @@ export function serializeUrl(c: Choices): string {
   params.set('speed', formatNumber(radToDeg(c.speed), 3));
   const playing = ANGLE_IDS.filter((id: AngleId) => c.playing[id]);
   if (playing.length > 0) params.set('play', playing.join(','));
-  if (c.frame !== 'world') params.set('frame', c.frame);
+  // The frame is written unless it is the one the chapter opens in (the world, or the q-frame of
+  // the 2+2 planes): a link read back shows the same frame.
+  if (c.frame !== openingFrame(c.chapter)) params.set('frame', c.frame);
   // A chapter's own choices are written for that chapter only, and only where they differ
   // from the defaults, so that links stay short.
   const slice = installedSlices().find((sl) => sl.id === c.chapter);

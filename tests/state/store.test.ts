@@ -9,6 +9,8 @@ import {
   defaultChoices,
   resetChoices,
   setAxis,
+  setChapter,
+  setFrame,
   setPhi,
   setSpeed,
   setTheta,
@@ -99,5 +101,17 @@ describe('the store', () => {
     expect(selectDerived(useStore.getState())).toBe(a);
     setPhi(0.5);
     expect(selectDerived(useStore.getState())).not.toBe(a);
+  });
+
+  it('opens every chapter in its own frame, and Reset goes back to it', () => {
+    setChapter('left');
+    setFrame('p');
+    setChapter('planes');
+    expect(useStore.getState().frame).toBe('q');
+    setFrame('world');
+    resetChoices();
+    expect(useStore.getState().frame).toBe('q');
+    setChapter('rotation');
+    expect(useStore.getState().frame).toBe('world');
   });
 });

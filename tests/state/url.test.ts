@@ -2,10 +2,12 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { algebraState } from '../../src/chapters/algebra/state';
 import { complexState } from '../../src/chapters/complex/state';
+import { registry } from '../../src/chapters/registry';
 import { translate } from '../../src/i18n';
 import { degToRad, normalizeVec3, vec3 } from '../../src/quaternion';
+import { offeredFrames, openingFrame } from '../../src/state/chapters';
 import { type Choices, DEFAULT_TOGGLES, defaultChoices } from '../../src/state/store';
-import { parseUrl, serializeUrl } from '../../src/state/url';
+import { choicesFromLink, parseUrl, serializeUrl } from '../../src/state/url';
 
 const base = defaultChoices('en');
 const complexDefaults = complexState.defaults;
@@ -286,5 +288,51 @@ describe('a lecture’s limit', () => {
   it('names the length limit of a lecture’s states', () => {
     const { issues } = parseUrl(`seq=${'phi=1|'.repeat(1400)}`, DEFAULT_TOGGLES);
     expect(issues).toEqual([{ param: 'seq', reason: 'url.lectureTooLong', vars: { max: '8000' } }]);
+  });
+});
+
+describe('the frame in a link', () => {
+  it('writes the world frame of the 2+2 planes, which open in the q-frame', () => {
+    const text = serializeUrl({ ...base, chapter: 'planes', frame: 'world' });
+    expect(new URLSearchParams(text).get('frame')).toBe('world');
+    expect(parseUrl(text, DEFAULT_TOGGLES).values.frame).toBe('world');
+  });
+});
+
+describe('the frame of every chapter that offers a choice of frame', () => {
+  const withFrames = registry.ids.filter((id) => offeredFrames(id).length > 0);
+
+  it('are the chapters whose scene can turn into a frame', () => {
+    expect(withFrames).toEqual(['left', 'right', 'reciprocity', 'frames', 'planes', 'rotation']);
+    expect(openingFrame('planes')).toBe('q');
+    expect(offeredFrames('rotation')).toEqual(['world', 'q']);
+  });
+
+  it('survives a link: written unless it is the chapter’s own, and read back the same', () => {
+    for (const chapter of withFrames)
+      for (const frame of offeredFrames(chapter)) {
+        const text = serializeUrl({ ...base, chapter, frame });
+        const written = new URLSearchParams(text).get('frame');
+        expect(written).toBe(frame === openingFrame(chapter) ? null : frame);
+        const { values, issues } = parseUrl(text, DEFAULT_TOGGLES);
+        expect(issues).toEqual([]);
+        expect(choicesFromLink(values, 'en').frame).toBe(frame);
+      }
+  });
+
+  it('opens a link without a frame in the chapter’s own frame', () => {
+    const { values } = parseUrl('ch=planes&phi=30', DEFAULT_TOGGLES);
+    expect(choicesFromLink(values, 'en').frame).toBe('q');
+    expect(choicesFromLink(parseUrl('ch=left', DEFAULT_TOGGLES).values, 'en').frame).toBe('world');
+  });
+
+  it('refuses by name a frame that the chapter does not offer, and keeps the rest', () => {
+    const { values, issues } = parseUrl('frame=p&ch=rotation&phi=30', DEFAULT_TOGGLES);
+    expect(issues).toEqual([
+      { param: 'frame', reason: 'url.notOneOf', vars: { list: 'world, q' } },
+    ]);
+    expect(values.phi).toBeCloseTo(degToRad(30), 12);
+    expect(choicesFromLink(values, 'en').frame).toBe('world');
+    expect(translate('ru', 'url.notOneOf', issues[0]?.vars)).toContain('world, q');
   });
 });

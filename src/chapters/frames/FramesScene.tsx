@@ -50,7 +50,11 @@ export function FramesScene() {
           };
         }}
       />
-      <FrameGroup pick={(d, s) => framesRotation(d, turnsOf(s))}>
+      <FrameGroup
+        pick={(d, s) => framesRotation(d, turnsOf(s))}
+        // Each turn made or undone is animated, as is a switch of frame.
+        choice={(s) => `${s.frame} ${framesState.of(s).step}`}
+      >
         <AxisLine
           color={PALETTE.q}
           label="n"

@@ -6,7 +6,7 @@ import { useStore } from '../../state/store';
 import { goToStep, targetOf } from './model';
 import { useFrameStep } from './state';
 
-/** While the turns play, the pause between one turn and the next (a turn takes under 0.8 s). */
+/** While the turns play, the pause between one turn and the next (a turn takes about 1 s). */
 const PAUSE_MS = 1600;
 
 /**

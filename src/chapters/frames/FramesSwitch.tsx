@@ -1,5 +1,6 @@
 import { useT } from '../../components/useT';
-import { FRAME_IDS, useStore } from '../../state/store';
+import { offeredFrames } from '../../state/chapters';
+import { useStore } from '../../state/store';
 import { goToFrame } from './model';
 import { useFrameStep } from './state';
 
@@ -19,7 +20,7 @@ export function FramesSwitch() {
     <fieldset className="frame-switch">
       <legend className="control-label">{t('control.frame')}</legend>
       <div className="button-row">
-        {FRAME_IDS.map((id) => (
+        {offeredFrames('frames').map((id) => (
           <button key={id} type="button" aria-pressed={id === shown} onClick={() => goToFrame(id)}>
             {t(LABELS[id])}
           </button>

@@ -24,6 +24,7 @@ export default defineChapter({
     ru: () => import('./texts.ru').then((m) => m.texts),
   },
   sceneAlt: 'chapter.frames.alt',
+  frames: { offered: ['world', 'q', 'p'], opensIn: 'world' },
   parts: () => import('./parts').then((m) => m.parts),
   state: framesState,
   flat: { product: 'qp', traces: ['left'] },

@@ -12,6 +12,7 @@ export default defineChapter({
     ru: () => import('./texts.ru').then((m) => m.texts),
   },
   sceneAlt: 'app.sceneAlt',
+  frames: { offered: ['world', 'q', 'p'], opensIn: 'world' },
   parts: () => import('./parts').then((m) => m.parts),
   flat: { product: 'qp', traces: ['left'] },
 });

@@ -4,12 +4,10 @@ import { Prose } from '../../components/Prose';
 import { QuatControls } from '../../components/QuatControls';
 import { ToggleList } from '../../components/ToggleList';
 import { useT } from '../../components/useT';
-import { useOpenInQFrame } from './model';
 
 /** The controls of the 2+2 chapter: the same q, p, frame and toggles as the 3D chapters. */
 export function PlanesControls() {
   const t = useT();
-  useOpenInQFrame();
   return (
     <>
       <QuatControls which="q" />

@@ -23,6 +23,8 @@ export default defineChapter({
     ru: () => import('./texts.ru').then((m) => m.texts),
   },
   sceneAlt: 'chapter.planes.alt',
+  // It opens in the q-frame, where (6.18) is seen directly: both planes of qp turn by φ.
+  frames: { offered: ['world', 'q', 'p'], opensIn: 'q' },
   parts: () => import('./parts').then((m) => m.parts),
   flat: { product: 'qp', traces: ['left'] },
 });

@@ -3,7 +3,6 @@
  * q, p and qp in the chosen frame, split into their (w, z) and (x, y) parts (6.7), and how far
  * each plane of qp has turned from p's.
  */
-import { useEffect } from 'react';
 import {
   absComplex,
   type Complex,
@@ -16,7 +15,7 @@ import {
   splitTwoPlusTwo,
 } from '../../quaternion';
 import { chosenFrame } from '../../scene/framePick';
-import { type AppState, setFrame, useStore } from '../../state/store';
+import type { AppState } from '../../state/store';
 
 export type PlaneId = 'wz' | 'xy';
 export const PLANE_IDS: readonly PlaneId[] = ['wz', 'xy'];
@@ -70,19 +69,4 @@ export function turnedByPhi(turn: number | null, phi: number): boolean {
   if (turn === null) return false;
   const d = Math.abs(turn - phi) % (2 * Math.PI);
   return Math.min(d, 2 * Math.PI - d) < 1e-9;
-}
-
-/**
- * This chapter opens in the q-frame, where (6.18) is seen directly. The store's default frame is
- * the world (every chapter shares it), so on entering with the world chosen we switch to the
- * q-frame, and on leaving we give the world back if the q-frame is still chosen.
- */
-export function useOpenInQFrame(): void {
-  useEffect(() => {
-    if (useStore.getState().frame !== 'world') return;
-    setFrame('q');
-    return () => {
-      if (useStore.getState().frame === 'q') setFrame('world');
-    };
-  }, []);
 }

@@ -4,7 +4,6 @@ import { LEFT_ACTION, RIGHT_ACTION, VisitedTrace } from '../../scene/ActionTrace
 import { Arrow } from '../../scene/Arrow';
 import { AxisHandle } from '../../scene/AxisHandle';
 import { AxisLine } from '../../scene/AxisLine';
-import { CoordinateAxes } from '../../scene/CoordinateAxes';
 import { Cylinder } from '../../scene/Cylinder';
 import { FrameGroup } from '../../scene/FrameGroup';
 import { chosenFrame } from '../../scene/framePick';
@@ -29,9 +28,7 @@ export function ReciprocityScene() {
   const t = useT();
   const show = useStore((s) => s.show);
   return (
-    <FrameGroup pick={chosenFrame}>
-      <CoordinateAxes visible={show.axes} />
-      <UnitSphere visible={show.sphere} />
+    <FrameGroup pick={chosenFrame} axes={show.axes} still={<UnitSphere visible={show.sphere} />}>
       <AxisLine
         color={PALETTE.q}
         label="n"

@@ -16,6 +16,7 @@ export default defineChapter({
     ru: () => import('./texts.ru').then((m) => m.texts),
   },
   sceneAlt: 'chapter.reciprocity.alt',
+  frames: { offered: ['world', 'q', 'p'], opensIn: 'world' },
   parts: () => import('./parts').then((m) => m.parts),
   flat: { product: 'qp', traces: ['left', 'right'] },
 });

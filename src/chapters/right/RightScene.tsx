@@ -4,7 +4,6 @@ import { RIGHT_ACTION, VisitedTrace, WholePath } from '../../scene/ActionTraces'
 import { Arrow } from '../../scene/Arrow';
 import { AxisHandle } from '../../scene/AxisHandle';
 import { AxisLine } from '../../scene/AxisLine';
-import { CoordinateAxes } from '../../scene/CoordinateAxes';
 import { Cylinder } from '../../scene/Cylinder';
 import { FrameGroup } from '../../scene/FrameGroup';
 import { chosenFrame } from '../../scene/framePick';
@@ -19,8 +18,7 @@ export function RightScene() {
   const t = useT();
   const show = useStore((s) => s.show);
   return (
-    <FrameGroup pick={chosenFrame}>
-      <CoordinateAxes visible={show.axes} />
+    <FrameGroup pick={chosenFrame} axes={show.axes}>
       <AxisLine
         color={PALETTE.p}
         label="m"

@@ -11,7 +11,7 @@ export function RotationControls() {
       <QuatControls which="q" />
       <StepControls />
       <QuatControls which="p" />
-      <FrameSwitch frames={['world', 'q']} />
+      <FrameSwitch />
       <CommonControls />
       <ToggleList
         items={[

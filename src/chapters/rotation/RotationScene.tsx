@@ -1,15 +1,15 @@
 import { useT } from '../../components/useT';
-import { type Derived, dot, IDENTITY, type Quat, vectorPart } from '../../quaternion';
+import { dot, vectorPart } from '../../quaternion';
 import { Arrow } from '../../scene/Arrow';
 import { AxisHandle } from '../../scene/AxisHandle';
 import { AxisLine } from '../../scene/AxisLine';
 import { Cone } from '../../scene/Cone';
-import { CoordinateAxes } from '../../scene/CoordinateAxes';
 import { Cylinder } from '../../scene/Cylinder';
 import { FrameGroup } from '../../scene/FrameGroup';
+import { chosenFrame } from '../../scene/framePick';
 import { PALETTE } from '../../scene/palette';
 import { TraceLine } from '../../scene/TraceLine';
-import { type AppState, useStore } from '../../state/store';
+import { useStore } from '../../state/store';
 import { ROTATION_COLORS } from './colors';
 import { asConjStep, cylinderFor, shownInStep } from './model';
 import { rotationState, useConjStep } from './state';
@@ -23,11 +23,6 @@ import {
   WHOLE_CIRCLE_SAMPLES,
 } from './traces';
 
-/** The chapter offers the world and q's frame; a p-frame chosen elsewhere shows as the world. */
-function rotationFrame(d: Derived, s: AppState): Quat {
-  return s.frame === 'q' ? d.qFrame.rotation : IDENTITY;
-}
-
 /**
  * q p q⁻¹ (DESIGN.md geometry 4): the arrow sweeps a cone about n and its tip runs on a circle
  * of the cylinder about n. In two steps, p → p q⁻¹ (right action of q⁻¹, the perpendicular
@@ -40,8 +35,7 @@ export function RotationScene() {
   const step = asConjStep(useConjStep());
   const shown = shownInStep(step);
   return (
-    <FrameGroup pick={rotationFrame}>
-      <CoordinateAxes visible={show.axes} />
+    <FrameGroup pick={chosenFrame} axes={show.axes}>
       <AxisLine
         color={PALETTE.q}
         label="n"
