@@ -11,8 +11,11 @@ export const FRAME_TURN_SECONDS = 1;
 /** The longest step of time one drawn frame may advance the turn (a background tab, a stall). */
 const MAX_STEP_SECONDS = 0.1;
 
-/** Eases in and out (cubic): the turn starts and ends at rest. */
-function ease(t: number): number {
+/**
+ * How far the turn has got (0 to 1) when its time has run the fraction t (0 to 1): eased in and
+ * out (cubic), so the turn starts and ends at rest, and half-way at t = 1/2.
+ */
+export function easeTurn(t: number): number {
   return t < 0.5 ? 4 * t * t * t : 1 - (-2 * t + 2) ** 3 / 2;
 }
 
@@ -81,7 +84,7 @@ export function FrameGroup({ pick, choice = byFrame, axes, still, children }: Fr
       progress.current + Math.min(delta, MAX_STEP_SECONDS) / FRAME_TURN_SECONDS,
     );
     // The goal is read live, so an axis dragged during the turn is where the turn ends.
-    g.quaternion.slerpQuaternions(from.current, goal.current, ease(progress.current));
+    g.quaternion.slerpQuaternions(from.current, goal.current, easeTurn(progress.current));
     invalidate();
   });
 

@@ -11,7 +11,7 @@ export const texts = {
   'right.turnNote': 'always −θ = {minusTheta}: the opposite sense to the left action',
   'right.turnNone': '$\\vec q_{\\perp m} = 0$: no direction to turn',
   'right.try':
-    'Press “Play θ”, or drag θ, and watch qp go round the blue cylinder. Then change the axis of p or the angle φ of q and play again. The [[pframe|p-frame]] stands m upright, as the article draws it.',
+    'Press “Play θ”, or drag θ, and watch qp go round the blue cylinder. Then change the axis of p or the angle φ of q and play again. The [[pframe|p-frame]] stands m upright, along the z-axis, as the article draws it: the labelled axes are then the axes of that frame, and n lies in its yz-plane.',
   'right.predict':
     'Before you press “Play θ”: θ grows. Will qp go round m the same way as it went round n in the left chapter when φ grew?',
   'right.reveal': 'Show the answer',
