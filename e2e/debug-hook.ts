@@ -5,6 +5,8 @@ export interface DebugHook {
   memory(): { geometries: number; textures: number };
   render(): { frame: number; calls: number };
   nonFinite(): number;
+  /** The colours of the visible objects' materials, as sorted distinct '#rrggbb'. */
+  colours(): string[];
   pixelRatio(): number;
   /** The shader programs compiled so far, as `type:cache key`. */
   programs(): string[];

@@ -1,6 +1,9 @@
 import type { Page } from '@playwright/test';
 import { degToRad, fromPolar, mul, vec3 } from '../src/quaternion';
-import { PALETTE } from '../src/scene/palette';
+import { PALETTES } from '../src/scene/palette';
+
+const PALETTE = PALETTES.default;
+
 import { chapterNav, expect, gotoApp, test } from './fixtures';
 import { pixelsOfColours } from './pixels';
 import { readQuat } from './readouts';

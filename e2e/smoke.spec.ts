@@ -1,6 +1,9 @@
 import { formatQuat } from '../src/components/format';
 import { degToRad, fromPolar, mul, vec3 } from '../src/quaternion';
-import { PALETTE } from '../src/scene/palette';
+import { PALETTES } from '../src/scene/palette';
+
+const PALETTE = PALETTES.default;
+
 import { allMessages } from '../tests/messages';
 import { expectDebugHook } from './debug-hook';
 import { chapterTitle, expect, gotoApp, settle, test } from './fixtures';

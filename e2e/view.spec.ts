@@ -1,5 +1,8 @@
 import type { Locator, Page } from '@playwright/test';
-import { PALETTE } from '../src/scene/palette';
+import { PALETTES } from '../src/scene/palette';
+
+const PALETTE = PALETTES.default;
+
 import { expect, gotoApp, settle, test } from './fixtures';
 import { differingPixels, pixelsOfColours } from './pixels';
 

@@ -1,4 +1,4 @@
-import { lazy, Suspense, useCallback, useEffect, useRef, useState } from 'react';
+import { lazy, Suspense, useCallback, useEffect, useLayoutEffect, useRef, useState } from 'react';
 import { registry } from './chapters/registry';
 import { useChapter } from './chapters/useChapter';
 import { ChapterNav } from './components/ChapterNav';
@@ -8,6 +8,7 @@ import { ErrorBoundary } from './components/ErrorBoundary';
 import { FlatPlayer } from './components/FlatPlayer';
 import type { FlatSceneSpec } from './components/flatPicture';
 import { LanguageSwitch } from './components/LanguageSwitch';
+import { PaletteSwitch } from './components/PaletteSwitch';
 import { PresenterBar } from './components/PresenterBar';
 import { ShareMenu } from './components/ShareMenu';
 import { ShortcutOverlay } from './components/ShortcutOverlay';
@@ -16,6 +17,7 @@ import { StatusNotice } from './components/StatusNotice';
 import { UrlNotice } from './components/UrlNotice';
 import { useShortcuts } from './components/useShortcuts';
 import { useT } from './components/useT';
+import { paletteProperties } from './scene/palette';
 import { webglAvailable } from './scene/webglSupport';
 import type { ChapterId } from './state/chapters';
 import { usePresenter } from './state/presenter';
@@ -103,6 +105,13 @@ export function App() {
   const embedControls = useStore((s) => s.embedControls);
   const locked = useStore((s) => s.locked);
   const presenting = usePresenter((s) => s.active);
+  const palette = useStore((s) => s.palette);
+  // The chosen palette's colours, as the custom properties that DOM and SVG read (palette.ts);
+  // set before the page is painted, so it never shows the other palette first.
+  useLayoutEffect(() => {
+    for (const [name, value] of paletteProperties(palette))
+      document.documentElement.style.setProperty(name, value);
+  }, [palette]);
   const [sheetOpen, setSheetOpen] = useState(false);
   const help = useRef<HTMLDialogElement>(null);
   const openHelp = useCallback(() => help.current?.showModal(), []);
@@ -161,6 +170,7 @@ export function App() {
               <span aria-hidden="true">?</span>
               <span className="visually-hidden">{t('keys.title')}</span>
             </button>
+            <PaletteSwitch />
             <LanguageSwitch />
           </div>
           <ChapterNav chapters={registry.list} preload={preload} />

@@ -2,6 +2,7 @@ import { type RefObject, useEffect, useRef, useState } from 'react';
 import { loadRetrying } from '../state/retry';
 import { useStore } from '../state/store';
 import { firstFrame } from './firstFrame';
+import { pageTex } from './tex';
 import { texToText } from './texToText';
 import { useOnScreen } from './useOnScreen';
 import './Formula.css';
@@ -51,7 +52,11 @@ function typesetHtml(katex: Katex, tex: string, display: boolean, breaks: boolea
 }
 
 interface FormulaProps {
-  /** TeX source; numbers may be coloured with \textcolor{#rrggbb}{…}. */
+  /**
+   * TeX source, with decimal points; numbers may be coloured with \textcolor{PALETTE.q}{…} (a
+   * role of the palette) or \textcolor{#rrggbb}{…}. It is typeset in the chosen palette's
+   * colours and with the page's decimal separator (pageTex).
+   */
   readonly tex: string;
   /** Display (block) style rather than inline. */
   readonly display?: boolean;
@@ -91,13 +96,15 @@ export function Formula({ tex, display = false, cite, wrap = false, fallback }: 
   const box = useRef<HTMLElement>(null);
   const onScreen = useOnScreen(box);
   const playing = useStore((s) => s.playing.phi || s.playing.theta);
+  const palette = useStore((s) => s.palette);
+  const lang = useStore((s) => s.lang);
   // The TeX held while out of view in play (React's pattern for state that follows a prop:
   // set during the render, so nothing stale is ever shown and no effect runs at rest).
   const hold = playing && !onScreen;
   const [held, setHeld] = useState<string | null>(null);
   if (hold && held === null) setHeld(tex);
   if (!hold && held !== null) setHeld(null);
-  const shown = hold ? (held ?? tex) : tex;
+  const shown = pageTex(hold ? (held ?? tex) : tex, palette, lang);
   const breaks = display && wrap;
   const html = katex ? typesetHtml(katex, shown, display, breaks) : null;
   const Tag = display ? 'div' : 'span';

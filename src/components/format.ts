@@ -1,19 +1,42 @@
-/** How numbers are written for people: a true minus sign, fixed decimals, never "−0" or NaN. */
+/**
+ * How numbers are written for people: a true minus sign, fixed decimals, never "−0" or NaN, and
+ * the decimal separator of the language, a comma in Russian ("0,7660") and a point in English.
+ * Each formatter takes the language, by default the page's. TeX is built with points
+ * (tex.ts) and given the page's separator as it is typeset (localizeTex); the link always
+ * writes points (state/params.ts).
+ */
+import type { Lang } from '../i18n';
 import { type Quat, radToDeg, wrapAngle } from '../quaternion';
+import { useStore } from '../state/store';
 
 const MINUS = '\u2212';
 
-/** A number to `digits` decimals with a Unicode minus; a non-finite value shows as "—". */
-export function formatNumber(value: number, digits = 4): string {
+/** The page's language now: what the formatters write in when they are given none. */
+function pageLang(): Lang {
+  return useStore.getState().lang;
+}
+
+/** `text` (digits with decimal points) with the decimal separator of `lang`. */
+export function withDecimalSeparator(text: string, lang: Lang): string {
+  return lang === 'ru' ? text.replace(/(\d)\.(?=\d)/g, '$1,') : text;
+}
+
+/** A number to `digits` decimals with a point and a "-" (for TeX); a non-finite value is "—". */
+export function plainNumber(value: number, digits = 4): string {
   if (!Number.isFinite(value)) return '—';
   const fixed = Math.abs(value).toFixed(digits);
   const isZero = Number(fixed) === 0;
-  return value < 0 && !isZero ? `${MINUS}${fixed}` : fixed;
+  return value < 0 && !isZero ? `-${fixed}` : fixed;
+}
+
+/** A number to `digits` decimals with a Unicode minus; a non-finite value shows as "—". */
+export function formatNumber(value: number, digits = 4, lang = pageLang()): string {
+  return withDecimalSeparator(plainNumber(value, digits), lang).replace('-', MINUS);
 }
 
 /** An angle in radians, shown in degrees as it is (2φ may be 360°). */
-export function formatDegrees(rad: number, digits = 1): string {
-  return `${formatNumber((rad * 180) / Math.PI, digits)}°`;
+export function formatDegrees(rad: number, digits = 1, lang = pageLang()): string {
+  return `${formatNumber((rad * 180) / Math.PI, digits, lang)}°`;
 }
 
 /**
@@ -35,16 +58,16 @@ export function angleDegrees(rad: number, digits = 1): number {
 }
 
 /** A wrapped angle (φ, θ, an argument) in radians, shown in degrees in (−180°, 180°]. */
-export function formatAngle(rad: number, digits = 1): string {
+export function formatAngle(rad: number, digits = 1, lang = pageLang()): string {
   if (!Number.isFinite(rad)) return '—';
-  return formatDegrees(shownAngle(rad, digits), digits);
+  return formatDegrees(shownAngle(rad, digits), digits, lang);
 }
 
 /** q written w-first, as a person reads it: "0.7660 + 0.1234i − 0.5000j + 0.0000k". */
-export function formatQuat(q: Quat, digits = 4): string {
+export function formatQuat(q: Quat, digits = 4, lang = pageLang()): string {
   const term = (value: number, unit: string) => {
-    const text = formatNumber(value, digits);
+    const text = formatNumber(value, digits, lang);
     return text.startsWith(MINUS) ? ` ${MINUS} ${text.slice(1)}${unit}` : ` + ${text}${unit}`;
   };
-  return `${formatNumber(q.w, digits)}${term(q.x, 'i')}${term(q.y, 'j')}${term(q.z, 'k')}`;
+  return `${formatNumber(q.w, digits, lang)}${term(q.x, 'i')}${term(q.y, 'j')}${term(q.z, 'k')}`;
 }

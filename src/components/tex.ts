@@ -1,13 +1,36 @@
 /** Building TeX for live formulas: numbers substituted and coloured by the object they belong to. */
+import type { Lang } from '../i18n';
 import type { Quat, Vec3 } from '../quaternion';
-import { formatNumber, shownAngle } from './format';
+import { resolveColors } from '../scene/palette';
+import type { PaletteId } from '../state/choices';
+import { plainNumber, shownAngle } from './format';
 
-/** A number in TeX, 4 decimals by default, with a proper minus. */
+/**
+ * A number in TeX, 4 decimals by default, with a decimal point whatever the language: the
+ * formula gets the page's separator as it is typeset (localizeTex).
+ */
 export function texNumber(value: number, digits = 4): string {
-  return formatNumber(value, digits).replace('\u2212', '-');
+  return plainNumber(value, digits);
 }
 
-/** \textcolor{color}{body}. */
+/**
+ * TeX with the decimal separator of `lang`: in Russian each decimal point between digits
+ * becomes `{,}`, a comma that TeX sets as part of the number, with no space after it. A comma
+ * that separates (a vector's components, a list) is not touched.
+ */
+export function localizeTex(tex: string, lang: Lang): string {
+  return lang === 'ru' ? tex.replace(/(\d)\.(?=\d)/g, '$1{,}') : tex;
+}
+
+/**
+ * The TeX that KaTeX typesets for `tex`: its colours (roles, PALETTE.q) as palette `palette`'s
+ * values, and its numbers with the decimal separator of `lang`.
+ */
+export function pageTex(tex: string, palette: PaletteId, lang: Lang): string {
+  return localizeTex(resolveColors(tex, palette), lang);
+}
+
+/** \textcolor{color}{body}; `color` is a role of the palette (PALETTE.q) or a '#rrggbb'. */
 export function texColor(color: string, body: string): string {
   return `\\textcolor{${color}}{${body}}`;
 }

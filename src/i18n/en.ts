@@ -164,7 +164,8 @@ export const commonEn = {
 
   'error.notNumber': '“{value}” is not a number. Type a number of degrees, such as 45.',
   'error.notFinite': '“{value}” is too large to be an angle. Type a number of degrees, such as 45.',
-  'error.axisFormat': 'Type three numbers separated by spaces or commas, such as 1 2 3.',
+  'error.axisFormat':
+    'Type three numbers separated by spaces, such as 1 0.5 2 (a decimal point or a decimal comma, as you like).',
   'error.axisZero': 'The axis (0, 0, 0) has no direction. At least one component must be non-zero.',
   'error.axisNotFinite': 'Every component of the axis must be a finite number.',
   // Angles of any size (README, "Controls"), and a lecture's limit.
@@ -196,6 +197,11 @@ export const commonEn = {
     '(u, v) = u₁v₁ + u₂v₂ + u₃v₃: the scalar (dot) product of the vector parts of u and v, also written $\\vec u \\cdot \\vec v$. It is a number, and (v, u) is the same number.',
   'glossary.cross':
     '[u, v]: the vector (cross) product of the vector parts of u and v, also written $\\vec u \\times \\vec v$. It is perpendicular to both, and it changes sign when they swap: [v, u] = −[u, v].',
+  // Palette and decimal separator (issue 13): the colour-blind-safe colours and their link value.
+  'palette.switch': 'Colour-blind-safe colours',
+  'palette.hint':
+    'Colours that people with red–green colour blindness can tell apart (Okabe–Ito); every object keeps its label.',
+  'url.unknownPalette': 'no such palette',
 } as const;
 
 export type CommonKey = keyof typeof commonEn;

@@ -3,6 +3,7 @@ import { type Group, type Mesh, Quaternion, Vector3 } from 'three';
 import type { Derived, Vec3 } from '../quaternion';
 import type { AppState } from '../state/store';
 import { SceneLabel } from './SceneLabel';
+import { useSceneColor } from './useSceneColor';
 import { useSceneUpdate } from './useSceneUpdate';
 
 const HEAD_LENGTH = 0.12;
@@ -26,6 +27,7 @@ interface ArrowProps {
 
 /** An arrow from the origin to a vector's tip, with a label at the tip. */
 export function Arrow({ pick, color, label, visible = true }: ArrowProps) {
+  const shade = useSceneColor(color);
   const body = useRef<Group>(null);
   const shaft = useRef<Mesh>(null);
   const head = useRef<Mesh>(null);
@@ -61,16 +63,16 @@ export function Arrow({ pick, color, label, visible = true }: ArrowProps) {
       <group ref={body}>
         <mesh ref={shaft}>
           <cylinderGeometry args={[SHAFT_RADIUS, SHAFT_RADIUS, 1, 12]} />
-          <meshLambertMaterial color={color} />
+          <meshLambertMaterial color={shade} />
         </mesh>
         <mesh ref={head}>
           <coneGeometry args={[HEAD_RADIUS, HEAD_LENGTH, 16]} />
-          <meshLambertMaterial color={color} />
+          <meshLambertMaterial color={shade} />
         </mesh>
       </group>
       <mesh ref={dot} visible={false}>
         <sphereGeometry args={[0.035, 12, 8]} />
-        <meshLambertMaterial color={color} />
+        <meshLambertMaterial color={shade} />
       </mesh>
       <group ref={tip}>
         <SceneLabel color={color} text={label} />

@@ -3,6 +3,7 @@ import { useRef, useState } from 'react';
 import { type Group, type Mesh, Sphere, Vector3 } from 'three';
 import type { Derived, Vec3 } from '../quaternion';
 import { setAxis } from '../state/store';
+import { useSceneColor } from './useSceneColor';
 import { useSceneUpdate } from './useSceneUpdate';
 import { setOrbitEnabled } from './view';
 
@@ -23,6 +24,7 @@ interface AxisHandleProps {
  * and the typed axis do the same from the keyboard; this is the direct-manipulation path.
  */
 export function AxisHandle({ which, pick, color, label }: AxisHandleProps) {
+  const shade = useSceneColor(color);
   const knob = useRef<Mesh>(null);
   const dragging = useRef(false);
   const [hover, setHover] = useState(false);
@@ -62,7 +64,7 @@ export function AxisHandle({ which, pick, color, label }: AxisHandleProps) {
       onPointerOut={() => setHover(false)}
     >
       <sphereGeometry args={[hover ? 0.07 : 0.055, 16, 12]} />
-      <meshLambertMaterial color={color} emissive={color} emissiveIntensity={hover ? 0.6 : 0.2} />
+      <meshLambertMaterial color={shade} emissive={shade} emissiveIntensity={hover ? 0.6 : 0.2} />
     </mesh>
   );
 }

@@ -7,6 +7,7 @@ import type { Derived, Vec3 } from '../quaternion';
 import type { AppState } from '../state/store';
 import { overBackground } from './lineColor';
 import { SceneLabel } from './SceneLabel';
+import { useSceneColor } from './useSceneColor';
 import { useSceneUpdate } from './useSceneUpdate';
 
 const UP = new Vector3(0, 1, 0);
@@ -28,6 +29,7 @@ interface AxisLineProps {
 
 /** A line through the origin along an axis, labelled at its positive end. */
 export function AxisLine({ pick, color, label, visible = true }: AxisLineProps) {
+  const shade = useSceneColor(color);
   const frame = useRef<Group>(null);
   const end = useRef<Group>(null);
   const line = useMemo(() => {
@@ -37,8 +39,8 @@ export function AxisLine({ pick, color, label, visible = true }: AxisLineProps) 
     return new Line2(geometry, material);
   }, []);
   useEffect(() => {
-    overBackground(color, STRENGTH, line.material.color);
-  }, [line, color]);
+    overBackground(shade, STRENGTH, line.material.color);
+  }, [line, shade]);
   useEffect(
     () => () => {
       line.geometry.dispose();

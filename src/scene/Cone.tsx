@@ -2,6 +2,7 @@ import { useRef } from 'react';
 import { DoubleSide, type Group, type Mesh, Quaternion, Vector3 } from 'three';
 import type { ConeShape, Derived } from '../quaternion';
 import type { AppState } from '../state/store';
+import { useSceneColor } from './useSceneColor';
 import { useSceneUpdate } from './useSceneUpdate';
 
 const UP = new Vector3(0, 1, 0);
@@ -21,6 +22,7 @@ interface ConeProps {
  * circle its tip runs on. A zero radius leaves only the axis; a zero height gives a flat disc.
  */
 export function Cone({ pick, color, visible = true }: ConeProps) {
+  const shade = useSceneColor(color);
   const frame = useRef<Group>(null);
   const mesh = useRef<Mesh>(null);
   useSceneUpdate((derived, state) => {
@@ -39,7 +41,7 @@ export function Cone({ pick, color, visible = true }: ConeProps) {
       <mesh ref={mesh} renderOrder={-1}>
         <coneGeometry args={[1, 1, 64, 1, true]} />
         <meshBasicMaterial
-          color={color}
+          color={shade}
           transparent
           opacity={0.12}
           depthWrite={false}

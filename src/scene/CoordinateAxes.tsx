@@ -2,6 +2,7 @@ import { useEffect, useMemo } from 'react';
 import { BufferGeometry, Float32BufferAttribute } from 'three';
 import { PALETTE } from './palette';
 import { SceneLabel } from './SceneLabel';
+import { useSceneColor } from './useSceneColor';
 
 const EXTENT = 1.35;
 
@@ -19,10 +20,11 @@ export function CoordinateAxes({ visible = true }: { readonly visible?: boolean 
     return g;
   }, []);
   useEffect(() => () => geometry.dispose(), [geometry]);
+  const axis = useSceneColor(PALETTE.axis);
   return (
     <group visible={visible}>
       <lineSegments geometry={geometry}>
-        <lineBasicMaterial color={PALETTE.axis} transparent opacity={0.7} />
+        <lineBasicMaterial color={axis} transparent opacity={0.7} />
       </lineSegments>
       <group position={[EXTENT, 0, 0]}>
         <SceneLabel text="x (i)" color={PALETTE.axis} offset={[0.08, 0, 0]} />

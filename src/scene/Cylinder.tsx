@@ -10,6 +10,7 @@ import {
 } from 'three';
 import type { CylinderShape, Derived } from '../quaternion';
 import type { AppState } from '../state/store';
+import { useSceneColor } from './useSceneColor';
 import { useSceneUpdate } from './useSceneUpdate';
 
 /** Radii below this draw no surface: the cylinder has become its axis line. */
@@ -49,6 +50,7 @@ interface CylinderProps {
  * the moving tip. Drawn in one pass with depthWrite off, so it never hides what is inside it.
  */
 export function Cylinder({ pick, ringAt, color, visible = true }: CylinderProps) {
+  const shade = useSceneColor(color);
   const frame = useRef<Group>(null);
   const surface = useRef<Group>(null);
   const ring = useRef<LineLoop>(null);
@@ -76,7 +78,7 @@ export function Cylinder({ pick, ringAt, color, visible = true }: CylinderProps)
         <mesh renderOrder={-1}>
           <cylinderGeometry args={[1, 1, 2, 64, 1, true]} />
           <meshBasicMaterial
-            color={color}
+            color={shade}
             transparent
             opacity={0.13}
             depthWrite={false}
@@ -88,14 +90,14 @@ export function Cylinder({ pick, ringAt, color, visible = true }: CylinderProps)
           />
         </mesh>
         <lineLoop geometry={circle} position={[0, 1, 0]}>
-          <lineBasicMaterial color={color} transparent opacity={0.55} />
+          <lineBasicMaterial color={shade} transparent opacity={0.55} />
         </lineLoop>
         <lineLoop geometry={circle} position={[0, -1, 0]}>
-          <lineBasicMaterial color={color} transparent opacity={0.55} />
+          <lineBasicMaterial color={shade} transparent opacity={0.55} />
         </lineLoop>
       </group>
       <lineLoop ref={ring} geometry={circle}>
-        <lineBasicMaterial color={color} transparent opacity={0.9} />
+        <lineBasicMaterial color={shade} transparent opacity={0.9} />
       </lineLoop>
     </group>
   );

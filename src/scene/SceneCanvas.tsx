@@ -9,7 +9,7 @@ import { ContextLossWatch } from './ContextLossWatch';
 import { DebugHook } from './DebugHook';
 import { InvalidateOnStoreChange } from './InvalidateOnStoreChange';
 import { Player } from './Player';
-import { PALETTE } from './palette';
+import { PALETTES } from './palette';
 import { ReadyMarker } from './ReadyMarker';
 import { RegisterView } from './RegisterView';
 import { BASE_FOV, ResponsiveFov } from './ResponsiveFov';
@@ -48,7 +48,7 @@ export function SceneCanvas({ children, label, fallback }: SceneCanvasProps) {
       aria-label={label}
       role="img"
     >
-      <color attach="background" args={[PALETTE.background]} />
+      <color attach="background" args={[PALETTES.default.background]} />
       <ambientLight intensity={1.4} />
       <directionalLight position={[3, -2, 5]} intensity={1.6} />
       {/* The view orbits about the origin, where every chapter's figure is, and dollies within

@@ -5,6 +5,7 @@ import type { Derived } from '../quaternion';
 import type { AppState } from '../state/store';
 import { FlatLine, FlatSegmentsGeometry } from './flatSegments';
 import { overBackground } from './lineColor';
+import { useSceneColor } from './useSceneColor';
 import { useSceneUpdate } from './useSceneUpdate';
 
 interface TraceLineProps {
@@ -36,6 +37,7 @@ export function TraceLine({
   opacity = 1,
   visible = true,
 }: TraceLineProps) {
+  const shade = useSceneColor(color);
   const invalidate = useThree((s) => s.invalidate);
   const latestFill = useRef(fill);
   latestFill.current = fill;
@@ -49,9 +51,9 @@ export function TraceLine({
   }, [capacity, width]);
 
   useEffect(() => {
-    overBackground(color, opacity, line.material.color);
+    overBackground(shade, opacity, line.material.color);
     invalidate();
-  }, [line, color, opacity, invalidate]);
+  }, [line, shade, opacity, invalidate]);
 
   useEffect(
     () => () => {

@@ -1,5 +1,7 @@
 import { useEffect, useMemo } from 'react';
 import { BufferGeometry, Float32BufferAttribute } from 'three';
+import { PALETTE } from './palette';
+import { useSceneColor } from './useSceneColor';
 
 const SEGMENTS = 72;
 
@@ -47,9 +49,10 @@ export function UnitSphere({
 }) {
   const geometry = useMemo(() => sphereLines(radius), [radius]);
   useEffect(() => () => geometry.dispose(), [geometry]);
+  const grid = useSceneColor(PALETTE.sphere);
   return (
     <lineSegments geometry={geometry} visible={visible}>
-      <lineBasicMaterial color="#6d7380" transparent opacity={0.35} depthWrite={false} />
+      <lineBasicMaterial color={grid} transparent opacity={0.35} depthWrite={false} />
     </lineSegments>
   );
 }

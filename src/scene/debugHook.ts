@@ -36,6 +36,19 @@ function nonFinite(scene: Object3D): number {
   return count;
 }
 
+/** The colours of the visible objects' materials, as sorted distinct '#rrggbb'. */
+function colours(scene: Object3D): string[] {
+  const seen = new Set<string>();
+  scene.traverseVisible((object) => {
+    const material = (object as { material?: unknown }).material;
+    for (const m of Array.isArray(material) ? material : [material]) {
+      const color = (m as { color?: { getHexString?: () => string } } | undefined)?.color;
+      if (color?.getHexString) seen.add(`#${color.getHexString()}`);
+    }
+  });
+  return [...seen].sort();
+}
+
 /** Where the scene object named `name` is drawn, in CSS pixels of the page; null if absent. */
 function screenPoint(name: string): { x: number; y: number } | null {
   const object = current?.scene.getObjectByName(name);
@@ -58,6 +71,7 @@ export function installDebugHook(): void {
     /** The canvas's pixel ratio now (it drops while an angle plays on a slow machine). */
     pixelRatio: () => current?.gl.getPixelRatio() ?? window.devicePixelRatio,
     nonFinite: () => (current ? nonFinite(current.scene) : 0),
+    colours: () => (current ? colours(current.scene) : []),
     screenPoint,
   };
   Object.defineProperty(window, '__qgDebug', { value: Object.freeze(hook), configurable: true });

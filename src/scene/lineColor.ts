@@ -8,15 +8,16 @@
  * per cent in a line 1.5 px wide.
  */
 import { Color, SRGBColorSpace } from 'three';
-import { PALETTE } from './palette';
+import { PALETTES } from './palette';
 
-const BACKGROUND = new Color(PALETTE.background);
+/** The background, which both palettes share (palette.ts). */
+const BACKGROUND = new Color(PALETTES.default.background);
 const line = new Color();
 const a = { r: 0, g: 0, b: 0 };
 const b = { r: 0, g: 0, b: 0 };
 
 /**
- * Sets `target` to `color` drawn with `opacity` over the background, mixed as the canvas blends
+ * Sets `target` to `color` ('#rrggbb', not a role: see useSceneColor) drawn with `opacity` over the background, mixed as the canvas blends
  * (in sRGB, after the shader's output encoding), and returns it.
  */
 export function overBackground(color: string, opacity: number, target: Color): Color {

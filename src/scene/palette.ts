@@ -1,8 +1,22 @@
 /**
- * Colours follow the article's pictures: q green, p blue, the product red, traces light grey.
- * Colour is never the only cue: every object also carries a label.
+ * The one source of the page's colours, in two palettes. The default follows the article's
+ * pictures: q green, p blue, the product red, traces light grey. The colour-blind-safe one
+ * (`palette=cb`) takes Okabe and Ito's colours (2002): q bluish green, p sky blue, the product
+ * vermillion, which people with deuteranopia or protanopia still tell apart (green q against
+ * red qp is the pair they cannot). Colour is never the only cue: every object also has a label.
+ *
+ * Everything names a colour by its role, `PALETTE.q`, which is the CSS custom property
+ * `var(--qg-q)`: DOM and SVG use it as it is, and the page writes the chosen palette's values
+ * into those properties (paletteProperties), so switching recolours them without a render.
+ * three.js materials and KaTeX cannot read CSS, so the scene's building blocks and the formulas
+ * turn a role into the chosen palette's value (resolveColor, resolveColors).
  */
-export const PALETTE = {
+
+import type { PaletteId } from '../state/choices';
+
+export { PALETTE_IDS, type PaletteId } from '../state/choices';
+
+const STANDARD = {
   q: '#3fcf6a',
   p: '#4f9dff',
   product: '#ff5a52',
@@ -11,4 +25,98 @@ export const PALETTE = {
   axis: '#8a8f98',
   cylinder: '#3fcf6a',
   background: '#14161b',
+  /** The unit sphere's grid. */
+  sphere: '#6d7380',
+  /** Reciprocity: the arcs of the spherical triangle, a warm yellow. */
+  arc: '#e8c15a',
+  /** Special frames: the turn being made, and its angle in the formulas. */
+  turn: '#ffd54f',
+  /** Algebra: u₀v is a stretched v, a lighter blue. */
+  u0v: '#9cc7ff',
+  /** Algebra: v₀u is a stretched u, a lighter green. */
+  v0u: '#9be8b1',
+  /** Algebra: [u, v], amber, perpendicular to both. */
+  cross: '#ffc24d',
+  /** Algebra: −(u, v), the scalar term from the two vector parts. */
+  minusDot: '#e3e6ec',
+  iPrime: '#ffa36b',
+  jPrime: '#c79bff',
+  kPrime: '#57d6e4',
+  /** Rotation: the halfway point p q⁻¹, orange. */
+  pqInv: '#ffa53d',
+  /** Rotation: q⁻¹ p, which turns by −φ, a pale coral lighter than the red. */
+  qInvP: '#ffc2b3',
+  /** Rotation: q⁻¹ p q, which turns by −2φ, a raspberry darker and bluer than the red. */
+  qInvPq: '#e0559a',
+  /** Rotation: the trace of the first step, tinted like p q⁻¹. */
+  stepOneTrace: '#ffd9a8',
+  /** Unit quaternions: −q, a yellow-green beside q's green. */
+  negQ: '#d4e157',
+  /** Unit quaternions: the products qp and (−q) p, two oranges. */
+  unitQp: '#ffa53d',
+  negQp: '#ffdcae',
 } as const;
+
+export type PaletteRole = keyof typeof STANDARD;
+export type PaletteValues = { readonly [R in PaletteRole]: string };
+
+/** Okabe–Ito, with lighter tints of its colours where a chapter needs a second shade. */
+const COLOUR_BLIND_SAFE: PaletteValues = {
+  q: '#009e73',
+  p: '#56b4e9',
+  product: '#d55e00',
+  trace: STANDARD.trace,
+  path: STANDARD.path,
+  axis: STANDARD.axis,
+  cylinder: '#009e73',
+  background: STANDARD.background,
+  sphere: STANDARD.sphere,
+  arc: '#f0e442',
+  turn: '#f0e442',
+  u0v: '#a6d8f5',
+  v0u: '#7fd1b9',
+  cross: '#f0e442',
+  minusDot: STANDARD.minusDot,
+  iPrime: '#e69f00',
+  jPrime: '#cc79a7',
+  kPrime: '#f0e442',
+  pqInv: '#e69f00',
+  qInvP: '#f5c89a',
+  qInvPq: '#cc79a7',
+  stepOneTrace: '#f5d9a0',
+  negQ: '#f0e442',
+  unitQp: '#e69f00',
+  negQp: '#f5d9a0',
+};
+
+/** Each palette's values, '#rrggbb' by role. */
+export const PALETTES: { readonly [P in PaletteId]: PaletteValues } = {
+  default: STANDARD,
+  cb: COLOUR_BLIND_SAFE,
+};
+
+const ROLES = Object.keys(STANDARD) as PaletteRole[];
+
+/** Every colour by its role, as the CSS custom property that holds the chosen palette's value. */
+export const PALETTE = Object.fromEntries(
+  ROLES.map((role) => [role, `var(--qg-${role})`]),
+) as unknown as { readonly [R in PaletteRole]: `var(--qg-${R})` };
+
+/** The custom properties of palette `id`, as [name, value] pairs for the page's root element. */
+export function paletteProperties(id: PaletteId): (readonly [string, string])[] {
+  return ROLES.map((role) => [`--qg-${role}`, PALETTES[id][role]] as const);
+}
+
+const ROLE_REFERENCE = /var\(--qg-(\w+)\)/g;
+
+/** A colour for three.js: a role (`PALETTE.q`) becomes palette `id`'s value; any other colour stays. */
+export function resolveColor(color: string, id: PaletteId): string {
+  return resolveColors(color, id);
+}
+
+/** Text (TeX) with every role in it replaced by palette `id`'s value, for KaTeX. */
+export function resolveColors(text: string, id: PaletteId): string {
+  return text.replace(ROLE_REFERENCE, (whole, role: string) =>
+    Object.hasOwn(STANDARD, role) ? PALETTES[id][role as PaletteRole] : whole,
+  );
+}

@@ -63,7 +63,8 @@ export function exportPng(scale: number): string | null {
     if (label.style.display === 'none') continue;
     const r = label.getBoundingClientRect();
     ctx.font = `600 ${14 * scale}px system-ui, sans-serif`;
-    ctx.fillStyle = label.style.color || '#fff';
+    // Computed: a label's colour is a role of the palette (a CSS custom property).
+    ctx.fillStyle = getComputedStyle(label).color || '#fff';
     ctx.textBaseline = 'top';
     ctx.shadowColor = '#000';
     ctx.shadowBlur = 4 * scale;

@@ -34,6 +34,13 @@ export type AngleId = (typeof ANGLE_IDS)[number];
 export const FRAME_IDS = ['world', 'q', 'p'] as const;
 export type FrameId = (typeof FRAME_IDS)[number];
 
+/**
+ * The palettes a reader can choose (their colours are in src/scene/palette.ts): `default`, the
+ * article's, and `cb`, safe for colour-blind readers.
+ */
+export const PALETTE_IDS = ['default', 'cb'] as const;
+export type PaletteId = (typeof PALETTE_IDS)[number];
+
 /** A parameter of the link that could not be used, and why. */
 export interface UrlIssue {
   readonly param: string;
@@ -45,6 +52,8 @@ export interface UrlIssue {
 export interface Choices {
   readonly chapter: ChapterId;
   readonly lang: Lang;
+  /** The colours: a reader's way of seeing, as the language is (lock leaves it free). */
+  readonly palette: PaletteId;
   /** q = cos φ + n sin φ; n is kept as a unit vector. */
   readonly n: Vec3;
   readonly phi: number;
@@ -99,6 +108,7 @@ export function defaultChoices(lang: Lang): Choices {
   return {
     chapter: startChapter(),
     lang,
+    palette: 'default',
     n: DEFAULT_N,
     phi: DEFAULT_PHI,
     m: DEFAULT_M,

@@ -70,6 +70,7 @@ function applyState(query: unknown): Outcome {
     ...defaultChoices(s.lang),
     ...parsed.values,
     lang: parsed.values.lang ?? s.lang,
+    palette: parsed.values.palette ?? s.palette,
     embed: base.embed,
     embedControls: base.embedControls,
     locked: base.locked,

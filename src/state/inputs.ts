@@ -102,13 +102,22 @@ export function parseDegrees(text: string): Parsed<number> {
   return parsed.ok ? { ok: true, value: wrapAngle(degToRad(parsed.value)) } : parsed;
 }
 
-/** An axis typed as "x y z" (spaces, commas or semicolons between). Must be finite and non-zero. */
+/**
+ * What separates the numbers of a typed axis: spaces, a semicolon, or a comma beside a space.
+ * A comma between digits is a decimal comma ("0,5 0 1"), as a point is ("0.5 0 1").
+ */
+const AXIS_SEPARATOR = /\s*;\s*|\s*,\s+|\s+,\s*|\s+/;
+
+/**
+ * An axis typed as "x y z": three numbers separated by spaces (or semicolons, or commas with a
+ * space), each with a decimal point or comma; or "x,y,z" with commas alone, as the link writes
+ * it. Commas alone that cannot be read as three numbers ("0,5,0,5,1") are refused as
+ * ambiguous. Must be finite and non-zero.
+ */
 export function parseAxis(text: string): Parsed<Vec3> {
-  const parts = text
-    .trim()
-    .replace(/\u2212/g, '-')
-    .split(/[\s,;]+/)
-    .filter((s) => s.length > 0);
+  const flat = text.trim().replace(/\u2212/g, '-');
+  const spaced = flat.split(AXIS_SEPARATOR).filter((s) => s.length > 0);
+  const parts = spaced.length === 1 ? flat.split(',') : spaced;
   if (parts.length !== 3) return { ok: false, error: 'error.axisFormat' };
   const values: number[] = [];
   for (const part of parts) {

@@ -57,6 +57,7 @@ export function goToStep(index: number, jump = false): void {
     ...defaultChoices(s.lang),
     ...values,
     lang: s.lang,
+    palette: s.palette,
     sequence: s.sequence,
     embed: base.embed,
     embedControls: base.embedControls,

@@ -13,6 +13,7 @@ import {
   type Choices,
   defaultChoices,
   type FrameId,
+  type PaletteId,
   type ToggleId,
   type UrlIssue,
 } from './choices';
@@ -156,6 +157,11 @@ export function setLang(lang: Lang): void {
   set({ lang });
 }
 
+/** Chooses the colours; like the language it is the reader's, so lock leaves it free. */
+export function setPalette(palette: PaletteId): void {
+  set({ palette });
+}
+
 /**
  * Opens a chapter. An angle that plays and that the chapter has no control for is paused where
  * it has got to (nothing may go on where nothing can stop it).
@@ -193,9 +199,9 @@ export function dismissUrlIssues(): void {
   set({ urlIssues: [] });
 }
 
-/** Back to the default choices, keeping the language and the chapter. */
+/** Back to the default choices, keeping the language, the palette and the chapter. */
 export function resetChoices(): void {
-  const { lang, chapter } = get();
-  const choices = { ...defaultChoices(lang), chapter };
+  const { lang, palette, chapter } = get();
+  const choices = { ...defaultChoices(lang), palette, chapter };
   changeParams({ ...choices, ...freshTraces(choices), urlIssues: [] });
 }

@@ -28,6 +28,7 @@ import {
   type Choices,
   DEFAULT_TOGGLES,
   FRAME_IDS,
+  PALETTE_IDS,
   TOGGLE_IDS,
   type ToggleId,
   type UrlIssue,
@@ -108,6 +109,7 @@ const READERS: Readonly<Record<string, (raw: string) => Reading<Values>>> = {
   v: (raw) => (raw === URL_VERSION ? ok({}) : bad('url.unknownVersion')),
   ch: (raw) => (isChapterId(raw) ? ok({ chapter: raw }) : bad('url.unknownChapter')),
   lang: (raw) => (isLang(raw) ? ok({ lang: raw }) : bad('url.unknownLanguage')),
+  palette: (raw) => (isOneOf(PALETTE_IDS, raw) ? ok({ palette: raw }) : bad('url.unknownPalette')),
   phi: set(readAngle, (phi) => ({ phi })),
   n: set(readAxis, (n) => ({ n })),
   theta: set(readAngle, (theta) => ({ theta })),
@@ -250,6 +252,7 @@ export function serializeUrl(c: Choices): string {
   params.set('v', URL_VERSION);
   params.set('ch', c.chapter);
   params.set('lang', c.lang);
+  if (c.palette !== 'default') params.set('palette', c.palette);
   params.set('phi', formatAngle(c.phi, 4));
   params.set('n', formatAxis(c.n));
   params.set('theta', formatAngle(c.theta, 4));

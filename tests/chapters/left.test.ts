@@ -1,7 +1,7 @@
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import { leftFrameTex } from '../../src/chapters/left/formulas';
-import { texQuat } from '../../src/components/tex';
+import { pageTex, texQuat } from '../../src/components/tex';
 import { degToRad, derive, normalizeVec3, quat, turnQuat, vec3 } from '../../src/quaternion';
 
 const params = {
@@ -16,7 +16,7 @@ describe('the left chapter’s formulas', () => {
   it('typeset without a KaTeX error', () => {
     for (const tex of leftFrameTex(d, params.phi).map((f) => f.tex)) {
       expect(() =>
-        katex.renderToString(tex, { throwOnError: true, displayMode: true }),
+        katex.renderToString(pageTex(tex, 'cb', 'ru'), { throwOnError: true, displayMode: true }),
       ).not.toThrow();
     }
   });

@@ -9,7 +9,7 @@ import {
   signFlipTex,
 } from '../../src/chapters/right/formulas';
 import { rightFrameForm } from '../../src/chapters/right/model';
-import { texDegrees, texNumber, texQuat } from '../../src/components/tex';
+import { pageTex, texDegrees, texNumber, texQuat } from '../../src/components/tex';
 import { degToRad, derive, quat, scale, vec3, wrapAngle, ZERO_PART } from '../../src/quaternion';
 import { angle, PROPERTY_RUNS, unitVec3 } from '../arbitraries';
 
@@ -30,9 +30,16 @@ const turningState = fc
   .map(({ negative, phi, ...rest }) => ({ ...rest, phi: negative ? -phi : phi }));
 const DEFAULT = { n: vec3(-1, 1, 1), phi: degToRad(40), m: vec3(1, 2, 3), theta: degToRad(60) };
 
-/** KaTeX must accept every formula we build (throwOnError makes a TeX mistake fail here). */
+/**
+ * KaTeX must accept every formula we build (throwOnError makes a TeX mistake fail here), as the
+ * page typesets it, in either palette and language.
+ */
 function typesets(tex: string): boolean {
-  katex.renderToString(tex, { displayMode: true, throwOnError: true });
+  for (const [palette, lang] of [
+    ['default', 'en'],
+    ['cb', 'ru'],
+  ] as const)
+    katex.renderToString(pageTex(tex, palette, lang), { displayMode: true, throwOnError: true });
   return true;
 }
 

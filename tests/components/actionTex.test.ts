@@ -7,7 +7,7 @@ import {
   rightInvariantTex,
   signed,
 } from '../../src/components/actionTex';
-import { texNumber, texVec } from '../../src/components/tex';
+import { pageTex, texNumber, texVec } from '../../src/components/tex';
 import {
   degToRad,
   derive,
@@ -28,9 +28,16 @@ const CASES = [
   { ...DEFAULT, n: DEFAULT.m },
 ];
 
-/** KaTeX must accept every formula we build (throwOnError makes a TeX mistake fail here). */
+/**
+ * KaTeX must accept every formula we build (throwOnError makes a TeX mistake fail here), as the
+ * page typesets it, in either palette and language.
+ */
 function typesets(tex: string): boolean {
-  katex.renderToString(tex, { displayMode: true, throwOnError: true });
+  for (const [palette, lang] of [
+    ['default', 'en'],
+    ['cb', 'ru'],
+  ] as const)
+    katex.renderToString(pageTex(tex, palette, lang), { displayMode: true, throwOnError: true });
   return true;
 }
 

@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { translate } from '../../src/i18n';
 import { parseAxis, parseDegrees, parseNumber } from '../../src/state/inputs';
 
 describe('parseNumber', () => {
@@ -52,6 +53,21 @@ describe('parseAxis', () => {
       expect(parsed.value.y).toBe(0);
       expect(parsed.value.z).toBeCloseTo(0.8, 12);
     }
+  });
+  it('reads decimal commas or points in either language, when spaces separate the numbers', () => {
+    for (const text of ['0,5 0 1', '0.5 0 1', '0,5; 0; 1', '0,5, 0, 1', '0.5,0,1', '0,5 ,0 ,1'])
+      expect(parseAxis(text), text).toMatchObject({
+        ok: true,
+        value: { x: expect.closeTo(0.5 / Math.hypot(0.5, 1), 12), y: 0 },
+      });
+    expect(parseAxis('1 ,2 ,3')).toEqual(parseAxis('1 2 3'));
+    expect(parseAxis('1,2,3')).toEqual(parseAxis('1 2 3'));
+  });
+  it('refuses commas that could be separators or decimal commas, and says what to type', () => {
+    for (const text of ['0,5,0,5,1', '1,2 3', '0,5 0,5'])
+      expect(parseAxis(text), text).toMatchObject({ ok: false, error: 'error.axisFormat' });
+    expect(translate('en', 'error.axisFormat')).toMatch(/spaces.*0\.5/);
+    expect(translate('ru', 'error.axisFormat')).toMatch(/пробел.*0,5/);
   });
   it('refuses the zero axis with its own message', () => {
     expect(parseAxis('0 0 0')).toMatchObject({ ok: false, error: 'error.axisZero' });

@@ -20,6 +20,7 @@ import {
   setAxis,
   setCamera,
   setFrame,
+  setPalette,
   setPhi,
   setPlaying,
   setSequence,
@@ -95,6 +96,11 @@ describe('lock=1', () => {
     expect(s.phi).toBeCloseTo(degToRad(40) + 0.5, 12);
     commitPlayhead();
     expect(parameters(useStore.getState())).toEqual(parameters(LOCKED));
+  });
+
+  it('leaves the palette free, as the language: it is how the reader sees, not what is shown', () => {
+    setPalette('cb');
+    expect(useStore.getState().palette).toBe('cb');
   });
 
   it('leaves the camera free', () => {

@@ -87,10 +87,11 @@ describe('the store', () => {
     expect(useStore.getState().speed).toBeCloseTo(2 * Math.PI, 12);
   });
 
-  it('resets the choices but keeps the language', () => {
-    applyChoices({ ...defaultChoices('ru'), phi: 1 });
+  it('resets the choices but keeps the language and the palette', () => {
+    applyChoices({ ...defaultChoices('ru'), phi: 1, palette: 'cb' });
     resetChoices();
     expect(useStore.getState().lang).toBe('ru');
+    expect(useStore.getState().palette).toBe('cb');
     expect(useStore.getState().phi).toBe(defaultChoices('en').phi);
   });
 

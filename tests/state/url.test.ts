@@ -288,3 +288,23 @@ describe('a lecture’s limit', () => {
     expect(issues).toEqual([{ param: 'seq', reason: 'url.lectureTooLong', vars: { max: '8000' } }]);
   });
 });
+
+describe('the palette in a link', () => {
+  it('writes palette=cb and reads it back, and leaves the default palette out of the link', () => {
+    const link = serializeUrl({ ...base, palette: 'cb' });
+    expect(new URLSearchParams(link).get('palette')).toBe('cb');
+    expect(parseUrl(link, DEFAULT_TOGGLES)).toMatchObject({
+      values: { palette: 'cb' },
+      issues: [],
+    });
+    expect(new URLSearchParams(serializeUrl(base)).has('palette')).toBe(false);
+    expect(parseUrl('palette=default', DEFAULT_TOGGLES).values.palette).toBe('default');
+  });
+
+  it('refuses an unknown palette by name and keeps the rest of the link', () => {
+    const { values, issues } = parseUrl('palette=rainbow&phi=30', DEFAULT_TOGGLES);
+    expect(issues).toEqual([{ param: 'palette', reason: 'url.unknownPalette' }]);
+    expect(values).toEqual({ phi: degToRad(30) });
+    expect(translate('ru', 'url.unknownPalette')).not.toBe(translate('en', 'url.unknownPalette'));
+  });
+});

@@ -2,6 +2,7 @@ import { useRef } from 'react';
 import { type Group, type Mesh, Quaternion, Vector3 } from 'three';
 import type { Derived, Vec3 } from '../../quaternion';
 import { SceneLabel } from '../../scene/SceneLabel';
+import { useSceneColor } from '../../scene/useSceneColor';
 import type { AppState } from '../../state/store';
 import type { AlgebraState } from './state';
 import { useAlgebraUpdate } from './useAlgebraUpdate';
@@ -37,6 +38,7 @@ interface ArrowFromProps {
  */
 export function ArrowFrom(props: ArrowFromProps) {
   const { pick, color, label, visible = true, thin = false, labelAt = 'tip' } = props;
+  const shade = useSceneColor(color);
   const root = useRef<Group>(null);
   const body = useRef<Group>(null);
   const shaft = useRef<Mesh>(null);
@@ -73,16 +75,16 @@ export function ArrowFrom(props: ArrowFromProps) {
       <group ref={body}>
         <mesh ref={shaft}>
           <cylinderGeometry args={[SHAFT_RADIUS, SHAFT_RADIUS, 1, 10]} />
-          <meshLambertMaterial color={color} />
+          <meshLambertMaterial color={shade} />
         </mesh>
         <mesh ref={head}>
           <coneGeometry args={[HEAD_RADIUS, HEAD_LENGTH, 14]} />
-          <meshLambertMaterial color={color} />
+          <meshLambertMaterial color={shade} />
         </mesh>
       </group>
       <mesh ref={dot} visible={false}>
         <sphereGeometry args={[0.03, 10, 8]} />
-        <meshLambertMaterial color={color} />
+        <meshLambertMaterial color={shade} />
       </mesh>
       <group ref={tip}>
         <SceneLabel color={color} text={label} />

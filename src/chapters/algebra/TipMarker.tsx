@@ -2,6 +2,7 @@ import { useRef } from 'react';
 import type { Group } from 'three';
 import type { Vec3 } from '../../quaternion';
 import { SceneLabel } from '../../scene/SceneLabel';
+import { useSceneColor } from '../../scene/useSceneColor';
 import type { AlgebraState } from './state';
 import { useAlgebraUpdate } from './useAlgebraUpdate';
 
@@ -13,6 +14,7 @@ interface TipMarkerProps {
 
 /** A ring-like marker and a label at a point: the computed product, laid over the arrow it should equal. */
 export function TipMarker({ pick, color, label }: TipMarkerProps) {
+  const shade = useSceneColor(color);
   const at = useRef<Group>(null);
   useAlgebraUpdate((_d, _s, algebra) => {
     const p = pick(algebra);
@@ -22,7 +24,7 @@ export function TipMarker({ pick, color, label }: TipMarkerProps) {
     <group ref={at}>
       <mesh>
         <sphereGeometry args={[0.055, 16, 12]} />
-        <meshLambertMaterial color={color} transparent opacity={0.75} />
+        <meshLambertMaterial color={shade} transparent opacity={0.75} />
       </mesh>
       <SceneLabel color={color} text={label} offset={[0, 0, -0.14]} />
     </group>

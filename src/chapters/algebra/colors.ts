@@ -1,14 +1,16 @@
-/** Colours of the algebra chapter beyond q, p and the product (src/scene/palette.ts). */
+import { PALETTE } from '../../scene/palette';
+
+/** Colours of the algebra chapter beyond q, p and the product (their values: src/scene/palette.ts). */
 export const ALGEBRA_COLORS = {
-  /** u₀v is a stretched v: a lighter blue. */
-  u0v: '#9cc7ff',
-  /** v₀u is a stretched u: a lighter green. */
-  v0u: '#9be8b1',
-  /** [u, v]: amber, perpendicular to both. */
-  cross: '#ffc24d',
+  /** u₀v is a stretched v. */
+  u0v: PALETTE.u0v,
+  /** v₀u is a stretched u. */
+  v0u: PALETTE.v0u,
+  /** [u, v], perpendicular to both. */
+  cross: PALETTE.cross,
   /** −(u, v), the scalar term from the two vector parts. */
-  minusDot: '#e3e6ec',
-  iPrime: '#ffa36b',
-  jPrime: '#c79bff',
-  kPrime: '#57d6e4',
+  minusDot: PALETTE.minusDot,
+  iPrime: PALETTE.iPrime,
+  jPrime: PALETTE.jPrime,
+  kPrime: PALETTE.kPrime,
 } as const;

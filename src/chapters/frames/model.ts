@@ -19,6 +19,7 @@ import {
   specialFormOfProduct,
   vec3,
 } from '../../quaternion';
+import { PALETTE } from '../../scene/palette';
 import { type AppState, type FrameId, setFrame, useStore } from '../../state/store';
 import { framesState, setFrameStep } from './state';
 
@@ -109,7 +110,7 @@ export function highlightedTurn(frameStep: number): { index: number; made: boole
 }
 
 /** The colour of the axis being turned about: no quaternion's colour, so it reads as "the frame". */
-export const TURN_COLOR = '#ffd54f';
+export const TURN_COLOR = PALETTE.turn;
 
 /** The axes of the three turns, in order (specialFrame's steps are always y, x, z). */
 export const TURN_AXES = ['y', 'x', 'z'] as const;

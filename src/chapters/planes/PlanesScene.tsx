@@ -9,6 +9,7 @@ import { CoordinateAxes } from '../../scene/CoordinateAxes';
 import { FrameGroup } from '../../scene/FrameGroup';
 import { chosenFrame } from '../../scene/framePick';
 import { PALETTE } from '../../scene/palette';
+import { useSceneColor } from '../../scene/useSceneColor';
 import { useStore } from '../../state/store';
 
 const CIRCLE_SEGMENTS = 96;
@@ -26,9 +27,10 @@ function XyCircle({ visible }: { readonly visible: boolean }) {
     return g;
   }, []);
   useEffect(() => () => geometry.dispose(), [geometry]);
+  const axis = useSceneColor(PALETTE.axis);
   return (
     <lineLoop geometry={geometry} visible={visible}>
-      <lineBasicMaterial color={PALETTE.axis} transparent opacity={0.6} />
+      <lineBasicMaterial color={axis} transparent opacity={0.6} />
     </lineLoop>
   );
 }

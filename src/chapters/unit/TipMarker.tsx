@@ -2,6 +2,7 @@ import { useRef } from 'react';
 import type { Group } from 'three';
 import type { Derived, Vec3 } from '../../quaternion';
 import { SceneLabel } from '../../scene/SceneLabel';
+import { useSceneColor } from '../../scene/useSceneColor';
 import { useSceneUpdate } from '../../scene/useSceneUpdate';
 
 interface TipMarkerProps {
@@ -17,6 +18,7 @@ interface TipMarkerProps {
  * Opaque lines, no translucent surface.
  */
 export function TipMarker({ pick, color, label, visible = true }: TipMarkerProps) {
+  const shade = useSceneColor(color);
   const at = useRef<Group>(null);
   useSceneUpdate((derived) => {
     const v = pick(derived);
@@ -26,7 +28,7 @@ export function TipMarker({ pick, color, label, visible = true }: TipMarkerProps
     <group ref={at} visible={visible}>
       <mesh>
         <sphereGeometry args={[0.085, 10, 6]} />
-        <meshBasicMaterial color={color} wireframe />
+        <meshBasicMaterial color={shade} wireframe />
       </mesh>
       <SceneLabel text={label} color={color} offset={[0.14, 0.1, -0.12]} />
     </group>

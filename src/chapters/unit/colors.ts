@@ -1,14 +1,14 @@
 import { PALETTE } from '../../scene/palette';
 
 /**
- * The unit chapter's colours. −q is a yellow-green beside q's green; the rotation q p q⁻¹ is
- * the product red as in the rotation chapter; the products qp and (−q) p are two oranges.
- * Every object also carries a label: colour is never the only cue.
+ * The unit chapter's colours (their values: src/scene/palette.ts): −q beside q's colour; the
+ * rotation q p q⁻¹ in the product's colour as in the rotation chapter; the products qp and
+ * (−q) p in two more. Every object also carries a label: colour is never the only cue.
  */
 export const UNIT_COLORS = {
   q: PALETTE.q,
-  negQ: '#d4e157',
+  negQ: PALETTE.negQ,
   conj: PALETTE.product,
-  qp: '#ffa53d',
-  negQp: '#ffdcae',
+  qp: PALETTE.unitQp,
+  negQp: PALETTE.negQp,
 } as const;

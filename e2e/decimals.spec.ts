@@ -1,0 +1,51 @@
+import type { Page } from '@playwright/test';
+import { registry } from '../src/chapters/registry';
+import { expect, gotoApp, test } from './fixtures';
+
+/**
+ * What is not a decimal number though it looks like one: the article's equation and section
+ * numbers, "(6.18)", "(6.16)–(6.18)", "§4.1.7", "4.1.7–4.1.10", which Russian writes with
+ * points too.
+ */
+const NOT_DECIMALS = [/\(\d+(?:\.\d+)+\)/g, /§\s*\d+(?:\.\d+)*/g, /\d+\.\d+\.\d+(?:\.\d+)*/g];
+
+/** A number written with the other language's decimal separator. */
+const WRONG = { ru: /\d\.\d/, en: /\d,\d/ } as const;
+
+/** What a reader sees of the chapter as text: prose, readouts, formulas (KaTeX's own glyphs) and labels, and the boxes' values and placeholders. */
+async function shownText(page: Page): Promise<string[]> {
+  const main = page.getByRole('main');
+  const text = await main.innerText();
+  const boxes = await main
+    .getByRole('textbox')
+    .evaluateAll((inputs) =>
+      inputs.flatMap((input) => [
+        (input as HTMLInputElement).value,
+        (input as HTMLInputElement).placeholder,
+      ]),
+    );
+  return [...text.split('\n'), ...boxes].map((line) =>
+    NOT_DECIMALS.reduce((rest, pattern) => rest.replace(pattern, '∎'), line),
+  );
+}
+
+for (const lang of ['ru', 'en'] as const) {
+  test.describe(`one decimal separator in ${lang}`, () => {
+    for (const id of registry.ids) {
+      test(`${id}: every number in prose, readouts and formulas uses the ${lang === 'ru' ? 'comma' : 'point'}`, async ({
+        page,
+      }) => {
+        await gotoApp(page, `?v=1&ch=${id}&lang=${lang}`);
+        // Formulas typeset (KaTeX loads lazily), and the text carries numbers at all.
+        await expect(page.getByRole('main').getByTestId('formula-text')).toHaveCount(0);
+        const lines = await shownText(page);
+        const decimal = lang === 'ru' ? /\d,\d/ : /\d\.\d/;
+        expect(
+          lines.some((line) => decimal.test(line)),
+          'no decimal number found at all',
+        ).toBe(true);
+        expect(lines.filter((line) => WRONG[lang].test(line))).toEqual([]);
+      });
+    }
+  });
+}
