@@ -15,6 +15,8 @@ const WRONG = { ru: /\d\.\d/, en: /\d,\d/ } as const;
 /** What a reader sees of the chapter as text: prose, readouts, formulas (KaTeX's own glyphs) and labels, and the boxes' values and placeholders. */
 async function shownText(page: Page): Promise<string[]> {
   const main = page.getByRole('main');
+  // The text as rendered: KaTeX's TeX source (its MathML annotation) is not shown, so not read.
+  // biome-ignore lint/performance/useDomNodeTextContent: what is shown is what is checked
   const text = await main.innerText();
   const boxes = await main
     .getByRole('textbox')

@@ -52,6 +52,7 @@ async function countContexts(page: Page): Promise<void> {
 test('the colour-blind-safe palette recolours the scene in place, and the link keeps it', async ({
   page,
 }) => {
+  test.slow(); // two page loads and a dozen waits for the scene
   await countContexts(page);
   await gotoApp(page, '?v=1&ch=left&lang=en');
   await expectDebugHook(page);
@@ -86,15 +87,20 @@ test('the colour-blind-safe palette recolours the scene in place, and the link k
 
   // The link carries it, and a reload opens with it.
   await expect.poll(() => new URL(page.url()).searchParams.get('palette')).toBe('cb');
-  await page.reload();
-  await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+  await gotoApp(page, new URL(page.url()).search);
   await expect(page.getByRole('button', { name: 'Colour-blind-safe colours' })).toHaveAttribute(
     'aria-pressed',
     'true',
   );
   expect(await sceneColours(page)).toEqual(expect.arrayContaining([SAFE.q, SAFE.product]));
+});
 
+test('the 2D figures follow the palette, and switching back restores the article’s colours', async ({
+  page,
+}) => {
+  test.slow(); // three chapters and two palette switches
   // The 2D figures: the 2+2 planes beside the scene, and the complex plane.
+  await gotoApp(page, '?v=1&ch=left&lang=en&palette=cb');
   await chapterNav(page).getByRole('button', { name: '2+2 planes' }).click();
   await expect
     .poll(() => pageColours(page))

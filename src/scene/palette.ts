@@ -79,7 +79,7 @@ const COLOUR_BLIND_SAFE: PaletteValues = {
   minusDot: STANDARD.minusDot,
   iPrime: '#e69f00',
   jPrime: '#cc79a7',
-  kPrime: '#f0e442',
+  kPrime: '#56b4e9',
   pqInv: '#e69f00',
   qInvP: '#f5c89a',
   qInvPq: '#cc79a7',
