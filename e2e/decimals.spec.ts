@@ -4,10 +4,14 @@ import { expect, gotoApp, test } from './fixtures';
 
 /**
  * What is not a decimal number though it looks like one: the article's equation and section
- * numbers, "(6.18)", "(6.16)–(6.18)", "§4.1.7", "4.1.7–4.1.10", which Russian writes with
+ * numbers, "(6.18)", "(6.16)–(6.18)", "(6.4–6.5)", "§4.1.7", "4.1.7–4.1.10", which Russian writes with
  * points too.
  */
-const NOT_DECIMALS = [/\(\d+(?:\.\d+)+\)/g, /§\s*\d+(?:\.\d+)*/g, /\d+\.\d+\.\d+(?:\.\d+)*/g];
+const NOT_DECIMALS = [
+  /\(\d+(?:\.\d+)+(?:\s*[–-]\s*\d+(?:\.\d+)+)?\)/g,
+  /§\s*\d+(?:\.\d+)*/g,
+  /\d+\.\d+\.\d+(?:\.\d+)*/g,
+];
 
 /** A number written with the other language's decimal separator. */
 const WRONG = { ru: /\d\.\d/, en: /\d,\d/ } as const;

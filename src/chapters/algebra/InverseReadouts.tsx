@@ -1,4 +1,5 @@
 import { Formula } from '../../components/Formula';
+import { formatNumber } from '../../components/format';
 import { formatSci } from '../../components/scientificNotation';
 import { texColor, texNumber, texQuat } from '../../components/tex';
 import { useT } from '../../components/useT';
@@ -18,7 +19,7 @@ export function InverseReadouts() {
   return (
     <section className="algebra-inverse" aria-labelledby="algebra-inverse-title">
       <h3 id="algebra-inverse-title">{t('algebra.inverse.title')}</h3>
-      <p className="hint">{t('algebra.inverse.intro', { s: texNumber(s, 2) })}</p>
+      <p className="hint">{t('algebra.inverse.intro', { s: formatNumber(s, 2) })}</p>
       <div className="algebra-formulas">
         <Formula display tex={`a = ${green(texQuat(a))}`} />
         <Formula display cite="5.3" tex={`\\bar a = ${green(texQuat(conjugate))}`} />
