@@ -68,6 +68,7 @@ function applyState(query: unknown): Outcome {
   const base = choicesOf(s);
   animateTo({
     ...choicesFromLink(parsed.values, parsed.values.lang ?? s.lang),
+    palette: parsed.values.palette ?? s.palette,
     embed: base.embed,
     embedControls: base.embedControls,
     locked: base.locked,

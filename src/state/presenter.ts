@@ -67,6 +67,7 @@ export function goToStep(index: number, jump = false): void {
   const base = choicesOf(s);
   (jump ? applyChoices : animateTo)({
     ...choicesFromLink(values, s.lang),
+    palette: s.palette,
     sequence: s.sequence,
     embed: base.embed,
     embedControls: base.embedControls,
