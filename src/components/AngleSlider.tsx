@@ -1,6 +1,6 @@
 import { useId } from 'react';
 import { parseDegrees } from '../state/inputs';
-import { angleDegrees, formatAngle, formatDegrees, formatNumber, shownAngle } from './format';
+import { angleDegrees, formatAngle, formatNumber } from './format';
 import { useDraft } from './useDraft';
 import { useT } from './useT';
 
@@ -13,6 +13,11 @@ interface AngleSliderProps {
   /** The symbol, e.g. "φ". */
   readonly symbol: string;
   readonly color: string;
+  /**
+   * Show "rotation angle 2φ" under the slider: only where this quaternion acts by conjugation
+   * (q p q⁻¹ turns by 2φ). Left and right multiplication turn by the angle itself.
+   */
+  readonly rotationNote?: boolean;
 }
 
 /**
@@ -20,7 +25,8 @@ interface AngleSliderProps {
  * and a box to type a value of any size, reduced exactly (parseDegrees). Typed text that is not
  * an angle shows why and changes nothing; the box and its message follow the slider.
  */
-export function AngleSlider({ value, onChange, label, symbol, color }: AngleSliderProps) {
+export function AngleSlider(props: AngleSliderProps) {
+  const { value, onChange, label, symbol, color, rotationNote = false } = props;
   const t = useT();
   const id = useId();
   const draft = useDraft(value, parseDegrees, onChange);
@@ -59,9 +65,11 @@ export function AngleSlider({ value, onChange, label, symbol, color }: AngleSlid
           <span aria-hidden="true">°</span>
         </form>
       </div>
-      <div className="hint">
-        {t('control.rotationNote', { name: symbol, value: formatDegrees(2 * shownAngle(value)) })}
-      </div>
+      {rotationNote && (
+        <div className="hint">
+          {t('control.rotationNote', { name: symbol, value: formatAngle(2 * value) })}
+        </div>
+      )}
       {draft.error && (
         <div id={`${id}-error`} role="alert" className="input-error">
           {t(draft.error.key, draft.error.vars)}

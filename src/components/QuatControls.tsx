@@ -17,23 +17,26 @@ interface QuatControlsProps {
   readonly which: 'q' | 'p';
   /** Hide the axis controls (when the chapter fixes the axis or does not need it). */
   readonly withAxis?: boolean;
+  /** Name the rotation angle twice the quaternion's under its slider (conjugation chapters). */
+  readonly rotationNote?: boolean;
 }
 
 /**
  * The angle (with play), and the axis, of one factor. Each part follows only its own slice of
  * the store, so a playing angle re-renders its slider and nothing else.
  */
-export function QuatControls({ which, withAxis = true }: QuatControlsProps) {
+export function QuatControls({ which, withAxis = true, rotationNote = false }: QuatControlsProps) {
   return (
     <div className="quat-controls">
-      <FactorAngle which={which} />
+      <FactorAngle which={which} rotationNote={rotationNote} />
       <FactorPlay which={which} />
       {withAxis && <FactorAxis which={which} />}
     </div>
   );
 }
 
-function FactorAngle({ which }: { readonly which: 'q' | 'p' }) {
+function FactorAngle(props: { readonly which: 'q' | 'p'; readonly rotationNote: boolean }) {
+  const { which, rotationNote } = props;
   const t = useT();
   const spec = SPEC[which];
   // While its angle plays, a slider follows the live state at its calm rate (state/live.ts):
@@ -47,6 +50,7 @@ function FactorAngle({ which }: { readonly which: 'q' | 'p' }) {
       label={t(spec.label)}
       symbol={spec.symbol}
       color={spec.color}
+      rotationNote={rotationNote}
     />
   );
 }

@@ -175,11 +175,14 @@ export const commonEn = {
   'readout.p': 'p = cos θ + m sin θ',
   'readout.qp': 'qp',
   'readout.angles': 'quaternion angle φ = {phi}; rotation angle 2φ = {twoPhi}',
-  'readout.anglesTheta': 'quaternion angle θ = {theta}; rotation angle 2θ = {twoTheta}',
   'object.cylinderM': 'cylinder about m',
   // A (w, z) part that counts as 0 (ZERO_PART) in a polar form.
   'readout.wzAngleUndefined':
     '{name}: angle undefined (the (w, z) part is 0), so its polar form is written 0.',
+  // Left and right multiplication turn by the quaternion angle itself, not by twice it.
+  'readout.turnLeft': 'quaternion angle φ = {phi}; qp turns the part of p across n by φ = {phi}',
+  'readout.turnRight':
+    'quaternion angle θ = {theta}; qp turns the part of q across m by −θ = {minusTheta}',
 
   // Glossary: the definitions that chapter texts show beside a term ([[id|label]], prose.ts).
   'glossary.vec':

@@ -178,11 +178,15 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'readout.p': 'p = cos θ + m sin θ',
   'readout.qp': 'qp',
   'readout.angles': 'угол кватерниона φ = {phi}; угол поворота 2φ = {twoPhi}',
-  'readout.anglesTheta': 'угол кватерниона θ = {theta}; угол поворота 2θ = {twoTheta}',
   'object.cylinderM': 'цилиндр вокруг m',
   // A (w, z) part that counts as 0 (ZERO_PART) in a polar form.
   'readout.wzAngleUndefined':
     '{name}: угол не определён (часть (w, z) равна 0), поэтому её полярная форма записана как 0.',
+  // Умножение слева и справа поворачивает на сам угол кватерниона, а не на удвоенный.
+  'readout.turnLeft':
+    'угол кватерниона φ = {phi}; qp поворачивает перпендикулярную к n часть p на φ = {phi}',
+  'readout.turnRight':
+    'угол кватерниона θ = {theta}; qp поворачивает перпендикулярную к m часть q на −θ = {minusTheta}',
 
   // Глоссарий: определения, которые тексты глав показывают рядом с термином ([[id|подпись]], prose.ts).
   'glossary.vec':

@@ -1,4 +1,4 @@
-import { formatAngle, formatDegrees, formatNumber, shownAngle } from '../../components/format';
+import { formatAngle, formatNumber } from '../../components/format';
 import { Prose } from '../../components/Prose';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
@@ -20,8 +20,8 @@ export function LeftReadouts() {
         <QuatReadout id="p" name={t('readout.p')} value={d.p} color={PALETTE.p} />
         <QuatReadout id="qp" name={t('readout.qp')} value={d.qp} color={PALETTE.product} />
       </dl>
-      <p className="hint">
-        {t('readout.angles', { phi: formatAngle(phi), twoPhi: formatDegrees(2 * shownAngle(phi)) })}
+      <p className="hint" data-testid="action-angles">
+        {t('readout.turnLeft', { phi: formatAngle(phi) })}
       </p>
       <dl className="invariant" aria-describedby="left-invariant-note">
         <div className="readout" data-testid="readout-radius" data-value={d.leftCylinder.radius}>

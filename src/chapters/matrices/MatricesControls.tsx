@@ -9,7 +9,7 @@ export function MatricesControls() {
   const t = useT();
   return (
     <>
-      <QuatControls which="q" />
+      <QuatControls which="q" rotationNote />
       <QuatControls which="p" />
       <SpeedControl />
       <PresetPicker />

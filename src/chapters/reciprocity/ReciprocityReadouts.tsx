@@ -1,4 +1,4 @@
-import { formatAngle, formatDegrees, formatNumber, shownAngle } from '../../components/format';
+import { formatAngle, formatDegrees, formatNumber } from '../../components/format';
 import { Prose } from '../../components/Prose';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
@@ -49,13 +49,10 @@ export function ReciprocityReadouts() {
         <QuatReadout id="p" name={t('readout.p')} value={d.p} color={PALETTE.p} />
         <QuatReadout id="qp" name={t('readout.qp')} value={d.qp} color={PALETTE.product} />
       </dl>
-      <p className="hint">
-        {t('readout.angles', { phi: formatAngle(phi), twoPhi: formatDegrees(2 * shownAngle(phi)) })}
+      <p className="hint" data-testid="action-angles">
+        {t('readout.turnLeft', { phi: formatAngle(phi) })}
         <br />
-        {t('readout.anglesTheta', {
-          theta: formatAngle(theta),
-          twoTheta: formatDegrees(2 * shownAngle(theta)),
-        })}
+        {t('readout.turnRight', { theta: formatAngle(theta), minusTheta: formatAngle(-theta) })}
       </p>
       <dl className="invariant" aria-describedby="reciprocity-invariant-note">
         <Value id="radius-n" label="readout.radius" value={d.leftCylinder.radius} />

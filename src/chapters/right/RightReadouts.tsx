@@ -1,4 +1,4 @@
-import { formatAngle, formatDegrees, formatNumber, shownAngle } from '../../components/format';
+import { formatAngle, formatDegrees, formatNumber } from '../../components/format';
 import { Prose } from '../../components/Prose';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
@@ -22,11 +22,8 @@ export function RightReadouts() {
         <QuatReadout id="p" name={t('readout.p')} value={d.p} color={PALETTE.p} />
         <QuatReadout id="qp" name={t('readout.qp')} value={d.qp} color={PALETTE.product} />
       </dl>
-      <p className="hint">
-        {t('readout.anglesTheta', {
-          theta: formatAngle(theta),
-          twoTheta: formatDegrees(2 * shownAngle(theta)),
-        })}
+      <p className="hint" data-testid="action-angles">
+        {t('readout.turnRight', { theta: formatAngle(theta), minusTheta: formatAngle(-theta) })}
       </p>
       <dl className="invariant" aria-describedby="right-invariant-note">
         <div className="readout" data-testid="readout-radius" data-value={d.rightCylinder.radius}>

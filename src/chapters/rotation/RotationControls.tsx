@@ -8,7 +8,7 @@ import { StepControls } from './StepControls';
 export function RotationControls() {
   return (
     <>
-      <QuatControls which="q" />
+      <QuatControls which="q" rotationNote />
       <StepControls />
       <QuatControls which="p" />
       <FrameSwitch frames={['world', 'q']} />

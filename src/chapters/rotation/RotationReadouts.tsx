@@ -1,4 +1,4 @@
-import { formatAngle, formatDegrees, formatNumber, shownAngle } from '../../components/format';
+import { formatAngle, formatNumber } from '../../components/format';
 import { Prose } from '../../components/Prose';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
@@ -65,7 +65,7 @@ export function RotationReadouts() {
         )}
       </dl>
       <p className="hint" data-testid="rotation-angles">
-        {t('readout.angles', { phi: formatAngle(phi), twoPhi: formatDegrees(2 * shownAngle(phi)) })}
+        {t('readout.angles', { phi: formatAngle(phi), twoPhi: formatAngle(2 * phi) })}
       </p>
       <dl className="invariant" aria-describedby="rotation-kept-note">
         <div className="readout" data-testid="readout-p0" data-value={d.p.w}>

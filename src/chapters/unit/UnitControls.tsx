@@ -7,7 +7,7 @@ import { NegateControls } from './NegateControls';
 export function UnitControls() {
   return (
     <>
-      <QuatControls which="q" />
+      <QuatControls which="q" rotationNote />
       <NegateControls />
       <QuatControls which="p" />
       <CommonControls traces={false} />
