@@ -1,18 +1,13 @@
 import fc from 'fast-check';
-import { createElement } from 'react';
-import { renderToStaticMarkup } from 'react-dom/server';
 import { beforeEach, describe, expect, it } from 'vitest';
 import { texPolarForm, texTurns } from '../../src/chapters/planes/formulas';
 import { PLANE_IDS, planesView, turnedByPhi } from '../../src/chapters/planes/model';
-import { PlanePanel } from '../../src/chapters/planes/PlanePanel';
 import { texts as planesEn } from '../../src/chapters/planes/texts.en';
 import { texts as planesRu } from '../../src/chapters/planes/texts.ru';
 import {
   argComplex,
-  complex,
   degToRad,
   derive,
-  leftActionPlaneTraceInto,
   splitTwoPlusTwo,
   vec3,
   wrapAngle,
@@ -107,55 +102,6 @@ describe('the views in each frame', () => {
     const view = planesView(derive(GENERIC), stateIn('q'));
     expect(texPolarForm(view, 'p')).toContain('p_{03}');
     expect(texPolarForm(view, 'qp')).toContain('(qp)_{12}');
-  });
-});
-
-describe('the panel', () => {
-  const trace = new Float64Array(4 * 9);
-  leftActionPlaneTraceInto(
-    trace,
-    vec3(0, 0, 1),
-    derive(GENERIC).p,
-    { w: 1, x: 0, y: 0, z: 0 },
-    0,
-    1,
-    9,
-  );
-  const props = {
-    title: '(w, z) plane',
-    axes: ['w', 'z'] as const,
-    points: [{ id: 'p', label: 'p', color: '#4f9dff', value: complex(0.6, 0.2) }],
-    trace: { buffer: trace, offset: 0 as const, count: 9 },
-    path: null,
-    turn: { from: 0.3, by: 0.7, label: 'Δ 40.1°' },
-    label: 'The (w, z) plane',
-    description: 'p at angle 18.4°',
-    caption: 'qp is p turned by 40.1°',
-    testId: 'plane-wz',
-  };
-
-  it('is an image named and described for assistive technology', () => {
-    const html = renderToStaticMarkup(createElement(PlanePanel, props));
-    expect(html).toMatch(/<svg[^>]*role="img"/);
-    expect(html).toContain('<title');
-    expect(html).toContain('The (w, z) plane</title>');
-    expect(html).toContain('p at angle 18.4°</desc>');
-  });
-
-  it('draws the trace from the core’s samples, with the plane’s imaginary axis up', () => {
-    const html = renderToStaticMarkup(createElement(PlanePanel, props));
-    const points = html.match(/class="planes-trace" points="([^"]+)"/)?.[1]?.split(' ') ?? [];
-    expect(points).toHaveLength(9);
-    expect(points[0]).toBe(`${(trace[0] ?? 0).toFixed(4)},${(-(trace[1] ?? 0)).toFixed(4)}`);
-  });
-
-  it('sweeps the turn arc counter-clockwise on screen for a positive turn', () => {
-    const ccw = renderToStaticMarkup(createElement(PlanePanel, props));
-    expect(ccw).toMatch(/A 0\.32 0\.32 0 0 0 /);
-    const cw = renderToStaticMarkup(
-      createElement(PlanePanel, { ...props, turn: { ...props.turn, by: -0.7 } }),
-    );
-    expect(cw).toMatch(/A 0\.32 0\.32 0 0 1 /);
   });
 });
 

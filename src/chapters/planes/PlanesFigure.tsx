@@ -1,10 +1,10 @@
 import { formatAngle, formatNumber } from '../../components/format';
+import { PlanePanel } from '../../components/PlanePanel';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
 import { PLANE_IDS, type PlaneId, type PlanePart, planesView } from './model';
-import { PlanePanel } from './PlanePanel';
 import { usePlaneCurves } from './usePlaneCurves';
 
 export const FRAME_NAMES = {
@@ -66,10 +66,10 @@ export function PlanesFigure() {
         ]}
         trace={s.show.trace ? curves.trace[plane] : { ...curves.trace[plane], count: 0 }}
         path={s.show.path ? curves.path[plane] : null}
-        turn={
+        turns={
           by === null || parts.p.angle === null
-            ? null
-            : { from: parts.p.angle, by, label: `Δ ${turnText}` }
+            ? []
+            : [{ id: 'qp', from: parts.p.angle, by, label: `Δ ${turnText}` }]
         }
       />
     );

@@ -1,4 +1,5 @@
 import { useRef } from 'react';
+import type { PlaneCurve } from '../../components/PlanePanel';
 import {
   type Derived,
   leftActionPlaneTraceInto,
@@ -10,14 +11,6 @@ import type { AppState } from '../../state/store';
 
 /** Samples of a whole turn of φ; the visited stretch uses as many per full turn. */
 export const PATH_SAMPLES = 256;
-
-/** A curve of one plane: samples of (re, im) at `offset` within each 4-number sample. */
-export interface PlaneCurve {
-  readonly buffer: Float64Array;
-  /** 0 for the (w, z) plane, 2 for the (x, y) plane. */
-  readonly offset: 0 | 2;
-  readonly count: number;
-}
 
 export interface PlaneCurves {
   /** The stretch of φ visited since the trace was cleared. */

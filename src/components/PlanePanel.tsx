@@ -1,12 +1,23 @@
 import { useId } from 'react';
-import type { Complex } from '../../quaternion';
-import { PALETTE } from '../../scene/palette';
-import type { PlaneCurve } from './usePlaneCurves';
+import type { Complex } from '../quaternion';
+import { PALETTE } from '../scene/palette';
+import './PlanePanel.css';
 
 /** The drawing spans [−EXTENT, EXTENT] on both axes, in the plane's own units. */
 const EXTENT = 1.32;
 const VIEW_BOX = `${-EXTENT} ${-EXTENT} ${2 * EXTENT} ${2 * EXTENT}`;
-const TURN_RADIUS = 0.32;
+/** The radius of a turn arc when its caller gives none. */
+export const TURN_RADIUS = 0.32;
+/** How far beyond its arc a turn's label sits. */
+const LABEL_GAP = 0.17;
+
+/** A curve of one plane: samples of (re, im) at `offset` within each 4-number sample. */
+export interface PlaneCurve {
+  readonly buffer: Float64Array;
+  /** 0 for the (w, z) plane, 2 for the (x, y) plane. */
+  readonly offset: 0 | 2;
+  readonly count: number;
+}
 
 export interface PlanePoint {
   readonly id: string;
@@ -15,15 +26,26 @@ export interface PlanePoint {
   readonly value: Complex;
 }
 
+/** An arc about the origin from the angle `from` turning by `by` (radians, |by| ≤ π), labelled. */
+export interface PlaneArc {
+  readonly id: string;
+  readonly from: number;
+  readonly by: number;
+  readonly label: string;
+  /** Its stroke and label colour (the panel's turn yellow when absent). */
+  readonly color?: string;
+  readonly radius?: number;
+}
+
 interface PlanePanelProps {
   readonly title: string;
   /** The names of the horizontal and vertical axes, e.g. ['w', 'z']. */
   readonly axes: readonly [string, string];
   readonly points: readonly PlanePoint[];
-  readonly trace: PlaneCurve;
-  readonly path: PlaneCurve | null;
-  /** The arc from p's angle to qp's, and its label; null when either has no angle. */
-  readonly turn: { readonly from: number; readonly by: number; readonly label: string } | null;
+  readonly trace?: PlaneCurve | null;
+  readonly path?: PlaneCurve | null;
+  /** The turns to mark, each an arc with its label (none when an angle is undefined). */
+  readonly turns: readonly PlaneArc[];
   /** The text alternative: what the panel is, then what it shows now. */
   readonly label: string;
   readonly description: string;
@@ -54,12 +76,13 @@ function arcPath(from: number, by: number, r: number): string {
 }
 
 /**
- * One 2+2 plane (6.7) as a crisp SVG: the unit circle, the axes, the whole path and the trace
- * of qp as φ runs, q, p and qp as labelled arrows from the origin, and the arc by which qp's
- * part is turned from p's. Controlled: it draws what it is given and computes no quaternion.
+ * One 2+2 plane (6.7) as a crisp SVG: the unit circle, the axes, optionally a whole path and a
+ * trace, labelled arrows from the origin, and labelled arcs for the turns between them.
+ * Controlled: it draws what it is given and computes no quaternion. The planes and rotation
+ * chapters both draw with it.
  */
 export function PlanePanel(props: PlanePanelProps) {
-  const { title, axes, points, trace, path, turn, label, description, caption, testId } = props;
+  const { title, axes, points, trace, path, turns, label, description, caption, testId } = props;
   const id = useId();
   return (
     <figure className="planes-panel" data-testid={testId}>
@@ -90,28 +113,38 @@ export function PlanePanel(props: PlanePanelProps) {
         {path && path.count > 1 && (
           <polyline className="planes-path" points={polyline(path)} stroke={PALETTE.path} />
         )}
-        {trace.count > 1 && (
+        {trace && trace.count > 1 && (
           <polyline className="planes-trace" points={polyline(trace)} stroke={PALETTE.trace} />
         )}
-        {turn && (
-          <g className="planes-turn">
-            <path d={arcPath(turn.from, turn.by, TURN_RADIUS)} />
-            <text
-              x={sx((TURN_RADIUS + 0.17) * Math.cos(turn.from + turn.by / 2))}
-              y={sy((TURN_RADIUS + 0.17) * Math.sin(turn.from + turn.by / 2))}
-              textAnchor="middle"
-              dominantBaseline="middle"
-            >
-              {turn.label}
-            </text>
-          </g>
-        )}
+        {turns.map((turn) => (
+          <TurnArc key={turn.id} turn={turn} />
+        ))}
         {points.map((pt) => (
           <PlaneArrow key={pt.id} point={pt} />
         ))}
       </svg>
       <p className="planes-caption">{caption}</p>
     </figure>
+  );
+}
+
+/** A turn's arc and its label, beyond the arc's middle; `data-turn` holds the turn in radians. */
+function TurnArc({ turn }: { readonly turn: PlaneArc }) {
+  const r = turn.radius ?? TURN_RADIUS;
+  const middle = turn.from + turn.by / 2;
+  return (
+    <g className="planes-turn" data-testid={`arc-${turn.id}`} data-turn={turn.by}>
+      <path d={arcPath(turn.from, turn.by, r)} style={turn.color ? { stroke: turn.color } : {}} />
+      <text
+        x={sx((r + LABEL_GAP) * Math.cos(middle))}
+        y={sy((r + LABEL_GAP) * Math.sin(middle))}
+        textAnchor="middle"
+        dominantBaseline="middle"
+        style={turn.color ? { fill: turn.color } : {}}
+      >
+        {turn.label}
+      </text>
+    </g>
   );
 }
 
