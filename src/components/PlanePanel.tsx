@@ -35,6 +35,8 @@ export interface PlaneArc {
   /** Its stroke and label colour (the panel's turn yellow when absent). */
   readonly color?: string;
   readonly radius?: number;
+  /** Where its label sits, from the origin (just beyond the arc when absent). */
+  readonly labelRadius?: number;
 }
 
 interface PlanePanelProps {
@@ -132,12 +134,13 @@ export function PlanePanel(props: PlanePanelProps) {
 function TurnArc({ turn }: { readonly turn: PlaneArc }) {
   const r = turn.radius ?? TURN_RADIUS;
   const middle = turn.from + turn.by / 2;
+  const at = turn.labelRadius ?? r + LABEL_GAP;
   return (
     <g className="planes-turn" data-testid={`arc-${turn.id}`} data-turn={turn.by}>
       <path d={arcPath(turn.from, turn.by, r)} style={turn.color ? { stroke: turn.color } : {}} />
       <text
-        x={sx((r + LABEL_GAP) * Math.cos(middle))}
-        y={sy((r + LABEL_GAP) * Math.sin(middle))}
+        x={sx(at * Math.cos(middle))}
+        y={sy(at * Math.sin(middle))}
         textAnchor="middle"
         dominantBaseline="middle"
         style={turn.color ? { fill: turn.color } : {}}

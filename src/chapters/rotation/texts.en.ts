@@ -59,6 +59,25 @@ export const texts = {
   'rotation.formulas.frame':
     'The article’s computation, in the [[qframe|q-frame]] (n along k and p with no i-part; choose “q-frame” to see the scene in it). There p = |p₀₃| e^(kθ₀₃) + j p₂, with [[p03|p₀₃]] = p₀ + k p₃ the (w, z) part of p and [[theta03|θ₀₃]] its angle:',
   'rotation.formulas.steps': 'The two steps in the same frame:',
+  // The two steps on the 2+2 planes (StepsFigure): the half angle made visible.
+  'rotation.planes.figure': 'The two steps on the 2+2 planes, in the q-frame',
+  'rotation.planes.wzTitle': '(w, z): the scalar part and the height along n',
+  'rotation.planes.xyTitle': '(x, y): the part across n',
+  'rotation.planes.wzLabel': 'The (w, z) plane of p, p q⁻¹ and q p q⁻¹ in the q-frame',
+  'rotation.planes.xyLabel': 'The (x, y) plane of p, p q⁻¹ and q p q⁻¹ in the q-frame',
+  'rotation.planes.describe': 'p: {p}. p q⁻¹: {pqInv}. q p q⁻¹: {qpqInv}.',
+  'rotation.planes.pointAt': 'angle {angle}, radius {radius}',
+  'rotation.planes.atOrigin': 'at the origin (no angle)',
+  'rotation.planes.wzCaption':
+    'Step 1 turns (w, z) by −φ = {one}; step 2 turns it back by +φ = {two}. The scalar part and the height along n are those of p again.',
+  'rotation.planes.xyCaption':
+    'Step 1 turns (x, y) by +φ = {one}, step 2 by another +φ = {two}: 2φ = {sum} in all.',
+  'rotation.planes.wzNone':
+    'p has no (w, z) part in the q-frame (p₀ = 0 and p is perpendicular to n): nothing turns in this plane.',
+  'rotation.planes.xyNone':
+    'The vector part of p lies along n: nothing turns in the (x, y) plane, and q p q⁻¹ = p.',
+  'rotation.planes.halfAngle':
+    'Each step turns each plane by φ. In (w, z) the two turns cancel; in (x, y) they add up to 2φ. That is why q = cos φ + n sin φ carries half the angle of the rotation it makes.',
 } as const;
 
 declare module '../../i18n' {

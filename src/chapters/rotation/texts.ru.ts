@@ -60,4 +60,23 @@ export const texts: Translation<typeof en> = {
   'rotation.formulas.frame':
     'Вычисление из статьи в [[qframe|системе q]] (n направлена по k, у p нет i-части; выберите «Система q», чтобы увидеть сцену в ней). Там p = |p₀₃| e^(kθ₀₃) + j p₂, где [[p03|p₀₃]] = p₀ + k p₃ — часть p в плоскости (w, z), а [[theta03|θ₀₃]] — её угол:',
   'rotation.formulas.steps': 'Два шага в той же системе координат:',
+  // Два шага на плоскостях 2+2 (StepsFigure): половинный угол, который видно.
+  'rotation.planes.figure': 'Два шага на плоскостях 2+2 в системе q',
+  'rotation.planes.wzTitle': '(w, z): скалярная часть и высота вдоль n',
+  'rotation.planes.xyTitle': '(x, y): часть, перпендикулярная n',
+  'rotation.planes.wzLabel': 'Плоскость (w, z) для p, p q⁻¹ и q p q⁻¹ в системе q',
+  'rotation.planes.xyLabel': 'Плоскость (x, y) для p, p q⁻¹ и q p q⁻¹ в системе q',
+  'rotation.planes.describe': 'p: {p}. p q⁻¹: {pqInv}. q p q⁻¹: {qpqInv}.',
+  'rotation.planes.pointAt': 'угол {angle}, радиус {radius}',
+  'rotation.planes.atOrigin': 'в начале координат (угла нет)',
+  'rotation.planes.wzCaption':
+    'Шаг 1 поворачивает (w, z) на −φ = {one}, шаг 2 — обратно, на +φ = {two}. Скалярная часть и высота вдоль n снова такие же, как у p.',
+  'rotation.planes.xyCaption':
+    'Шаг 1 поворачивает (x, y) на +φ = {one}, шаг 2 — ещё на +φ = {two}: всего 2φ = {sum}.',
+  'rotation.planes.wzNone':
+    'У p нет части в плоскости (w, z) системы q (p₀ = 0, и p перпендикулярен n): в этой плоскости поворачивать нечего.',
+  'rotation.planes.xyNone':
+    'Векторная часть p направлена вдоль n: в плоскости (x, y) поворачивать нечего, и q p q⁻¹ = p.',
+  'rotation.planes.halfAngle':
+    'Каждый шаг поворачивает каждую плоскость на φ. В (w, z) два поворота гасят друг друга, а в (x, y) складываются в 2φ. Поэтому q = cos φ + n sin φ несёт половину угла того поворота, который он делает.',
 };
