@@ -147,3 +147,40 @@ describe('the chapter’s texts', () => {
     expect(unitTexts.ru['unit.degenerate.noAxis']).toContain('не определена');
   });
 });
+
+describe('unitView: the other quaternion over the same point of the ball', () => {
+  it('is −q̄ = −q₀ + vec q: the same vector part as q and the other sign of q₀', () => {
+    fc.assert(
+      fc.property(params, (s) => {
+        const d = derive(s);
+        const { otherSign } = unitView(d);
+        expect(otherSign.w).toBeCloseTo(-d.q.w, 15);
+        expect(otherSign.x).toBeCloseTo(d.q.x, 15);
+        expect(otherSign.y).toBeCloseTo(d.q.y, 15);
+        expect(otherSign.z).toBeCloseTo(d.q.z, 15);
+      }),
+      PROPERTY_RUNS,
+    );
+  });
+
+  it('turns p by −2φ about n, the other way from q, while −q turns it by +2φ', () => {
+    const d = derive(STATE);
+    const n = normalizeVec3(STATE.n);
+    const back = applyMatrix3(axisAngleMatrix(n, -2 * STATE.phi), vectorPart(d.p));
+    const turned = vectorPart(unitView(d).otherSignConj);
+    expect(turned.x).toBeCloseTo(back.x, 12);
+    expect(turned.y).toBeCloseTo(back.y, 12);
+    expect(turned.z).toBeCloseTo(back.z, 12);
+    expect(unitView(d).otherSignConj.w).toBeCloseTo(d.p.w, 12);
+  });
+
+  it('is named and described apart from −q, in both languages', () => {
+    for (const lang of ['en', 'ru'] as const) {
+      const texts = unitTexts[lang];
+      expect(texts['unit.figure.choice']).toContain('−q̄ = −q₀ + q₁i + q₂j + q₃k');
+      expect(texts['unit.figure.negate']).toContain('−q = −q₀ − q₁i − q₂j − q₃k');
+      expect(texts['unit.readout.otherSign']).not.toBe(texts['unit.readout.negQ']);
+      expect(texts['unit.negate.halfTurn']).toContain('{result}');
+    }
+  });
+});

@@ -65,7 +65,22 @@ export function UnitFigure() {
         <circle className="unit-circle" cx={CX} cy={CY} r={R} />
         {/* The two choices of q₀ over the same point of the ball. */}
         <line className="unit-choice" x1={q.x} y1={other.y} x2={q.x} y2={q.y} />
-        <circle className="unit-other" cx={other.x} cy={other.y} r={4.5} />
+        <circle
+          className="unit-other"
+          cx={other.x}
+          cy={other.y}
+          r={4.5}
+          stroke={UNIT_COLORS.otherSign}
+        />
+        <text
+          className="unit-point-label"
+          data-testid="unit-point-otherSign"
+          x={other.x + 8}
+          y={other.y + (d.q.w > 0 ? 14 : -6)}
+          fill={UNIT_COLORS.otherSign}
+        >
+          −q̄
+        </text>
         <line className="unit-part" x1={CX} y1={CY} x2={CX} y2={q.y} stroke={UNIT_COLORS.q} />
         <line className="unit-part" x1={CX} y1={CY} x2={q.x} y2={CY} stroke={UNIT_COLORS.q} />
         <line className="unit-drop" x1={q.x} y1={q.y} x2={CX} y2={q.y} />
@@ -83,6 +98,7 @@ export function UnitFigure() {
             <circle cx={minus.x} cy={minus.y} r={5.5} fill={UNIT_COLORS.negQ} />
             <text
               className="unit-point-label"
+              data-testid="unit-point-negQ"
               x={minus.x + 8}
               y={minus.y + 14}
               fill={UNIT_COLORS.negQ}
@@ -101,9 +117,11 @@ export function UnitFigure() {
         <p className="mono" data-testid="figure-q0" data-value={d.q.w}>
           <Prose text={t('unit.figure.scalar', { r: formatNumber(v.ball.radius), q0 })} />
         </p>
-        <p className="hint">{t('unit.figure.choice', { other: formatNumber(-d.q.w) })}</p>
+        <p className="hint" data-testid="unit-text-otherSign">
+          {t('unit.figure.choice', { other: formatNumber(-d.q.w) })}
+        </p>
         {negate && (
-          <p className="hint" style={{ color: UNIT_COLORS.negQ }}>
+          <p className="hint" data-testid="unit-text-negQ" style={{ color: UNIT_COLORS.negQ }}>
             {t('unit.figure.negate', { q0: formatNumber(d.negQ.w) })}
           </p>
         )}

@@ -54,6 +54,12 @@ export function UnitReadouts() {
             {axis ? plainVec(axis) : <Prose text={t('unit.readout.axisUndefined')} />}
           </dd>
         </div>
+        <QuatReadout
+          id="otherSign"
+          name={t('unit.readout.otherSign')}
+          value={v.otherSign}
+          color={UNIT_COLORS.otherSign}
+        />
         {negate && (
           <QuatReadout
             id="negQ"

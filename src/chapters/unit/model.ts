@@ -5,8 +5,10 @@
  */
 import {
   type BallPoint,
+  conj as conjugate,
   type Derived,
   dot,
+  neg,
   type Quat,
   sandwichProduct,
   toBallPoint,
@@ -16,6 +18,13 @@ import {
 export interface UnitView {
   readonly ball: BallPoint;
   readonly negBall: BallPoint;
+  /**
+   * −q̄ = −q₀ + vec q: the other quaternion over q's point of the ball (the other sign of q₀).
+   * It is not −q, which sits at the opposite point; it makes the inverse rotation, by −2φ.
+   */
+  readonly otherSign: Quat;
+  /** (−q̄) p (−q̄)⁻¹: vec p turned by −2φ about n. */
+  readonly otherSignConj: Quat;
   /** vec q · n = sin φ: the signed position of q along the diameter through n. */
   readonly alongN: number;
   /** q p q⁻¹ and (−q) p (−q)⁻¹, each as two Hamilton products. */
@@ -48,9 +57,12 @@ export function unitView(d: Derived): UnitView {
   if (cached) return cached;
   const conj = sandwichProduct(d.q, d.p);
   const negConj = sandwichProduct(d.negQ, d.p);
+  const otherSign = neg(conjugate(d.q));
   const view: UnitView = {
     ball: toBallPoint(d.q),
     negBall: toBallPoint(d.negQ),
+    otherSign,
+    otherSignConj: sandwichProduct(otherSign, d.p),
     alongN: dot(vectorPart(d.q), d.n),
     conj,
     negConj,

@@ -12,8 +12,8 @@ export const texts = {
   'unit.toggle.diameter': 'the diameter along n',
   'unit.negate.legend': 'q and −q',
   'unit.negate.show': 'Show −q beside q',
-  'unit.negate.halfTurn': 'Add 180° to φ',
-  'unit.negate.hint': 'φ + 180° turns q into −q.',
+  'unit.negate.halfTurn': 'Add 180° to φ: φ → {result}',
+  'unit.negate.hint': 'φ + 180° turns q into −q: the opposite point of the ball.',
   'unit.readout.radius': '$|\\vec q|$, the distance from the centre of the ball',
   'unit.readout.scalar':
     'q₀ = ±√(1 − $|\\vec q|^2$): the point of the ball gives its size, q itself its sign',
@@ -21,7 +21,8 @@ export const texts = {
   'unit.readout.axisUndefined': 'undefined ($\\vec q = 0$)',
   'unit.readout.axisFlipped':
     'This is −n, because sin φ < 0: (5.1) reads q as cos(−φ) + (−n) sin(−φ), which is the same quaternion.',
-  'unit.readout.negQ': '−q',
+  'unit.readout.negQ': '−q = −q₀ − q₁i − q₂j − q₃k, at the opposite point of the ball',
+  'unit.readout.otherSign': '−q̄ = −q₀ + q₁i + q₂j + q₃k, over the same point of the ball',
   'unit.readout.sameRotation': 'The same rotation',
   'unit.readout.conjDifference': 'largest difference between q p q⁻¹ and (−q) p (−q)⁻¹',
   'unit.readout.differentProducts': 'Different products',
@@ -34,9 +35,9 @@ export const texts = {
     'The unit circle of the plane spanned by 1 and n: q₀ = cos φ up and sin φ across. q is the point at the angle φ = {phi} from the q₀ axis; its height is q₀ = {q0} and its distance from the centre of the ball, the length of the vector part of q, is {r}.',
   'unit.figure.scalar': '$|\\vec q|$ = {r},  q₀ = ±√(1 − $|\\vec q|^2$) = {q0}',
   'unit.figure.choice':
-    'The point of the ball fixes q₀ only up to its sign. The other choice, q₀ = {other} (the hollow dot), is another quaternion over the same point: it rotates by −2φ.',
+    'The point of the ball fixes q₀ only up to its sign. The other choice is −q̄ = −q₀ + q₁i + q₂j + q₃k (the hollow ring), with q₀ = {other}: the same point of the ball, the other sign of q₀. It is minus the conjugate of q, and it rotates the other way, by −2φ.',
   'unit.figure.negate':
-    '−q is the opposite point of the circle (φ + 180°), with q₀ = {q0}, and the opposite point of the ball.',
+    '−q = −q₀ − q₁i − q₂j − q₃k (yellow-green), with q₀ = {q0}: the opposite point of the circle (φ + 180°) and the opposite point of the ball. It makes the same rotation as q.',
   'unit.try':
     'Drag φ or press “Play φ”: the point [[vec|$\\vec q$]] slides along the diameter of the ball through n, and beside the ball q runs round the unit circle with its scalar part q₀. Then show −q and press “Add 180° to φ”.',
   'unit.predict':
