@@ -129,6 +129,7 @@ export const commonEn = {
   'object.path': 'whole ellipse',
   'object.axes': 'coordinate axes',
   'object.labels': 'labels',
+  'object.scalar': 'scalar parts (bars beside the tips)',
 
   'control.phi': 'Quaternion angle φ of q',
   'control.theta': 'Quaternion angle θ of p',

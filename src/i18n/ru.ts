@@ -130,6 +130,7 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'object.path': 'весь эллипс',
   'object.axes': 'оси координат',
   'object.labels': 'подписи',
+  'object.scalar': 'скалярные части (столбики у концов стрелок)',
 
   'control.phi': 'Угол φ кватерниона q',
   'control.theta': 'Угол θ кватерниона p',

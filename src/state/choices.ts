@@ -22,6 +22,7 @@ export const TOGGLE_IDS = [
   'compare',
   'axes',
   'labels',
+  'scalar',
 ] as const;
 export type ToggleId = (typeof TOGGLE_IDS)[number];
 export type Toggles = { readonly [K in ToggleId]: boolean };
@@ -93,6 +94,7 @@ export const DEFAULT_TOGGLES: Toggles = {
   compare: false,
   axes: true,
   labels: true,
+  scalar: true,
 };
 
 export function defaultChoices(lang: Lang): Choices {

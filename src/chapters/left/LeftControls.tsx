@@ -18,6 +18,7 @@ export function LeftControls() {
           { id: 'path', label: 'object.path' },
           { id: 'axes', label: 'object.axes' },
           { id: 'labels', label: 'object.labels' },
+          { id: 'scalar', label: 'object.scalar' },
         ]}
       />
     </>

@@ -9,6 +9,7 @@ import { Cylinder } from '../../scene/Cylinder';
 import { FrameGroup } from '../../scene/FrameGroup';
 import { chosenFrame } from '../../scene/framePick';
 import { PALETTE } from '../../scene/palette';
+import { ProductScalarBars } from '../../scene/ScalarBar';
 import { useStore } from '../../state/store';
 
 /**
@@ -43,6 +44,7 @@ export function LeftScene() {
         <Arrow color={PALETTE.q} label={t('object.q')} pick={(d) => vectorPart(d.q)} />
         <Arrow color={PALETTE.p} label={t('object.p')} pick={(d) => vectorPart(d.p)} />
         <Arrow color={PALETTE.product} label={t('object.qp')} pick={(d) => vectorPart(d.qp)} />
+        <ProductScalarBars />
         <AxisHandle which="n" color={PALETTE.q} label={t('object.axisN')} pick={(d) => d.n} />
         <AxisHandle which="m" color={PALETTE.p} label={t('object.axisM')} pick={(d) => d.m} />
       </FrameGroup>

@@ -20,6 +20,7 @@ export function ReciprocityControls() {
           { id: 'arcs', label: 'reciprocity.object.arcs' },
           { id: 'axes', label: 'object.axes' },
           { id: 'labels', label: 'object.labels' },
+          { id: 'scalar', label: 'object.scalar' },
         ]}
       />
     </>

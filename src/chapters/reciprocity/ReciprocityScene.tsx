@@ -10,6 +10,7 @@ import { FrameGroup } from '../../scene/FrameGroup';
 import { chosenFrame } from '../../scene/framePick';
 import { GreatArc } from '../../scene/GreatArc';
 import { PALETTE } from '../../scene/palette';
+import { ProductScalarBars } from '../../scene/ScalarBar';
 import { UnitSphere } from '../../scene/UnitSphere';
 import { useStore } from '../../state/store';
 import { ARC_COLOR } from './colors';
@@ -78,6 +79,7 @@ export function ReciprocityScene() {
       <Arrow color={PALETTE.q} label={t('object.q')} pick={(d) => vectorPart(d.q)} />
       <Arrow color={PALETTE.p} label={t('object.p')} pick={(d) => vectorPart(d.p)} />
       <Arrow color={PALETTE.product} label={t('object.qp')} pick={(d) => vectorPart(d.qp)} />
+      <ProductScalarBars />
       <AxisHandle which="n" color={PALETTE.q} label={t('object.axisN')} pick={(d) => d.n} />
       <AxisHandle which="m" color={PALETTE.p} label={t('object.axisM')} pick={(d) => d.m} />
     </FrameGroup>

@@ -22,6 +22,7 @@ export function RotationControls() {
           { id: 'path', label: 'rotation.toggle.circle' },
           { id: 'axes', label: 'object.axes' },
           { id: 'labels', label: 'object.labels' },
+          { id: 'scalar', label: 'object.scalar' },
         ]}
       />
     </>

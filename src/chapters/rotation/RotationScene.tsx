@@ -8,6 +8,7 @@ import { CoordinateAxes } from '../../scene/CoordinateAxes';
 import { Cylinder } from '../../scene/Cylinder';
 import { FrameGroup } from '../../scene/FrameGroup';
 import { PALETTE } from '../../scene/palette';
+import { ScalarBar } from '../../scene/ScalarBar';
 import { TraceLine } from '../../scene/TraceLine';
 import { type AppState, useStore } from '../../state/store';
 import { ROTATION_COLORS } from './colors';
@@ -104,6 +105,9 @@ export function RotationScene() {
         visible={shown.qpqInv}
         pick={(d) => vectorPart(d.qpqInv)}
       />
+      <ScalarBar color={PALETTE.p} pick={(d) => d.p} />
+      <ScalarBar color={ROTATION_COLORS.pqInv} visible={shown.pqInv} pick={(d) => d.pqInv} />
+      <ScalarBar color={ROTATION_COLORS.qpqInv} visible={shown.qpqInv} pick={(d) => d.qpqInv} />
       <Arrow
         color={ROTATION_COLORS.qInvP}
         label={t('rotation.label.qInvP')}

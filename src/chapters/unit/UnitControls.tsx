@@ -17,6 +17,7 @@ export function UnitControls() {
           { id: 'path', label: 'unit.toggle.diameter' },
           { id: 'axes', label: 'object.axes' },
           { id: 'labels', label: 'object.labels' },
+          { id: 'scalar', label: 'object.scalar' },
         ]}
       />
     </>

@@ -5,6 +5,7 @@ import { AxisHandle } from '../../scene/AxisHandle';
 import { AxisLine } from '../../scene/AxisLine';
 import { CoordinateAxes } from '../../scene/CoordinateAxes';
 import { PALETTE } from '../../scene/palette';
+import { ScalarBar } from '../../scene/ScalarBar';
 import { UnitSphere } from '../../scene/UnitSphere';
 import { useStore } from '../../state/store';
 import { UNIT_COLORS } from './colors';
@@ -39,6 +40,8 @@ export function UnitScene() {
         visible={negate}
         pick={(d) => vectorPart(d.negQ)}
       />
+      <ScalarBar color={UNIT_COLORS.q} pick={(d) => d.q} />
+      <ScalarBar color={UNIT_COLORS.negQ} visible={negate} pick={(d) => d.negQ} />
       <Arrow color={PALETTE.p} label={t('object.p')} pick={(d) => vectorPart(d.p)} />
       <Arrow
         color={UNIT_COLORS.conj}
