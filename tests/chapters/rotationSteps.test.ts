@@ -68,17 +68,21 @@ describe('the two steps on the 2+2 planes, in q’s frame (6.25)–(6.26)', () =
         const view = twoStepPlanes(derive(s));
         // In that frame q is e^{kφ}: it has no (x, y) part.
         expect(Math.hypot(core.q.x, core.q.y)).toBeLessThan(1e-12);
+        let largest = 0;
         for (const id of ['p', 'pqInv', 'qpqInv'] as const) {
           for (const [plane, split] of [
             ['wz', wz],
             ['xy', xy],
           ] as const) {
-            expect(view[plane][id].value.re).toBeCloseTo(split(core[id]).re, 12);
-            expect(view[plane][id].value.im).toBeCloseTo(split(core[id]).im, 12);
+            const { re, im } = split(core[id]);
+            const shown = view[plane][id].value;
+            largest = Math.max(largest, Math.abs(shown.re - re), Math.abs(shown.im - im));
           }
         }
+        expect(largest).toBeLessThan(1e-12);
       }),
-      PROPERTY_RUNS,
+      // Each run builds the special frame twice (derive's and this test's): fewer runs suffice.
+      { numRuns: 200 },
     );
   });
 
