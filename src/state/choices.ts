@@ -22,6 +22,7 @@ export const TOGGLE_IDS = [
   'compare',
   'axes',
   'labels',
+  'scalar',
 ] as const;
 export type ToggleId = (typeof TOGGLE_IDS)[number];
 export type Toggles = { readonly [K in ToggleId]: boolean };
@@ -102,6 +103,7 @@ export const DEFAULT_TOGGLES: Toggles = {
   compare: false,
   axes: true,
   labels: true,
+  scalar: true,
 };
 
 /** The choices of a fresh page showing `chapter` (the start chapter unless named). */

@@ -8,7 +8,7 @@ import { StepControls } from './StepControls';
 export function RotationControls() {
   return (
     <>
-      <QuatControls which="q" />
+      <QuatControls which="q" rotationNote />
       <StepControls />
       <QuatControls which="p" />
       <FrameSwitch />
@@ -22,6 +22,7 @@ export function RotationControls() {
           { id: 'path', label: 'rotation.toggle.circle' },
           { id: 'axes', label: 'object.axes' },
           { id: 'labels', label: 'object.labels' },
+          { id: 'scalar', label: 'object.scalar' },
         ]}
       />
     </>

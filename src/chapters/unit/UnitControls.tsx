@@ -7,7 +7,7 @@ import { NegateControls } from './NegateControls';
 export function UnitControls() {
   return (
     <>
-      <QuatControls which="q" />
+      <QuatControls which="q" rotationNote />
       <NegateControls />
       <QuatControls which="p" />
       <CommonControls traces={false} />
@@ -17,6 +17,7 @@ export function UnitControls() {
           { id: 'path', label: 'unit.toggle.diameter' },
           { id: 'axes', label: 'object.axes' },
           { id: 'labels', label: 'object.labels' },
+          { id: 'scalar', label: 'object.scalar' },
         ]}
       />
     </>
