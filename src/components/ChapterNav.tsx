@@ -1,3 +1,4 @@
+import { useLayoutEffect, useRef } from 'react';
 import type { MessageKey } from '../i18n';
 import type { ChapterId } from '../state/chapters';
 import { setChapter, useStore } from '../state/store';
@@ -17,12 +18,60 @@ interface ChapterNavProps {
   readonly preload: (id: ChapterId) => void;
 }
 
-/** The chapters in the article's order. */
+/**
+ * Marks the sides of a sideways-scrolling row that have more beyond them (the CSS fades them).
+ * A row that wraps, and so does not scroll, gets no mark.
+ */
+function markHidden(row: HTMLElement): void {
+  const before = row.scrollLeft > 1;
+  const after = row.scrollLeft + row.clientWidth < row.scrollWidth - 1;
+  row.toggleAttribute('data-more-before', before);
+  row.toggleAttribute('data-more-after', after);
+}
+
+/**
+ * Scrolls the row itself, and nothing around it, so that the tab is in view, centred when the
+ * row is narrower than the list. (Element.scrollIntoView would scroll the page too.)
+ */
+function bringIntoView(row: HTMLElement, tab: HTMLElement): void {
+  const rowBox = row.getBoundingClientRect();
+  const tabBox = tab.getBoundingClientRect();
+  const offset = tabBox.left - rowBox.left + row.scrollLeft;
+  row.scrollLeft = offset - (row.clientWidth - tabBox.width) / 2;
+  markHidden(row);
+}
+
+/** The chapters in the article's order; the current one is kept in view. */
 export function ChapterNav({ chapters, preload }: ChapterNavProps) {
   const t = useT();
   const current = useStore((s) => s.chapter);
+  const row = useRef<HTMLElement>(null);
+  const index = chapters.findIndex((c) => c.id === current);
+
+  // On a new chapter, and whenever the row or its list changes size (the window, the language).
+  useLayoutEffect(() => {
+    const el = row.current;
+    const list = el?.firstElementChild;
+    if (!el || !list) return;
+    const update = () => {
+      const tab = list.children[index]?.firstElementChild;
+      if (tab instanceof HTMLElement) bringIntoView(el, tab);
+      else markHidden(el);
+    };
+    update();
+    const observer = new ResizeObserver(update);
+    observer.observe(el);
+    observer.observe(list);
+    return () => observer.disconnect();
+  }, [index]);
+
   return (
-    <nav aria-label={t('app.chapters')} className="chapter-nav">
+    <nav
+      ref={row}
+      aria-label={t('app.chapters')}
+      className="chapter-nav"
+      onScroll={(e) => markHidden(e.currentTarget)}
+    >
       <ol>
         {chapters.map((c) => (
           <li key={c.id}>
