@@ -1,3 +1,4 @@
+import type { Locator, Page } from '@playwright/test';
 import { registry } from '../src/chapters/registry';
 import { allMessages } from '../tests/messages';
 import { expect, expectFormulasTypeset, gotoApp, test } from './fixtures';
@@ -130,4 +131,217 @@ test('one finger orbits the camera and two fingers pinch to zoom', async ({ page
   expect(await page.evaluate(() => [window.scrollX, window.visualViewport?.scale ?? 1])).toEqual([
     0, 1,
   ]);
+});
+
+/** The English dictionary, for the names that locate things. */
+const en = dictionaries.en;
+/** The start of a text with placeholders, as a pattern (the figure's name goes on from there). */
+const startOf = (text: string) =>
+  new RegExp(`^${text.split('{')[0]?.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}`);
+
+/**
+ * Per chapter: whether it has a 3D scene, the name of its main slider (the Worked example has
+ * none: its only controls are two radio buttons), and its 2D figures.
+ */
+const PHONE_LAYOUT: Record<
+  string,
+  {
+    readonly scene: boolean;
+    readonly slider: string | null;
+    /** Its 2D figures (none in a chapter that has only a 3D scene). */
+    readonly figures?: (page: Page) => Locator[];
+  }
+> = {
+  complex: {
+    scene: false,
+    slider: en['complex.angle'].replace('{name}', 'z₂'),
+    figures: (page) => [page.getByRole('group', { name: en['chapter.complex.alt'] })],
+  },
+  algebra: {
+    scene: true,
+    slider: en['control.phi'],
+    figures: (page) => [page.getByRole('table', { name: en['algebra.table.caption'] })],
+  },
+  left: { scene: true, slider: en['control.phi'] },
+  right: { scene: true, slider: en['control.phi'] },
+  reciprocity: { scene: true, slider: en['control.phi'] },
+  frames: {
+    scene: true,
+    slider: en['control.phi'],
+    figures: (page) => [
+      page.getByRole('group', { name: en['frames.stepper'] }),
+      page.getByRole('table', { name: startOf(en['frames.tableCaption']) }),
+    ],
+  },
+  planes: {
+    scene: true,
+    slider: en['control.phi'],
+    figures: (page) => {
+      const planes = page.getByRole('figure', { name: startOf(en['planes.figure']) });
+      return [planes, planes.getByRole('img').first(), planes.getByRole('img').last()];
+    },
+  },
+  rotation: { scene: true, slider: en['control.phi'] },
+  unit: {
+    scene: true,
+    slider: en['control.phi'],
+    figures: (page) => [page.getByRole('img', { name: startOf(en['unit.figure.alt']) })],
+  },
+  matrices: {
+    scene: false,
+    slider: en['control.phi'],
+    figures: (page) => [page.getByRole('region', { name: en['chapter.matrices.alt'] })],
+  },
+  example: {
+    scene: false,
+    slider: null,
+    figures: (page) => [page.getByRole('region', { name: en['chapter.example.alt'] })],
+  },
+};
+
+test('the phone layout table names every chapter', () => {
+  expect(Object.keys(PHONE_LAYOUT).sort()).toEqual([...CHAPTER_IDS].sort());
+});
+
+/**
+ * The part of the viewport the figure can use: below the header, above the chapter panel
+ * (with the sheet closed, only its bar shows).
+ */
+async function visibleArea(page: Page) {
+  const header = await page.getByRole('banner').boundingBox();
+  const panel = await page.getByRole('complementary', { name: en['app.panel'] }).boundingBox();
+  const viewport = page.viewportSize();
+  if (!header || !panel || !viewport) throw new Error('no header, panel or viewport');
+  const top = header.y + header.height;
+  const bottom = Math.min(viewport.height, panel.y);
+  return { left: 0, right: viewport.width, top, bottom };
+}
+
+/** Whether the point's topmost element is inside the locator's element. */
+async function hitsInside(target: Locator, x: number, y: number) {
+  return target.evaluate(
+    (el, p) => {
+      const hit = document.elementFromPoint(p.x, p.y);
+      return hit !== null && (el === hit || el.contains(hit));
+    },
+    { x, y },
+  );
+}
+
+/** The centre of the part of the locator's box that lies inside the viewport. */
+async function visibleCentre(page: Page, target: Locator) {
+  const box = await target.boundingBox();
+  const viewport = page.viewportSize();
+  if (!box || !viewport) throw new Error('no box to look at');
+  const left = Math.max(0, box.x);
+  const right = Math.min(viewport.width, box.x + box.width);
+  const top = Math.max(0, box.y);
+  const bottom = Math.min(viewport.height, box.y + box.height);
+  expect(right - left, 'some of it is inside the viewport, sideways').toBeGreaterThan(0);
+  expect(bottom - top, 'some of it is inside the viewport, up and down').toBeGreaterThan(0);
+  return { x: (left + right) / 2, y: (top + bottom) / 2 };
+}
+
+for (const chapter of CHAPTER_IDS) {
+  const layout = PHONE_LAYOUT[chapter];
+  if (!layout) throw new Error(`no phone layout entry for ${chapter}`);
+
+  test(`on a phone the picture is centred and the main slider is beside it: ${chapter}`, async ({
+    page,
+  }) => {
+    await gotoApp(page, `?v=1&ch=${chapter}&lang=en`);
+    const area = await visibleArea(page);
+    const width = area.right - area.left;
+    const height = area.bottom - area.top;
+    // The figure keeps most of the screen.
+    expect(height).toBeGreaterThan(0.6 * (page.viewportSize()?.height ?? 0));
+
+    const canvas = page.locator('canvas').first();
+    if (layout.scene) {
+      await expect(canvas).toBeVisible();
+      const box = await canvas.boundingBox();
+      if (!box) throw new Error('no canvas box');
+      const cx = box.x + box.width / 2;
+      const cy = box.y + box.height / 2;
+      expect(Math.abs(cx - (area.left + width / 2))).toBeLessThanOrEqual(0.1 * width);
+      expect(Math.abs(cy - (area.top + height / 2))).toBeLessThanOrEqual(0.15 * height);
+      // Nothing covers the canvas's centre.
+      expect(await hitsInside(canvas, cx, cy)).toBe(true);
+    } else {
+      await expect(canvas).toBeHidden();
+    }
+
+    // The picture (the canvas, or the chapter's own 2D figure) shows in the visible area...
+    const picture = layout.scene ? canvas : layout.figures?.(page)[0];
+    if (!picture) throw new Error(`no picture for ${chapter}`);
+    const centre = await visibleCentre(page, picture);
+    expect(centre.y).toBeGreaterThan(area.top);
+    expect(centre.y).toBeLessThan(area.bottom);
+    expect(await hitsInside(picture, centre.x, centre.y)).toBe(true);
+
+    // ...while the main slider can be used, without opening anything.
+    if (layout.slider !== null) {
+      const slider = page.getByRole('slider', { name: layout.slider, exact: true });
+      await expect(slider).toBeInViewport();
+      const at = await visibleCentre(page, slider);
+      expect(await hitsInside(slider, at.x, at.y)).toBe(true);
+      const box = await slider.boundingBox();
+      expect(box?.height ?? 0).toBeGreaterThanOrEqual(40);
+    }
+  });
+
+  // Chapters with only a 3D scene have no 2D figure to reach.
+  const figuresOf = layout.figures;
+  if (!figuresOf) continue;
+  test(`on a phone every 2D figure can be scrolled into view, uncovered: ${chapter}`, async ({
+    page,
+  }) => {
+    await gotoApp(page, `?v=1&ch=${chapter}&lang=en`);
+    const figures = figuresOf(page);
+    for (const figure of figures) {
+      await figure.scrollIntoViewIfNeeded();
+      await expect(figure).toBeInViewport();
+      const centre = await visibleCentre(page, figure);
+      expect(await hitsInside(figure, centre.x, centre.y), 'not covered at its centre').toBe(true);
+    }
+  });
+}
+
+test('on a phone the matrices wrap instead of scrolling sideways', async ({ page }) => {
+  await gotoApp(page, '?v=1&ch=matrices&lang=ru');
+  const figure = page.getByRole('region', { name: dictionaries.ru['chapter.matrices.alt'] });
+  await expectFormulasTypeset(figure);
+  const formulas = figure.getByTestId('display-formula');
+  expect(await formulas.count()).toBeGreaterThanOrEqual(3);
+  const overflowing = await figure.evaluate((root) =>
+    [root, ...root.querySelectorAll('*')]
+      .filter(
+        (el) => el.scrollWidth > el.clientWidth + 1 && getComputedStyle(el).overflowX !== 'visible',
+      )
+      .map((el) => `${el.tagName}.${el.className}: ${el.scrollWidth} > ${el.clientWidth}`),
+  );
+  expect(overflowing).toEqual([]);
+  // Each formula fits inside the figure, which fits the screen.
+  const edges = await formulas.evaluateAll((all) =>
+    all.map((el) => ({
+      right: el.getBoundingClientRect().right,
+      scroll: el.scrollWidth - el.clientWidth,
+    })),
+  );
+  for (const e of edges) {
+    expect(e.scroll).toBeLessThanOrEqual(1);
+    expect(e.right).toBeLessThanOrEqual(page.viewportSize()?.width ?? 0);
+  }
+});
+
+test('on a phone the current chapter’s tab is scrolled into view', async ({ page }) => {
+  const last = CHAPTER_IDS[CHAPTER_IDS.length - 1];
+  if (!last) throw new Error('no chapters');
+  await gotoApp(page, `?v=1&ch=${last}&lang=ru`);
+  const nav = page.getByRole('navigation', { name: dictionaries.ru['app.chapters'], exact: true });
+  const tab = nav.getByRole('button', { name: dictionaries.ru[registry.title(last)], exact: true });
+  await expect(tab).toHaveAttribute('aria-current', 'page');
+  await expect(tab).toBeInViewport({ ratio: 1 });
+  // The page itself did not scroll sideways to show it.
+  expect(await page.evaluate(() => window.scrollX)).toBe(0);
 });

@@ -10,11 +10,13 @@ import type { FlatSceneSpec } from './components/flatPicture';
 import { LanguageSwitch } from './components/LanguageSwitch';
 import { PresenterBar } from './components/PresenterBar';
 import { ShareMenu } from './components/ShareMenu';
+import { MainAngleBar, SheetBar } from './components/SheetBar';
 import { ShortcutOverlay } from './components/ShortcutOverlay';
 import { StaticFigure } from './components/StaticFigure';
 import { StatusNotice } from './components/StatusNotice';
 import { UrlNotice } from './components/UrlNotice';
 import { useHoldOffscreen } from './components/useHoldOffscreen';
+import { usePhoneLayout } from './components/usePhoneLayout';
 import { useShortcuts } from './components/useShortcuts';
 import { useT } from './components/useT';
 import { webglAvailable } from './scene/webglSupport';
@@ -105,6 +107,7 @@ export function App() {
   const locked = useStore((s) => s.locked);
   const presenting = usePresenter((s) => s.active);
   const [sheetOpen, setSheetOpen] = useState(false);
+  const phone = usePhoneLayout();
   const help = useRef<HTMLDialogElement>(null);
   const openHelp = useCallback(() => help.current?.showModal(), []);
   useShortcuts(openHelp, chapter?.mainAngle ?? 'phi');
@@ -147,6 +150,14 @@ export function App() {
   }, [chapter, Scene]);
 
   const showPanel = !embed || embedControls;
+  // On a phone, beside the figure: the chapter's own compact control, or its main angle.
+  const mainAngle = chapter?.mainAngle ?? 'phi';
+  const playsMain = (chapter?.plays ?? ['phi', 'theta']).includes(mainAngle);
+  const compact = chapter?.Compact ? (
+    <chapter.Compact />
+  ) : chapter && playsMain ? (
+    <MainAngleBar angle={mainAngle} />
+  ) : null;
   const classes = ['app', embed && 'embed', presenting && 'presenter', sheetOpen && 'sheet-open'];
 
   return (
@@ -206,15 +217,16 @@ export function App() {
           <EmbedOverlay mainAngle={chapter?.mainAngle ?? 'phi'} />
         </section>
         {showPanel && (
-          <aside className="panel" aria-label={t('app.panel')}>
-            <button
-              type="button"
-              className="sheet-handle"
-              aria-expanded={sheetOpen}
-              onClick={() => setSheetOpen(!sheetOpen)}
-            >
-              {sheetOpen ? t('app.hideControls') : t('app.showControls')}
-            </button>
+          <aside id="chapter-panel" className="panel" aria-label={t('app.panel')}>
+            {phone && (
+              <SheetBar
+                open={sheetOpen}
+                onToggle={() => setSheetOpen(!sheetOpen)}
+                controls="chapter-panel"
+              >
+                {compact}
+              </SheetBar>
+            )}
             {loadError && (
               <div className="chapter-error" role="alert">
                 <p>{t('app.loadError', { message: loadError.message })}</p>

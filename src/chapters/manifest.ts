@@ -17,6 +17,11 @@ export interface ChapterParts {
   /** A DOM or SVG figure: beside the 3D scene, or alone when there is no Scene. */
   readonly Figure?: ComponentType;
   readonly Controls: ComponentType;
+  /**
+   * On a phone, the one control shown beside the figure while the others are folded away (by
+   * default the main angle's slider and play, where the chapter plays it).
+   */
+  readonly Compact?: ComponentType;
   readonly Readouts: ComponentType;
   /** The explanation: what to try, what to notice, why (with formulas). */
   readonly Text: ComponentType;

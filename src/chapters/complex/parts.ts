@@ -1,4 +1,5 @@
 import type { ChapterParts } from '../manifest';
+import { ComplexCompact } from './ComplexCompact';
 import { ComplexControls } from './ComplexControls';
 import { ComplexPlane } from './ComplexPlane';
 import { ComplexReadouts } from './ComplexReadouts';
@@ -9,6 +10,7 @@ import './complex.css';
 export const parts: ChapterParts = {
   Figure: ComplexPlane,
   Controls: ComplexControls,
+  Compact: ComplexCompact,
   Readouts: ComplexReadouts,
   Text: ComplexText,
 };
