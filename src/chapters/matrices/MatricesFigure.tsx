@@ -3,6 +3,7 @@ import { Formula } from '../../components/Formula';
 import { Prose } from '../../components/Prose';
 import { texSci } from '../../components/scientificNotation';
 import { texColor, texDegrees, texVec } from '../../components/tex';
+import { usePhoneLayout } from '../../components/usePhoneLayout';
 import { useT } from '../../components/useT';
 import { vectorPart } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
@@ -13,14 +14,45 @@ import { matrixForms } from './model';
 
 const { q: G, p: B, product: R } = PALETTE;
 
-const PREAMBLE = String.raw`M(\vec n, \alpha) = \begin{pmatrix}
-\cos\alpha + (1-\cos\alpha)x^2 & (1-\cos\alpha)xy - (\sin\alpha)z & (1-\cos\alpha)xz + (\sin\alpha)y \\
-(1-\cos\alpha)yx + (\sin\alpha)z & \cos\alpha + (1-\cos\alpha)y^2 & (1-\cos\alpha)yz - (\sin\alpha)x \\
-(1-\cos\alpha)zx - (\sin\alpha)y & (1-\cos\alpha)zy + (\sin\alpha)x & \cos\alpha + (1-\cos\alpha)z^2
-\end{pmatrix}`;
+/**
+ * The entries of M(n, α) (the article's preamble), row by row; "|" marks where an entry may
+ * break onto a second line.
+ */
+const PREAMBLE_ENTRIES = [
+  [
+    String.raw`\cos\alpha | + (1-\cos\alpha)x^2`,
+    String.raw`(1-\cos\alpha)xy | - (\sin\alpha)z`,
+    String.raw`(1-\cos\alpha)xz | + (\sin\alpha)y`,
+  ],
+  [
+    String.raw`(1-\cos\alpha)yx | + (\sin\alpha)z`,
+    String.raw`\cos\alpha | + (1-\cos\alpha)y^2`,
+    String.raw`(1-\cos\alpha)yz | - (\sin\alpha)x`,
+  ],
+  [
+    String.raw`(1-\cos\alpha)zx | - (\sin\alpha)y`,
+    String.raw`(1-\cos\alpha)zy | + (\sin\alpha)x`,
+    String.raw`\cos\alpha | + (1-\cos\alpha)z^2`,
+  ],
+] as const;
+
+/**
+ * M(n, α) as TeX: each entry on one line, or (narrow, on a phone) on two, so that the matrix
+ * fits the screen's width instead of running off its side.
+ */
+function preambleTex(narrow: boolean): string {
+  const entry = (tex: string) => {
+    const [first, rest] = tex.split(' | ');
+    return narrow
+      ? String.raw`\begin{matrix}${first} \\ {}${rest}\end{matrix}`
+      : `${first} ${rest}`;
+  };
+  const body = PREAMBLE_ENTRIES.map((row) => row.map(entry).join(' & ')).join(' \\\\ ');
+  return String.raw`M(\vec n, \alpha) = \begin{pmatrix}${body}\end{pmatrix}`;
+}
 
 const COMPLEX_FORM = String.raw`q = \begin{pmatrix} a & -\bar b \\ b & \bar a \end{pmatrix}
-= \begin{pmatrix} q_0 + i q_2 & -q_1 + i q_3 \\ q_1 + i q_3 & q_0 - i q_2 \end{pmatrix},\quad a = q_0 + i q_2,\ b = q_1 + i q_3`;
+= \begin{pmatrix} q_0 + i q_2 & -q_1 + i q_3 \\ q_1 + i q_3 & q_0 - i q_2 \end{pmatrix},\quad \allowbreak a = q_0 + i q_2,\ \allowbreak b = q_1 + i q_3`;
 
 const REAL_FORM = String.raw`q = \begin{pmatrix} q_0 & -q_1 & -q_2 & -q_3 \\ q_1 & q_0 & -q_3 & q_2 \\
 q_2 & q_3 & q_0 & -q_1 \\ q_3 & -q_2 & q_1 & q_0 \end{pmatrix}`;
@@ -41,6 +73,7 @@ export function MatricesFigure() {
   const d = useLiveState(selectDerived);
   const phi = useLiveState((s) => s.phi);
   const f = matrixForms(d, phi);
+  const narrow = usePhoneLayout();
   const check = (id: string, tex: string, value: number) => (
     <p className="matrices-check" data-testid={`matrices-diff-${id}`} data-value={value}>
       {t('matrices.largestDifference')} <Formula tex={`${tex} = ${texSci(value)}`} />
@@ -55,15 +88,16 @@ export function MatricesFigure() {
     >
       <Section title={t('matrices.section.rotation')}>
         <div className="matrices-preamble">
-          <Formula display cite={t('matrices.citePreamble')} tex={PREAMBLE} />
+          <Formula display wrap cite={t('matrices.citePreamble')} tex={preambleTex(narrow)} />
         </div>
         <p>{t('matrices.withValues')}</p>
         <div className="matrices-pair">
           <Formula
             display
+            wrap
             tex={`M\\big(${texColor(G, texVec(d.n))},\\ ${texColor(G, texDegrees(f.alpha))}\\big) = ${texRealMatrix(f.preamble, G)}`}
           />
-          <Formula display tex={`R(q) = ${texRealMatrix(f.fromQ, G)}`} />
+          <Formula display wrap tex={`R(q) = ${texRealMatrix(f.fromQ, G)}`} />
         </div>
         {check('rotation', '\\max_{ij} |M_{ij} - R_{ij}|', f.rotationDifference)}
         <p>
@@ -71,32 +105,36 @@ export function MatricesFigure() {
         </p>
         <Formula
           display
+          wrap
           cite="6.24"
-          tex={`M\\,${texColumn(vectorPart(d.p), B)} = ${texColumn(f.rotatedP, R)},\\qquad \\operatorname{vec}(q\\,p\\,q^{-1}) = ${texColumn(f.conjugatedP, R)}`}
+          tex={`M\\,${texColumn(vectorPart(d.p), B)} = ${texColumn(f.rotatedP, R)},\\qquad \\allowbreak \\operatorname{vec}(q\\,p\\,q^{-1}) = ${texColumn(f.conjugatedP, R)}`}
         />
         {check('apply', '|M \\vec p - \\operatorname{vec}(q\\,p\\,q^{-1})|', f.applyDifference)}
       </Section>
       <Section title={t('matrices.section.complex')}>
-        <Formula display cite="6.4–6.5" tex={COMPLEX_FORM} />
+        <Formula display wrap cite="6.4–6.5" tex={COMPLEX_FORM} />
         <Formula
           display
-          tex={`q = ${texComplexMatrix(f.complexQ, G)},\\qquad \\det q = |a|^2 + |b|^2 = ${texColor(G, texComplexEntry(f.detQ, 4))}`}
+          wrap
+          tex={`q = ${texComplexMatrix(f.complexQ, G)},\\qquad \\allowbreak \\det q = |a|^2 + |b|^2 = ${texColor(G, texComplexEntry(f.detQ, 4))}`}
         />
       </Section>
       <Section title={t('matrices.section.real')}>
-        <Formula display cite="6.6" tex={REAL_FORM} />
-        <Formula display tex={`q = ${texRealMatrix(f.realQ, G)}`} />
+        <Formula display wrap cite="6.6" tex={REAL_FORM} />
+        <Formula display wrap tex={`q = ${texRealMatrix(f.realQ, G)}`} />
       </Section>
       <Section title={t('matrices.section.product')}>
         <p>{t('matrices.productIntro')}</p>
         <Formula
           display
-          tex={`\\begin{aligned} q\\,p &= ${texRealMatrix(f.realQ, G, 3)}${texRealMatrix(f.realP, B, 3)} \\\\ &= ${texRealMatrix(f.realProduct, R, 3)} \\end{aligned}`}
+          wrap
+          tex={`q\\,p = ${texRealMatrix(f.realQ, G, 3)} \\allowbreak ${texRealMatrix(f.realP, B, 3)} = ${texRealMatrix(f.realProduct, R, 3)}`}
         />
         {check('real', '\\max_{ij}\\,\\big|[q][p] - [q\\,p]\\big|_{ij}', f.realDifference)}
         <Formula
           display
-          tex={`\\begin{aligned} q\\,p &= ${texComplexMatrix(f.complexQ, G)}${texComplexMatrix(f.complexP, B)} \\\\ &= ${texComplexMatrix(f.complexProduct, R)} \\end{aligned}`}
+          wrap
+          tex={`q\\,p = ${texComplexMatrix(f.complexQ, G)} \\allowbreak ${texComplexMatrix(f.complexP, B)} = ${texComplexMatrix(f.complexProduct, R)}`}
         />
         {check('complex', '\\max_{ij}\\,\\big|[q][p] - [q\\,p]\\big|_{ij}', f.complexDifference)}
       </Section>
