@@ -17,22 +17,32 @@ for (const width of [1024, 1366]) {
         name: dictionaries[lang]['app.chapters'],
         exact: true,
       });
-      const tabs = nav.getByRole('button');
-      await expect(tabs).toHaveCount(registry.ids.length);
-      for (const id of registry.ids) {
-        const tab = nav.getByRole('button', {
-          name: dictionaries[lang][registry.title(id)],
-          exact: true,
-        });
-        await expect(tab).toBeVisible();
-        const box = await tab.boundingBox();
-        if (!box) throw new Error(`no box for the ${id} tab`);
-        expect(box.x, id).toBeGreaterThanOrEqual(0);
-        expect(box.x + box.width, id).toBeLessThanOrEqual(width);
-        // Its whole label is shown, not cut off inside the tab.
-        expect(await tab.evaluate((el) => el.scrollWidth - el.clientWidth), id).toBeLessThanOrEqual(
-          0,
-        );
+      // Read at once: the page is laid out, and nothing moves while it is read.
+      const tabs = await nav.getByRole('button').evaluateAll((all) =>
+        all.map((el) => {
+          const r = el.getBoundingClientRect();
+          const hit = document.elementFromPoint(r.x + r.width / 2, r.y + r.height / 2);
+          return {
+            name: el.textContent ?? '',
+            left: r.left,
+            right: r.right,
+            top: r.top,
+            bottom: r.bottom,
+            clipped: el.scrollWidth > el.clientWidth,
+            uncovered: hit !== null && el.contains(hit),
+          };
+        }),
+      );
+      expect(tabs.map((tab) => tab.name)).toEqual(
+        registry.ids.map((id) => dictionaries[lang][registry.title(id)]),
+      );
+      for (const tab of tabs) {
+        expect(tab.left, tab.name).toBeGreaterThanOrEqual(0);
+        expect(tab.right, tab.name).toBeLessThanOrEqual(width);
+        expect(tab.bottom, tab.name).toBeLessThanOrEqual(768);
+        // Its whole label shows, and nothing lies over it.
+        expect(tab.clipped, tab.name).toBe(false);
+        expect(tab.uncovered, tab.name).toBe(true);
       }
       // No element of the navigation scrolls or clips sideways.
       const hidden = await nav.evaluate((root) =>
@@ -42,9 +52,8 @@ for (const width of [1024, 1366]) {
       );
       expect(hidden).toEqual([]);
       // The tabs take at most two rows: the figure keeps its height.
-      const navBox = await nav.boundingBox();
-      const first = await tabs.first().boundingBox();
-      expect(navBox?.height ?? 0).toBeLessThan(2.5 * (first?.height ?? 0));
+      const rows = new Set(tabs.map((tab) => Math.round(tab.top)));
+      expect(rows.size).toBeLessThanOrEqual(2);
     });
   }
 }
