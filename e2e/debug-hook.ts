@@ -10,6 +10,16 @@ export interface DebugHook {
   programs(): string[];
   /** Where the scene object of this name (a knob: "axis n of q") is drawn, in page pixels. */
   screenPoint(name: string): { x: number; y: number } | null;
+  /**
+   * The arrow from the origin labelled `label` ("qp", "k′"): its tip and the origin in page
+   * pixels, its length in scene units, and the pixels one unit across the line of sight spans.
+   */
+  arrowOnScreen(label: string): {
+    tip: { x: number; y: number };
+    origin: { x: number; y: number };
+    length: number;
+    pixelsPerUnit: number;
+  } | null;
 }
 
 declare global {

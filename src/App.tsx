@@ -185,6 +185,8 @@ export function App() {
                   <SceneCanvas
                     label={chapter ? t(chapter.sceneAlt) : t('app.loading')}
                     fallback={<NoWebGL markReady={false} />}
+                    chapter={Scene ? chapter?.id : undefined}
+                    framing={chapter?.framing}
                   >
                     <ErrorBoundary key={chapter?.id} fallback={() => null}>
                       {Scene && <Scene />}

@@ -6,6 +6,7 @@
 import type { ComponentType } from 'react';
 import type { FlatSceneSpec } from '../components/flatPicture';
 import type { Lang, MessageKey, TextSource } from '../i18n';
+import type { ChapterFraming } from '../scene/framing';
 import type { ChapterId } from '../state/chapters';
 import type { AnySlice } from '../state/slices';
 import type { AngleId } from '../state/store';
@@ -14,6 +15,8 @@ import type { AngleId } from '../state/store';
 export interface ChapterParts {
   /** The 3D scene, drawn inside the page's one canvas (absent for 2D chapters). */
   readonly Scene?: ComponentType;
+  /** What the scene's view must show, from which its camera is placed (scene/framing.ts). */
+  readonly framing?: ChapterFraming;
   /** A DOM or SVG figure: beside the 3D scene, or alone when there is no Scene. */
   readonly Figure?: ComponentType;
   readonly Controls: ComponentType;

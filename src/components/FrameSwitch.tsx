@@ -3,7 +3,7 @@ import { useT } from './useT';
 
 const LABELS = { world: 'frame.world', q: 'frame.q', p: 'frame.p' } as const;
 
-/** World, q-frame or p-frame: the whole scene turns smoothly; the camera does not move. */
+/** World, q-frame or p-frame: the whole scene turns smoothly, and the view is framed for it anew. */
 export function FrameSwitch({ frames = FRAME_IDS }: { readonly frames?: readonly FrameId[] }) {
   const t = useT();
   const current = useStore((s) => s.frame);

@@ -24,4 +24,5 @@ export * from './tolerances';
 export * from './traces';
 export * from './unitBall';
 export * from './vec3';
+export * from './viewFraming';
 export * from './workedExample';

@@ -72,7 +72,8 @@ export function Arrow({ pick, color, label, visible = true }: ArrowProps) {
         <sphereGeometry args={[0.035, 12, 8]} />
         <meshLambertMaterial color={color} />
       </mesh>
-      <group ref={tip}>
+      {/* Named for the e2e tests' debug hook (e2e/debug-hook.ts, arrowOnScreen). */}
+      <group ref={tip} name={`arrow ${label}`}>
         <SceneLabel color={color} text={label} />
       </group>
     </group>

@@ -2,7 +2,7 @@ import { useThree } from '@react-three/fiber';
 import { useEffect } from 'react';
 
 /** The narrowest horizontal field of view, degrees: a tall phone screen still shows the figure. */
-const MIN_HORIZONTAL_FOV = 44;
+export const MIN_HORIZONTAL_FOV = 44;
 /** The vertical field of view, degrees, where the canvas is wide enough for it. */
 export const BASE_FOV = 38;
 

@@ -2,11 +2,14 @@ import { OrbitControls } from '@react-three/drei';
 import { Canvas } from '@react-three/fiber';
 import type { ReactNode } from 'react';
 import { Object3D } from 'three';
+import type { ChapterId } from '../state/chapters';
 import { useStore } from '../state/store';
 import { CAMERA_NEAR, MAX_CAMERA_DISTANCE, MIN_CAMERA_DISTANCE } from '../state/url';
 import { AdaptiveResolution } from './AdaptiveResolution';
 import { ContextLossWatch } from './ContextLossWatch';
 import { DebugHook } from './DebugHook';
+import { FramedCamera } from './FramedCamera';
+import type { ChapterFraming } from './framing';
 import { InvalidateOnStoreChange } from './InvalidateOnStoreChange';
 import { Player } from './Player';
 import { PALETTE } from './palette';
@@ -24,13 +27,16 @@ interface SceneCanvasProps {
   readonly children: ReactNode;
   readonly label: string;
   readonly fallback: ReactNode;
+  /** The chapter whose scene is shown, and how its view is framed (FramedCamera). */
+  readonly chapter?: ChapterId | undefined;
+  readonly framing?: ChapterFraming | undefined;
 }
 
 /**
  * The one WebGL canvas of the page. It renders on demand (frameloop "demand"), and every
  * frame while an angle plays. MSAA is off: in software WebGL it costs 3–5× the frame rate.
  */
-export function SceneCanvas({ children, label, fallback }: SceneCanvasProps) {
+export function SceneCanvas({ children, label, fallback, chapter, framing }: SceneCanvasProps) {
   const playing = useStore((s) => s.playing.phi || s.playing.theta);
   // Embedded in a slide, the wheel must scroll the host page, so the figure does not zoom.
   const embed = useStore((s) => s.embed);
@@ -53,7 +59,8 @@ export function SceneCanvas({ children, label, fallback }: SceneCanvasProps) {
       <directionalLight position={[3, -2, 5]} intensity={1.6} />
       {/* The view orbits about the origin, where every chapter's figure is, and dollies within
           bounds: with no pan, no drag (right-drag, Shift-drag, two fingers) can move the figure
-          out of view, and the camera's position (the link's cam=) is the whole view. */}
+          out of view, and the camera's position (the link's cam=) is the whole view. Where it
+          starts is FramedCamera's choice. */}
       <OrbitControls
         makeDefault
         enableDamping={false}
@@ -64,6 +71,7 @@ export function SceneCanvas({ children, label, fallback }: SceneCanvasProps) {
       />
       <ResponsiveFov />
       <RegisterView />
+      <FramedCamera chapter={chapter} framing={framing} />
       <ContextLossWatch />
       <InvalidateOnStoreChange />
       <Player />

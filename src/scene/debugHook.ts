@@ -48,6 +48,38 @@ function screenPoint(name: string): { x: number; y: number } | null {
   };
 }
 
+const tipPoint = new Vector3();
+const originPoint = new Vector3();
+const right = new Vector3();
+
+/**
+ * How the arrow from the origin named `arrow <label>` (scene/Arrow.tsx) is drawn: its tip and
+ * the origin in CSS pixels of the page, its length in scene units, and how many pixels a unit
+ * across the line of sight spans at the origin. Null if there is no such arrow.
+ */
+function arrowOnScreen(name: string) {
+  const object = current?.scene.getObjectByName(`arrow ${name}`);
+  if (!current || !object) return null;
+  const { camera, gl } = current;
+  const box = gl.domElement.getBoundingClientRect();
+  const toPage = (p: Vector3) => {
+    p.project(camera);
+    return { x: box.left + ((p.x + 1) / 2) * box.width, y: box.top + ((1 - p.y) / 2) * box.height };
+  };
+  object.getWorldPosition(tipPoint);
+  const length = tipPoint.length();
+  const tip = toPage(tipPoint);
+  const origin = toPage(originPoint.set(0, 0, 0));
+  right.setFromMatrixColumn(camera.matrixWorld, 0).normalize();
+  const across = toPage(right);
+  return {
+    tip,
+    origin,
+    length,
+    pixelsPerUnit: Math.hypot(across.x - origin.x, across.y - origin.y),
+  };
+}
+
 /** Defines `window.__qgDebug` (once). */
 export function installDebugHook(): void {
   const hook = {
@@ -59,6 +91,7 @@ export function installDebugHook(): void {
     pixelRatio: () => current?.gl.getPixelRatio() ?? window.devicePixelRatio,
     nonFinite: () => (current ? nonFinite(current.scene) : 0),
     screenPoint,
+    arrowOnScreen,
   };
   Object.defineProperty(window, '__qgDebug', { value: Object.freeze(hook), configurable: true });
 }

@@ -3,11 +3,10 @@
  * drag handles can reach them. Only the canvas registers; everything else calls these functions.
  */
 import type { Camera, Scene, WebGLRenderer } from 'three';
-import { setCamera } from '../state/store';
+import { requestFraming } from '../state/store';
 
 interface SceneControls {
   enabled: boolean;
-  reset(): void;
 }
 
 interface View {
@@ -25,10 +24,9 @@ export function registerView(next: View | null): void {
   view = next;
 }
 
-/** Puts the camera back where it started. */
+/** "Reset view": back to the camera framed by the geometry (scene/FramedCamera.tsx). */
 export function resetView(): void {
-  view?.controls?.reset();
-  setCamera(null);
+  requestFraming();
   view?.invalidate();
 }
 

@@ -80,6 +80,11 @@ export interface AppState extends Choices {
   readonly thetaTrace: AngleRange;
   /** What the link asked for that could not be used. */
   readonly urlIssues: readonly UrlIssue[];
+  /**
+   * Counts the requests to frame the view anew (scene/FramedCamera.tsx): a state from a link or
+   * a lecture step, a preset, a reset, a chapter or frame chosen, "Reset view". Not a choice.
+   */
+  readonly reframe: number;
 }
 
 export const DEFAULT_TOGGLES: Toggles = {

@@ -27,6 +27,7 @@ export const useStore = create<AppState>()(() => ({
   phiTrace: startRange(DEFAULT_PHI),
   thetaTrace: startRange(DEFAULT_THETA),
   urlIssues: [],
+  reframe: 0,
 }));
 
 // The playhead (playhead.ts) follows every write. Subscribed first, so whatever else hears of a
@@ -78,13 +79,21 @@ function freshTraces(s: Pick<Choices, 'phi' | 'theta'>) {
  */
 export function applyChoices(choices: Choices, urlIssues: readonly UrlIssue[] = []): void {
   const playing = playableIn(choices.chapter, choices.playing);
-  set({ ...choices, playing, ...freshTraces(choices), urlIssues });
+  set({ ...choices, playing, ...freshTraces(choices), urlIssues, reframe: get().reframe + 1 });
 }
 
-/** Applies some choices over the current ones (a preset, the worked example). */
+/**
+ * Applies some choices over the current ones (a preset, the worked example). It is a new
+ * picture: the view is framed for it anew, as it is on a reset, and an orbit is let go.
+ */
 export function patchChoices(patch: Partial<Choices>): void {
   const next = { ...current(), ...patch };
-  changeParams({ ...patch, ...freshTraces(next) }, true);
+  changeParams({ ...patch, ...freshTraces(next), ...reframed() }, true);
+}
+
+/** Lets an orbit go and asks for the view to be framed anew by the geometry. */
+function reframed(): Pick<AppState, 'camera' | 'reframe'> {
+  return { camera: null, reframe: get().reframe + 1 };
 }
 
 /** Sets φ (any finite angle; it wraps into (−π, π]); the θ trace depends on q and restarts. */
@@ -162,15 +171,26 @@ export function setLang(lang: Lang): void {
  */
 export function setChapter(chapter: ChapterId): void {
   const playing = playableIn(chapter, get().playing);
-  if (playing === get().playing) set({ chapter });
-  else setFromNow({ chapter, playing });
+  // Another chapter is another picture: its view is framed for it, and an orbit is let go.
+  if (playing === get().playing) set({ chapter, ...reframed() });
+  else setFromNow({ chapter, playing, ...reframed() });
 }
 
+/** Shows another frame; the view is framed anew for it, and an orbit is let go. */
 export function setFrame(frame: FrameId): void {
-  changeParams({ frame });
+  if (frame === get().frame) return;
+  changeParams({ frame, ...reframed() });
 }
 
-/** Remembers where the camera is (written to the link); null for the starting view. */
+/** "Reset view": the camera framed by the geometry (a lock leaves the camera free). */
+export function requestFraming(): void {
+  set(reframed());
+}
+
+/**
+ * Remembers where the camera is, when a person has put it there (written to the link); null
+ * for the view framed by the geometry.
+ */
 export function setCamera(camera: Vec3 | null): void {
   if (camera && ![camera.x, camera.y, camera.z].every(Number.isFinite)) return;
   set({ camera });
@@ -197,5 +217,5 @@ export function dismissUrlIssues(): void {
 export function resetChoices(): void {
   const { lang, chapter } = get();
   const choices = { ...defaultChoices(lang), chapter };
-  changeParams({ ...choices, ...freshTraces(choices), urlIssues: [] });
+  changeParams({ ...choices, ...freshTraces(choices), urlIssues: [], ...reframed() });
 }

@@ -84,7 +84,8 @@ export function ArrowFrom(props: ArrowFromProps) {
         <sphereGeometry args={[0.03, 10, 8]} />
         <meshLambertMaterial color={color} />
       </mesh>
-      <group ref={tip}>
+      {/* Named, at its tip, for the e2e tests' debug hook (e2e/debug-hook.ts, arrowOnScreen). */}
+      <group ref={tip} name={labelAt === 'tip' ? `arrow ${label}` : undefined}>
         <SceneLabel color={color} text={label} />
       </group>
     </group>

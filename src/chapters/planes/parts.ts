@@ -1,4 +1,5 @@
 import type { ChapterParts } from '../manifest';
+import { planesFraming } from './framing';
 import { PlanesControls } from './PlanesControls';
 import { PlanesFigure } from './PlanesFigure';
 import { PlanesReadouts } from './PlanesReadouts';
@@ -9,6 +10,7 @@ import './planes.css';
 /** The planes chapter's figure, controls, readouts and text: loaded the first time it is shown. */
 export const parts: ChapterParts = {
   Scene: PlanesScene,
+  framing: planesFraming,
   Figure: PlanesFigure,
   Controls: PlanesControls,
   Readouts: PlanesReadouts,

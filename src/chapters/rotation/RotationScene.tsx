@@ -24,7 +24,7 @@ import {
 } from './traces';
 
 /** The chapter offers the world and q's frame; a p-frame chosen elsewhere shows as the world. */
-function rotationFrame(d: Derived, s: AppState): Quat {
+export function rotationFrame(d: Derived, s: AppState): Quat {
   return s.frame === 'q' ? d.qFrame.rotation : IDENTITY;
 }
 

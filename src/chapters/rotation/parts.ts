@@ -1,4 +1,5 @@
 import type { ChapterParts } from '../manifest';
+import { rotationFraming } from './framing';
 import { RotationControls } from './RotationControls';
 import { RotationReadouts } from './RotationReadouts';
 import { RotationScene } from './RotationScene';
@@ -8,6 +9,7 @@ import './rotation.css';
 /** The rotation chapter's figure, controls, readouts and text: loaded the first time it is shown. */
 export const parts: ChapterParts = {
   Scene: RotationScene,
+  framing: rotationFraming,
   Controls: RotationControls,
   Readouts: RotationReadouts,
   Text: RotationText,

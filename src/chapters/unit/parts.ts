@@ -1,4 +1,5 @@
 import type { ChapterParts } from '../manifest';
+import { unitFraming } from './framing';
 import { UnitControls } from './UnitControls';
 import { UnitFigure } from './UnitFigure';
 import { UnitReadouts } from './UnitReadouts';
@@ -9,6 +10,7 @@ import './unit.css';
 /** The unit chapter's figure, controls, readouts and text: loaded the first time it is shown. */
 export const parts: ChapterParts = {
   Scene: UnitScene,
+  framing: unitFraming,
   Figure: UnitFigure,
   Controls: UnitControls,
   Readouts: UnitReadouts,
