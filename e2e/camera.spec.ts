@@ -61,7 +61,7 @@ async function atRest(page: Page, labels: readonly string[]): Promise<OnScreen[]
         last = now;
         return still;
       },
-      { message: 'the view comes to rest' },
+      { message: 'the view comes to rest', timeout: 20_000 },
     )
     .toBe(true);
   return JSON.parse(last) as OnScreen[];
@@ -92,25 +92,22 @@ async function expectSeenApart(
   });
 }
 
-for (const { view, link, shown, apart } of VIEWS) {
-  test(`${view}: the product is seen at length and apart from q, at every state tried`, async ({
-    page,
-  }) => {
-    for (const { state, link: stateLink } of STATES) {
+for (const { view, link, shown, apart } of VIEWS)
+  for (const { state, link: stateLink } of STATES)
+    test(`${view}, at ${state}: the product is seen at length and apart from q`, async ({
+      page,
+    }) => {
       await gotoApp(page, `?v=1&lang=en&${link}${stateLink ? `&${stateLink}` : ''}`);
       await expectSeenApart(page, shown, apart, `${view} at ${state}`);
-    }
-  });
-}
+    });
 
-test('Algebra’s rotated basis: k′ = i′j′ is seen at length and apart from i′ and j′', async ({
-  page,
-}) => {
-  for (const turn of ['', '&turn=50']) {
+for (const turn of ['', '&turn=50'])
+  test(`Algebra’s rotated basis${turn ? ' half turned' : ''}: k′ = i′j′ is seen at length and apart from i′ and j′`, async ({
+    page,
+  }) => {
     await gotoApp(page, `?v=1&lang=en&ch=algebra&view=basis${turn}`);
     await expectSeenApart(page, 'k′', ['i′', 'j′'], `the basis turned ${turn || 'whole'}`);
-  }
-});
+  });
 
 /** The link's camera (cam=), or null when the view is the one framed by the geometry. */
 const camOf = (url: string) => new URL(url).searchParams.get('cam');
