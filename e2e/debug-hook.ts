@@ -17,6 +17,16 @@ export interface DebugHook {
    * coordinate axes): "axis z" (the z label), "line n" (the tip of n's line), "tip p" (p's arrow).
    */
   worldPoint(name: string): { x: number; y: number; z: number } | null;
+  /**
+   * The arrow from the origin labelled `label` ("qp", "k′"): its tip and the origin in page
+   * pixels, its length in scene units, and the pixels one unit across the line of sight spans.
+   */
+  arrowOnScreen(label: string): {
+    tip: { x: number; y: number };
+    origin: { x: number; y: number };
+    length: number;
+    pixelsPerUnit: number;
+  } | null;
 }
 
 declare global {

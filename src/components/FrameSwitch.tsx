@@ -6,7 +6,7 @@ const LABELS = { world: 'frame.world', q: 'frame.q', p: 'frame.p' } as const;
 
 /**
  * The frames the current chapter offers (its manifest's `frames`): the scene turns smoothly into
- * the chosen one, and the labelled axes are that frame's axes; the camera does not move.
+ * the chosen one, and the labelled axes are that frame's axes; the view is framed for it anew.
  */
 export function FrameSwitch() {
   const t = useT();

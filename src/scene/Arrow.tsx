@@ -74,6 +74,7 @@ export function Arrow({ pick, color, label, visible = true }: ArrowProps) {
         <sphereGeometry args={[0.035, 12, 8]} />
         <meshLambertMaterial color={shade} />
       </mesh>
+      {/* Named for the e2e tests' debug hook (e2e/debug-hook.ts: worldPoint, arrowOnScreen). */}
       <group ref={tip} name={`tip ${label}`}>
         <SceneLabel color={color} text={label} />
       </group>

@@ -72,6 +72,38 @@ function worldPoint(name: string): { x: number; y: number; z: number } | null {
   return { x: point.x, y: point.y, z: point.z };
 }
 
+const tipPoint = new Vector3();
+const originPoint = new Vector3();
+const right = new Vector3();
+
+/**
+ * How the arrow from the origin named `tip <label>` (scene/Arrow.tsx) is drawn: its tip and
+ * the origin in CSS pixels of the page, its length in scene units, and how many pixels a unit
+ * across the line of sight spans at the origin. Null if there is no such arrow.
+ */
+function arrowOnScreen(name: string) {
+  const object = current?.scene.getObjectByName(`tip ${name}`);
+  if (!current || !object) return null;
+  const { camera, gl } = current;
+  const box = gl.domElement.getBoundingClientRect();
+  const toPage = (p: Vector3) => {
+    p.project(camera);
+    return { x: box.left + ((p.x + 1) / 2) * box.width, y: box.top + ((1 - p.y) / 2) * box.height };
+  };
+  object.getWorldPosition(tipPoint);
+  const length = tipPoint.length();
+  const tip = toPage(tipPoint);
+  const origin = toPage(originPoint.set(0, 0, 0));
+  right.setFromMatrixColumn(camera.matrixWorld, 0).normalize();
+  const across = toPage(right);
+  return {
+    tip,
+    origin,
+    length,
+    pixelsPerUnit: Math.hypot(across.x - origin.x, across.y - origin.y),
+  };
+}
+
 /** Defines `window.__qgDebug` (once). */
 export function installDebugHook(): void {
   const hook = {
@@ -85,6 +117,7 @@ export function installDebugHook(): void {
     colours: () => (current ? colours(current.scene) : []),
     screenPoint,
     worldPoint,
+    arrowOnScreen,
   };
   Object.defineProperty(window, '__qgDebug', { value: Object.freeze(hook), configurable: true });
 }

@@ -28,6 +28,7 @@ export const useStore = create<AppState>()(() => ({
   phiTrace: startRange(DEFAULT_PHI),
   thetaTrace: startRange(DEFAULT_THETA),
   urlIssues: [],
+  reframe: 0,
 }));
 
 // The playhead (playhead.ts) follows every write. Subscribed first, so whatever else hears of a
@@ -79,13 +80,21 @@ function freshTraces(s: Pick<Choices, 'phi' | 'theta'>) {
  */
 export function applyChoices(choices: Choices, urlIssues: readonly UrlIssue[] = []): void {
   const playing = playableIn(choices.chapter, choices.playing);
-  set({ ...choices, playing, ...freshTraces(choices), urlIssues });
+  set({ ...choices, playing, ...freshTraces(choices), urlIssues, reframe: get().reframe + 1 });
 }
 
-/** Applies some choices over the current ones (a preset, the worked example). */
+/**
+ * Applies some choices over the current ones (a preset, the worked example). It is a new
+ * picture: the view is framed for it anew, as it is on a reset, and an orbit is let go.
+ */
 export function patchChoices(patch: Partial<Choices>): void {
   const next = { ...current(), ...patch };
-  changeParams({ ...patch, ...freshTraces(next) }, true);
+  changeParams({ ...patch, ...freshTraces(next), ...reframed() }, true);
+}
+
+/** Lets an orbit go and asks for the view to be framed anew by the geometry. */
+function reframed(): Pick<AppState, 'camera' | 'reframe'> {
+  return { camera: null, reframe: get().reframe + 1 };
 }
 
 /** Sets φ (any finite angle; it wraps into (−π, π]); the θ trace depends on q and restarts. */
@@ -168,17 +177,28 @@ export function setPalette(palette: PaletteId): void {
  */
 export function setChapter(chapter: ChapterId): void {
   const playing = playableIn(chapter, get().playing);
-  // Every chapter opens in its own frame (the world, or the q-frame of the 2+2 planes).
+  // Every chapter opens in its own frame (the world, or the q-frame of the 2+2 planes), and
+  // another chapter is another picture: its view is framed for it, and an orbit is let go.
   const frame = openingFrame(chapter);
-  if (playing === get().playing) set({ chapter, frame });
-  else setFromNow({ chapter, playing, frame });
+  if (playing === get().playing) set({ chapter, frame, ...reframed() });
+  else setFromNow({ chapter, playing, frame, ...reframed() });
 }
 
+/** Shows another frame; the view is framed anew for it, and an orbit is let go. */
 export function setFrame(frame: FrameId): void {
-  changeParams({ frame });
+  if (frame === get().frame) return;
+  changeParams({ frame, ...reframed() });
 }
 
-/** Remembers where the camera is (written to the link); null for the starting view. */
+/** "Reset view": the camera framed by the geometry (a lock leaves the camera free). */
+export function requestFraming(): void {
+  set(reframed());
+}
+
+/**
+ * Remembers where the camera is, when a person has put it there (written to the link); null
+ * for the view framed by the geometry.
+ */
 export function setCamera(camera: Vec3 | null): void {
   if (camera && ![camera.x, camera.y, camera.z].every(Number.isFinite)) return;
   set({ camera });
@@ -205,5 +225,5 @@ export function dismissUrlIssues(): void {
 export function resetChoices(): void {
   const { lang, palette, chapter } = get();
   const choices = { ...defaultChoices(lang, chapter), palette };
-  changeParams({ ...choices, ...freshTraces(choices), urlIssues: [] });
+  changeParams({ ...choices, ...freshTraces(choices), urlIssues: [], ...reframed() });
 }

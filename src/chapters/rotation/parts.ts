@@ -1,4 +1,5 @@
 import type { ChapterParts } from '../manifest';
+import { rotationFraming } from './framing';
 import { RotationControls } from './RotationControls';
 import { RotationReadouts } from './RotationReadouts';
 import { RotationScene } from './RotationScene';
@@ -10,6 +11,7 @@ import './rotation.css';
 export const parts: ChapterParts = {
   Scene: RotationScene,
   Figure: StepsFigure,
+  framing: rotationFraming,
   Controls: RotationControls,
   Readouts: RotationReadouts,
   Text: RotationText,
