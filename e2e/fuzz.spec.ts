@@ -47,8 +47,9 @@ test('hostile links never break the page or put a non-finite number on screen or
     await gotoApp(page, `?v=1&${query}`);
     if (await expectHealthy(page)) scenesChecked++;
   }
-  // Every link but the one to complex numbers, a 2D chapter, opens a chapter with a 3D scene.
-  expect(scenesChecked).toBe(HOSTILE.length - 1);
+  // Every link opens a chapter with a 3D scene but three: the one to complex numbers, a 2D
+  // chapter, and the two that name no chapter (or none that exists), which open the welcome page.
+  expect(scenesChecked).toBe(HOSTILE.length - 3);
 });
 
 test('150 random key presses and clicks leave no error, no NaN, and a canvas that still draws', async ({

@@ -43,8 +43,9 @@ test('Space plays and pauses, and ? opens the list of shortcuts', async ({ page 
     'false',
   );
   await page.locator('body').press('?');
-  const dialog = page.getByRole('dialog', { name: 'Keyboard shortcuts' });
+  const dialog = page.getByRole('dialog', { name: 'How to use the page' });
   await expect(dialog).toBeVisible();
+  await expect(dialog.getByRole('heading', { name: 'Keyboard shortcuts' })).toBeVisible();
   await page.keyboard.press('Escape');
   await expect(dialog).toBeHidden();
 });

@@ -145,7 +145,7 @@ test('speed=360 shows its slider at 360, and one ArrowLeft gives 359', async ({ 
 test('with the shortcut list open, ] and r do nothing', async ({ page }) => {
   await gotoApp(page, LEFT);
   await page.locator('body').press('?');
-  const dialog = page.getByRole('dialog', { name: 'Keyboard shortcuts' });
+  const dialog = page.getByRole('dialog', { name: 'How to use the page' });
   await expect(dialog).toBeVisible();
   await page.keyboard.press(']');
   await page.keyboard.press('r');

@@ -16,6 +16,7 @@ import { StatusNotice } from './components/StatusNotice';
 import { UrlNotice } from './components/UrlNotice';
 import { useShortcuts } from './components/useShortcuts';
 import { useT } from './components/useT';
+import { Welcome } from './components/Welcome';
 import { webglAvailable } from './scene/webglSupport';
 import type { ChapterId } from './state/chapters';
 import { usePresenter } from './state/presenter';
@@ -103,6 +104,11 @@ export function App() {
   const embedControls = useStore((s) => s.embedControls);
   const locked = useStore((s) => s.locked);
   const presenting = usePresenter((s) => s.active);
+  // The welcome page stands in for the chapter's page, which (with the 3D canvas) is first
+  // drawn when a chapter is opened, and is then kept, hidden, while the welcome is shown.
+  const welcome = useStore((s) => s.welcome && !s.embed);
+  const [chapterOpened, setChapterOpened] = useState(!welcome);
+  if (!welcome && !chapterOpened) setChapterOpened(true);
   const [sheetOpen, setSheetOpen] = useState(false);
   const help = useRef<HTMLDialogElement>(null);
   const openHelp = useCallback(() => help.current?.showModal(), []);
@@ -118,7 +124,7 @@ export function App() {
   );
 
   // The browser's tab and history say the chapter and the app, in the reader's language.
-  const pageTitle = `${t(registry.title(chapterId))} — ${t('app.title')}`;
+  const pageTitle = `${t(welcome ? 'welcome.name' : registry.title(chapterId))} — ${t('app.title')}`;
   useEffect(() => {
     document.title = pageTitle;
   }, [pageTitle]);
@@ -159,7 +165,7 @@ export function App() {
             <ShareMenu />
             <button type="button" className="help-button" onClick={openHelp} aria-keyshortcuts="?">
               <span aria-hidden="true">?</span>
-              <span className="visually-hidden">{t('keys.title')}</span>
+              <span className="visually-hidden">{t('help.title')}</span>
             </button>
             <LanguageSwitch />
           </div>
@@ -170,7 +176,12 @@ export function App() {
       <UrlNotice />
       <StatusNotice />
       <PresenterBar />
-      <main className={showPanel ? 'chapter' : 'chapter figure-only'} data-chapter={chapterId}>
+      {welcome && <Welcome chapters={registry.list} preload={preload} />}
+      <main
+        className={showPanel ? 'chapter' : 'chapter figure-only'}
+        data-chapter={chapterId}
+        hidden={welcome}
+      >
         <section
           className={chapter?.Figure && Scene ? 'figure split' : 'figure'}
           aria-labelledby="chapter-title"
@@ -180,7 +191,7 @@ export function App() {
                 that fails to start all the same throws, and this boundary keeps the page. */}
             {!webgl && noWebgl}
             <ErrorBoundary fallback={() => noWebgl}>
-              {webgl && (
+              {webgl && chapterOpened && (
                 <Suspense fallback={<p className="hint scene-loading">{t('app.loading')}</p>}>
                   <SceneCanvas
                     label={chapter ? t(chapter.sceneAlt) : t('app.loading')}

@@ -7,8 +7,8 @@ import { SHARED_PARAMS } from '../state/url';
 import type { Chapter, ChapterManifest } from './manifest';
 
 export interface RegistryOptions<Id extends string> {
-  /** The chapter a bare link opens. */
-  readonly start: Id;
+  /** The chapter a link without `ch=` opens (after the welcome page): the first, unless named. */
+  readonly start?: Id;
   /** The chapter whose 2D figure is shown, without WebGL, for chapters that have none. */
   readonly planesFigure?: Id;
 }
@@ -51,7 +51,7 @@ const metaKey = (id: string, part: 'title' | 'short' | 'cite') =>
  */
 export function buildRegistry<const M extends readonly ChapterManifest[]>(
   manifests: M,
-  options: RegistryOptions<M[number]['id']>,
+  options: RegistryOptions<M[number]['id']> = {},
 ): Registry {
   const byId = new Map<string, ChapterManifest>();
   for (const manifest of manifests) {
@@ -76,9 +76,11 @@ export function buildRegistry<const M extends readonly ChapterManifest[]>(
   const ids = manifests.map((m) => m.id as ChapterId);
   const ends = manifests.filter((m) => m.endsPath);
   if (ends.length > 1) throw new Error('Only one chapter can end the reading path.');
+  const start = (options.start ?? ids[0]) as ChapterId | undefined;
+  if (start === undefined || !byId.has(start)) throw new Error('The start chapter is not listed.');
   installChapters(
     ids,
-    options.start as ChapterId,
+    start,
     manifests.flatMap((m) => (m.state ? [m.state] : [])),
     Object.fromEntries(manifests.flatMap((m) => (m.plays ? [[m.id, m.plays]] : []))),
   );

@@ -39,7 +39,8 @@ declare module '../state/chapters' {
 }
 
 /**
- * The page's chapters. A bare link opens on left multiplication. The 2+2 planes lend their
- * figure to chapters that have none of their own when WebGL cannot start.
+ * The page's chapters. A bare link opens the welcome page, which leads to the first of them,
+ * complex numbers. The 2+2 planes lend their figure to chapters that have none of their own
+ * when WebGL cannot start.
  */
-export const registry = buildRegistry(CHAPTERS, { start: 'left', planesFigure: 'planes' });
+export const registry = buildRegistry(CHAPTERS, { planesFigure: 'planes' });

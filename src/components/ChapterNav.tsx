@@ -20,7 +20,8 @@ interface ChapterNavProps {
 /** The chapters in the article's order. */
 export function ChapterNav({ chapters, preload }: ChapterNavProps) {
   const t = useT();
-  const current = useStore((s) => s.chapter);
+  // On the welcome page no chapter is the current one.
+  const current = useStore((s) => (s.welcome ? null : s.chapter));
   return (
     <nav aria-label={t('app.chapters')} className="chapter-nav">
       <ol>

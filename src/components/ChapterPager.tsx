@@ -1,17 +1,15 @@
 import { type ReactNode, useEffect } from 'react';
 import type { MessageKey } from '../i18n';
 import type { ChapterId } from '../state/chapters';
-import { setChapter } from '../state/store';
+import { arrivedAt, openChapter, openWelcome } from './arrival';
 import type { ChapterLink } from './ChapterNav';
 import { useT } from './useT';
 import './ChapterPager.css';
 
-/** The chapter a pager button was pressed for, until that chapter has been drawn. */
-let arriving: ChapterId | null = null;
-
 /**
  * "Previous" and "Next" at the end of a chapter's text, in the article's order, so that a reader
- * goes from complex numbers to q p q⁻¹ and on without hunting in the navigation. After the step
+ * goes from complex numbers to q p q⁻¹ and on without hunting in the navigation; before the
+ * first chapter, "Previous" leads back to the welcome page. After the step
  * the panel is back at its top and the new chapter's title has the focus, so a keyboard or
  * screen-reader user starts reading there.
  */
@@ -35,30 +33,32 @@ export function ChapterPager({
   preload,
 }: ChapterPagerProps) {
   const t = useT();
-  // Runs when the chapter this pager belongs to is drawn, title and all.
+  // Runs whenever this pager is drawn, title and all: after a step to its chapter, and when the
+  // chapter is shown again (the welcome's Start leads to a chapter already drawn but hidden).
   useEffect(() => {
-    if (arriving !== chapter) return;
-    arriving = null;
+    if (!arrivedAt(chapter)) return;
     const title = document.getElementById('chapter-title');
     title?.closest('.panel')?.scrollTo({ top: 0 });
     title?.focus({ preventScroll: true });
-  }, [chapter]);
-  const go = (id: ChapterId) => {
-    arriving = id;
-    setChapter(id);
-  };
+  });
   return (
     <>
-      {recap && <ArticleRecap onGo={go} titleOf={titleOf} />}
+      {recap && <ArticleRecap onGo={openChapter} titleOf={titleOf} />}
       <nav className="chapter-pager" aria-label={t('app.pager')}>
         {previous && (
-          <PagerButton way="previous" to={previous.id} onGo={go} preload={preload}>
+          <PagerButton way="previous" to={previous.id} onGo={openChapter} preload={preload}>
             <span className="pager-direction">{t('app.previousChapter')}</span>
             <span className="pager-title">← {t(previous.title)}</span>
           </PagerButton>
         )}
+        {!previous && (
+          <button type="button" className="pager-previous" onClick={openWelcome}>
+            <span className="pager-direction">{t('welcome.backDirection')}</span>
+            <span className="pager-title">← {t('welcome.name')}</span>
+          </button>
+        )}
         {next && (
-          <PagerButton way="next" to={next.id} onGo={go} preload={preload}>
+          <PagerButton way="next" to={next.id} onGo={openChapter} preload={preload}>
             <span className="pager-direction">{t('app.nextChapter')}</span>
             <span className="pager-title">{t(next.title)} →</span>
           </PagerButton>

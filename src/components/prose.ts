@@ -79,7 +79,8 @@ export function proseWords(text: string): string {
 
 /**
  * A readable stand-in for short TeX until KaTeX has loaded: `\vec p` becomes p with an arrow
- * above (U+20D7), `\perp` becomes ⊥, braces and `_` go. Only for the few macros prose uses.
+ * above (U+20D7), `\perp` becomes ⊥, `\cos` cos, `^{-1}` ⁻¹, braces and `_` go. Only for the few
+ * macros prose uses.
  */
 export function texFallback(tex: string): string {
   return tex
@@ -90,6 +91,10 @@ export function texFallback(tex: string): string {
     .replace(/\\times\s*/g, '×')
     .replace(/\\theta/g, 'θ')
     .replace(/\\varphi|\\phi/g, 'φ')
+    .replace(/\\(cos|sin)\s*/g, '$1 ')
+    .replace(/\\mapsto\s*/g, '↦ ')
+    .replace(/\^\{-1\}/g, '⁻¹')
+    .replace(/\^2/g, '²')
     .replace(/\\,/g, ' ')
     .replace(/[_{}]/g, '');
 }

@@ -92,8 +92,10 @@ export function useShortcuts(openHelp: () => void, mainAngle: 'phi' | 'theta'): 
           case ']':
           case '[': {
             if (s.embed) return false;
-            const i = chapterIds().indexOf(s.chapter) + (event.key === ']' ? 1 : -1);
             const ids = chapterIds();
+            // From the welcome page, ] opens the first chapter and [ the last.
+            const from = s.welcome ? (event.key === ']' ? -1 : ids.length) : ids.indexOf(s.chapter);
+            const i = from + (event.key === ']' ? 1 : -1);
             const next = ids[(i + ids.length) % ids.length];
             if (next) setChapter(next);
             return true;

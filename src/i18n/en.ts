@@ -92,6 +92,46 @@ export const commonEn = {
   'app.dismiss': 'Dismiss',
   // Parts of the page loaded later (KaTeX, the 3D scene, a chapter) that failed and are retried
   'app.retrying': 'Part of the page could not be loaded; retrying.',
+  // The welcome page, which a link without ch= opens before the first chapter.
+  'welcome.name': 'Welcome page',
+  'welcome.title': 'Quaternion multiplication, made visible',
+  'welcome.source':
+    'This explorer follows the article {article} (“A geometric understanding of quaternions”, in Russian) by vivkvv, who also wrote its companion program {program}. Change the angles and the axes and watch the product move along cylinders, planes and arcs on a sphere.',
+  'welcome.articleTitle': '“Геометрическое понимание кватернионов”',
+  'welcome.start': 'Start with {chapter}',
+  'welcome.whatTitle': 'What a quaternion is',
+  'welcome.what': 'Four numbers, written with the scalar part first:',
+  'welcome.whatParts':
+    'where $i^2 = j^2 = k^2 = ijk = -1$. The number $q_0$ is the scalar part, and $(q_1, q_2, q_3)$ is the vector part, drawn as an arrow from the origin.',
+  'welcome.unit': 'A unit quaternion ($|q| = 1$) is an angle φ and an axis n, a unit vector:',
+  'welcome.unitAngle':
+    'φ is the quaternion’s own angle. The rotation $p \\mapsto q\\,p\\,q^{-1}$ turns a vector $p$ about $n$ by twice that angle, 2φ.',
+  'welcome.seeTitle': 'What you see',
+  'welcome.seeQ':
+    'Green arrow: q, the quaternion that acts. Its axis n is the thin line of the same colour.',
+  'welcome.seeP': 'Blue arrow: p, the quaternion it acts on, with its axis m.',
+  'welcome.seeProduct': 'Red arrow: the product, such as qp or q p q⁻¹.',
+  'welcome.seeTrace':
+    'Light grey line: the trace, the path the product’s tip has drawn so far. Translucent cylinders and circles are the surfaces that path stays on.',
+  'welcome.seeHandle':
+    'Knob at the tip of an axis: drag it to turn that axis. In a 3D view, drag anywhere else to turn the view.',
+  'welcome.seeLabels':
+    'Every object is also labelled, so colour is never the only cue. The scalar part of each quaternion is in the numbers beside the figure.',
+  'welcome.chapters': 'The chapters, in the article’s order',
+  'welcome.chaptersNote': 'Each chapter ends with “Next chapter”, so you can read them in turn.',
+  'welcome.help': 'The ? button at the top, or the ? key, shows how to use the page and its keys.',
+  'welcome.backDirection': 'Before the chapters',
+  // The ? overlay: how to use the page, beside its keys.
+  'help.title': 'How to use the page',
+  'help.orbit':
+    'Drag the figure to turn the view; the wheel or a pinch zooms. “Reset view” (V) brings the first view back.',
+  'help.handle': 'Drag the knob at the tip of an axis to turn that axis.',
+  'help.controls':
+    'Sliders set the angles and the axes. The box beside each takes a typed value: degrees, or an axis as x y z. Enter applies it.',
+  'help.play': '“Play φ” turns the angle by itself, at the speed set in the controls.',
+  'help.share':
+    '“Share” copies a link to exactly this view, or the HTML that embeds the figure in a slide or a page.',
+  'help.language': 'English and Russian: the switch in the header, or L.',
 
   'url.unknownVersion': 'unknown version of the link format',
   'url.unknownChapter': 'no such chapter',

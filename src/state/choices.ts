@@ -43,7 +43,13 @@ export interface UrlIssue {
 }
 
 export interface Choices {
+  /** The chapter shown, or the one the welcome leads to (the first) while it is shown. */
   readonly chapter: ChapterId;
+  /**
+   * The welcome page is shown before the chapters: the page's own link names no chapter. Never
+   * in an embed. A chapter's link (`ch=`) leaves it.
+   */
+  readonly welcome: boolean;
   readonly lang: Lang;
   /** q = cos φ + n sin φ; n is kept as a unit vector. */
   readonly n: Vec3;
@@ -98,6 +104,7 @@ export const DEFAULT_TOGGLES: Toggles = {
 export function defaultChoices(lang: Lang): Choices {
   return {
     chapter: startChapter(),
+    welcome: false,
     lang,
     n: DEFAULT_N,
     phi: DEFAULT_PHI,

@@ -25,9 +25,19 @@ interface PresenterState {
 
 export const usePresenter = create<PresenterState>()(() => ({ active: false, index: -1 }));
 
-/** The link of one state, without what belongs to the whole lecture (sequence, embedding). */
+/**
+ * The link of one state, without what belongs to the whole lecture (sequence, embedding). It
+ * names its chapter, also when taken on the welcome page (the chapter the welcome leads to).
+ */
 export function stateLink(c: Choices): string {
-  return serializeUrl({ ...c, sequence: [], embed: false, embedControls: true, locked: false });
+  return serializeUrl({
+    ...c,
+    welcome: false,
+    sequence: [],
+    embed: false,
+    embedControls: true,
+    locked: false,
+  });
 }
 
 /** Adds the current state to the end of the sequence, unless it holds MAX_LECTURE_STATES already. */

@@ -6,7 +6,7 @@
 import { create } from 'zustand';
 import type { Lang } from '../i18n';
 import { extendRange, startRange, type Vec3, wrapAngle } from '../quaternion';
-import { type ChapterId, playableIn } from './chapters';
+import { type ChapterId, playableIn, startChapter } from './chapters';
 import {
   type AngleId,
   type AppState,
@@ -162,8 +162,17 @@ export function setLang(lang: Lang): void {
  */
 export function setChapter(chapter: ChapterId): void {
   const playing = playableIn(chapter, get().playing);
-  if (playing === get().playing) set({ chapter });
-  else setFromNow({ chapter, playing });
+  if (playing === get().playing) set({ chapter, welcome: false });
+  else setFromNow({ chapter, welcome: false, playing });
+}
+
+/**
+ * Shows the welcome page before the chapters (from the first chapter's "Previous"). The
+ * chapter becomes the first, where the welcome's Start leads; nothing there plays.
+ */
+export function showWelcome(): void {
+  const chapter = startChapter();
+  setFromNow({ chapter, welcome: true, playing: playableIn(chapter, get().playing) });
 }
 
 export function setFrame(frame: FrameId): void {
@@ -193,9 +202,9 @@ export function dismissUrlIssues(): void {
   set({ urlIssues: [] });
 }
 
-/** Back to the default choices, keeping the language and the chapter. */
+/** Back to the default choices, keeping the language and the chapter (or the welcome). */
 export function resetChoices(): void {
-  const { lang, chapter } = get();
-  const choices = { ...defaultChoices(lang), chapter };
+  const { lang, chapter, welcome } = get();
+  const choices = { ...defaultChoices(lang), chapter, welcome };
   changeParams({ ...choices, ...freshTraces(choices), urlIssues: [] });
 }

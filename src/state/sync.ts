@@ -1,7 +1,7 @@
 /**
  * Keeps the store and the address bar in step: reads the link at start, and again when Back or
- * Forward shows another history entry; writes the state back with history.replaceState (never
- * pushState, so the history is not flooded): a change at once, then at most four times a second
+ * Forward shows another history entry; writes the state back with history.replaceState (pushState
+ * only on leaving the welcome page, so the history is not flooded): a change at once, then at most four times a second
  * while changes follow each other, and at once when the page is left or hidden, when its
  * fragment changes, and before the link is shared. A playing
  * angle does not write the store (playhead.ts), so the link holds where it was when playback
@@ -18,7 +18,7 @@ import {
   defaultChoices,
   useStore,
 } from './store';
-import { parseUrl, serializeUrl } from './url';
+import { opensWelcome, parseUrl, serializeUrl } from './url';
 
 const LANG_KEY = 'quaternion-geometry.lang';
 const WRITE_DELAY_MS = 250;
@@ -65,7 +65,8 @@ function rememberLang(lang: Lang): void {
 function applyLink(): void {
   const parsed = parseUrl(window.location.search, DEFAULT_TOGGLES);
   const lang = parsed.lang ?? rememberedLang() ?? browserLang(navigator.languages);
-  const choices = { ...defaultChoices(lang), ...parsed.values, lang };
+  const welcome = opensWelcome(parsed.values);
+  const choices = { ...defaultChoices(lang), ...parsed.values, lang, welcome };
   // Autoplay from a link waits for a person to press play when they asked for less motion.
   const calm =
     typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
@@ -85,13 +86,18 @@ export function startUrlSync(): () => void {
   let timer: ReturnType<typeof setTimeout> | undefined;
   let waiting = false;
   let written = '';
+  // Leaving the welcome page is the one step that gets a history entry of its own, so that Back
+  // returns to the welcome; it is written with the next write.
+  let leftWelcome = false;
   const write = () => {
     waiting = false;
     const query = serializeUrl(choicesOf(useStore.getState()));
     if (query === written) return;
     written = query;
     const url = `${window.location.pathname}?${query}${window.location.hash}`;
-    window.history.replaceState(window.history.state, '', url);
+    if (leftWelcome) window.history.pushState(null, '', url);
+    else window.history.replaceState(window.history.state, '', url);
+    leftWelcome = false;
   };
   const changed = () => {
     if (timer !== undefined) {
@@ -106,7 +112,9 @@ export function startUrlSync(): () => void {
   };
   write();
   writeNow = write;
+  let restoring = false;
   const unsubscribe = useStore.subscribe((state, previous) => {
+    if (previous.welcome && !state.welcome && !restoring) leftWelcome = true;
     if (state.lang !== previous.lang) {
       rememberLang(state.lang);
       document.documentElement.lang = state.lang;
@@ -115,7 +123,10 @@ export function startUrlSync(): () => void {
   });
   // Back and Forward: the entry's link is read as on load and written back to the same entry.
   const restore = () => {
+    restoring = true;
+    leftWelcome = false;
     applyLink();
+    restoring = false;
     write();
   };
   const onHidden = () => {

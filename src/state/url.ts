@@ -244,11 +244,21 @@ export function parseUrl(search: string, baseShow: Choices['show']): ParsedUrl {
   return result.lang ? { values: result, issues, lang: result.lang } : { values: result, issues };
 }
 
+/**
+ * Whether the page's own link (on load, or Back and Forward) opens on the welcome page: it names
+ * no chapter, or none that exists, and is not an embed, which opens the first chapter. States
+ * read from elsewhere (a lecture's step, the host's setState) never open it.
+ */
+export function opensWelcome(values: Partial<Choices>): boolean {
+  return values.chapter === undefined && values.embed !== true;
+}
+
 /** Writes the choices as a query string (without "?"). Values equal to a neutral default are left out. */
 export function serializeUrl(c: Choices): string {
   const params = new URLSearchParams();
   params.set('v', URL_VERSION);
-  params.set('ch', c.chapter);
+  // The welcome's link names no chapter: that is what opens it (opensWelcome).
+  if (!c.welcome || c.embed) params.set('ch', c.chapter);
   params.set('lang', c.lang);
   params.set('phi', formatAngle(c.phi, 4));
   params.set('n', formatAxis(c.n));

@@ -50,6 +50,13 @@ describe('texFallback', () => {
     expect(texFallback('|\\vec q_{\\perp m}|')).toBe('|q\u20d7⊥m|');
     expect(texFallback('\\overrightarrow{qp}')).toBe('qp\u20d7');
   });
+
+  it('writes the welcome page’s formulas without a backslash, caret or brace', () => {
+    expect(texFallback('q = \\cos\\varphi + n \\sin\\varphi')).toBe('q = cos φ + n sin φ');
+    expect(texFallback('q = q_0 + i\\,q_1')).toBe('q = q0 + i q1');
+    expect(texFallback('i^2 = -1')).toBe('i² = -1');
+    expect(texFallback('p \\mapsto q\\,p\\,q^{-1}')).toBe('p ↦ q p q⁻¹');
+  });
 });
 
 describe('a glossary term whose label ends in a bracket', () => {

@@ -14,7 +14,8 @@ let clock = 0;
 beforeEach(() => {
   clock = 1000;
   vi.spyOn(performance, 'now').mockImplementation(() => clock);
-  applyChoices({ ...defaultChoices('en'), phi: 0, theta: 0, speed: 1 });
+  // In a chapter that plays both angles (the first chapter, the default, plays none).
+  applyChoices({ ...defaultChoices('en'), chapter: 'left', phi: 0, theta: 0, speed: 1 });
 });
 afterEach(() => vi.restoreAllMocks());
 

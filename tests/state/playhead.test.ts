@@ -20,9 +20,12 @@ import {
   useStore,
 } from '../../src/state/store';
 
-/** Starts from φ, θ at speed 1 rad/s with the given angles playing. */
+/**
+ * Starts from φ, θ at speed 1 rad/s with the given angles playing, in a chapter that plays both
+ * (the first chapter, the default, plays none).
+ */
 function start(playing: AppState['playing'], phi = 0.5, theta = -0.5): void {
-  applyChoices({ ...defaultChoices('en'), phi, theta, speed: 1, playing });
+  applyChoices({ ...defaultChoices('en'), chapter: 'left', phi, theta, speed: 1, playing });
 }
 
 const live = () => withPlayhead(useStore.getState());

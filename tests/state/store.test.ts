@@ -55,8 +55,10 @@ describe('the store', () => {
   });
 
   it('advances only the playing angles, by speed × time', () => {
+    // In a chapter that plays both angles (the first chapter, the default, plays none).
     applyChoices({
       ...defaultChoices('en'),
+      chapter: 'left',
       phi: 0,
       theta: 0,
       speed: 1,

@@ -1,5 +1,6 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { degToRad } from '../../src/quaternion';
+import { chapterIds } from '../../src/state/chapters';
 import { advancePlayhead } from '../../src/state/playhead';
 import {
   applyChoices,
@@ -43,13 +44,15 @@ function stubBrowser(options: BrowserOptions = {}) {
         getItem: (key: string) => stored.get(key) ?? null,
         setItem: (key: string, value: string) => void stored.set(key, value),
       };
+  // Both show the new address, as a browser's do.
+  const showAddress = (_state: unknown, _title: string, url: string) => {
+    const next = new URL(url, 'https://example.test');
+    Object.assign(location, { pathname: next.pathname, search: next.search, hash: next.hash });
+  };
   const history = {
     state: { fromPage: true },
-    pushState: vi.fn(),
-    replaceState: vi.fn((_state: unknown, _title: string, url: string) => {
-      const next = new URL(url, 'https://example.test');
-      Object.assign(location, { pathname: next.pathname, search: next.search, hash: next.hash });
-    }),
+    pushState: vi.fn(showAddress),
+    replaceState: vi.fn(showAddress),
   };
   const html = { lang: '' };
   const win = Object.assign(new EventTarget(), { location, history, localStorage });
@@ -111,6 +114,57 @@ describe('startUrlSync', () => {
     const issues = useStore.getState().urlIssues.map((issue) => issue.param);
     expect(issues.sort()).toEqual(['ch', 'phi']);
     expect(useStore.getState().chapter).toBe(defaultChoices('en').chapter);
+  });
+
+  it('opens a bare link on the welcome before the first chapter, and a link with ch= on it', () => {
+    const bare = stubBrowser({ search: '' });
+    stop = startUrlSync();
+    expect(useStore.getState().welcome).toBe(true);
+    expect(useStore.getState().chapter).toBe(chapterIds()[0]);
+    expect(chapterIds()[0]).toBe('complex');
+    // The link the page writes for the welcome names no chapter, so a reload shows it again.
+    expect(paramsOf(bare.location).has('ch')).toBe(false);
+    expect(paramsOf(bare.location).get('v')).toBe('1');
+    stop();
+
+    stubBrowser({ search: '?v=1&lang=en' });
+    stop = startUrlSync();
+    expect(useStore.getState().welcome).toBe(true);
+    stop();
+
+    stubBrowser({ search: '?v=1&ch=left' });
+    stop = startUrlSync();
+    expect(useStore.getState().welcome).toBe(false);
+    expect(useStore.getState().chapter).toBe('left');
+  });
+
+  it('opens an embed without ch= on the first chapter, never on the welcome', () => {
+    const { location } = stubBrowser({ search: '?v=1&embed=1' });
+    stop = startUrlSync();
+    expect(useStore.getState().welcome).toBe(false);
+    expect(useStore.getState().chapter).toBe('complex');
+    expect(paramsOf(location).get('ch')).toBe('complex');
+  });
+
+  it('adds one history entry on leaving the welcome, so that Back returns to it', () => {
+    const { location, history, traverseTo } = stubBrowser({ search: '?v=1&lang=en' });
+    stop = startUrlSync();
+    const welcomeLink = location.search;
+    setChapter('complex');
+    vi.advanceTimersByTime(10_000);
+    expect(history.pushState).toHaveBeenCalledTimes(1);
+    expect(paramsOf(location).get('ch')).toBe('complex');
+    setChapter('algebra');
+    vi.advanceTimersByTime(10_000);
+    expect(history.pushState).toHaveBeenCalledTimes(1);
+
+    traverseTo(welcomeLink);
+    expect(useStore.getState().welcome).toBe(true);
+    // Forward again shows the chapter, and writes no new entry.
+    traverseTo('?v=1&ch=complex&lang=en');
+    vi.advanceTimersByTime(10_000);
+    expect(useStore.getState().welcome).toBe(false);
+    expect(history.pushState).toHaveBeenCalledTimes(1);
   });
 
   it('writes a change back with replaceState once its timers have run, never with pushState', () => {

@@ -5,7 +5,7 @@ import { complexState } from '../../src/chapters/complex/state';
 import { translate } from '../../src/i18n';
 import { degToRad, normalizeVec3, vec3 } from '../../src/quaternion';
 import { type Choices, DEFAULT_TOGGLES, defaultChoices } from '../../src/state/store';
-import { parseUrl, serializeUrl } from '../../src/state/url';
+import { opensWelcome, parseUrl, serializeUrl } from '../../src/state/url';
 
 const base = defaultChoices('en');
 const complexDefaults = complexState.defaults;
@@ -212,7 +212,31 @@ describe('serializeUrl', () => {
 
   it('writes a versioned, readable link', () => {
     const text = serializeUrl({ ...base, phi: degToRad(70), n: vec3(0, 0, 1) });
-    expect(text).toMatch(/^v=1&ch=left&lang=en&phi=70&n=0,0,1&/);
+    expect(text).toMatch(/^v=1&ch=complex&lang=en&phi=70&n=0,0,1&/);
+  });
+
+  it('names no chapter for the welcome page, except in an embed, which shows the chapter', () => {
+    const welcome: Choices = { ...base, welcome: true };
+    const text = serializeUrl(welcome);
+    expect(text).toMatch(/^v=1&lang=en&phi=40&/);
+    const read = parseUrl(text, DEFAULT_TOGGLES);
+    expect(read.issues).toEqual([]);
+    expect(opensWelcome(read.values)).toBe(true);
+    expect(serializeUrl({ ...welcome, embed: true })).toMatch(/^v=1&ch=complex&/);
+  });
+});
+
+describe('opensWelcome', () => {
+  it('is true for the page’s own link when it names no chapter, and never for an embed', () => {
+    const opens = (query: string) => opensWelcome(parseUrl(query, DEFAULT_TOGGLES).values);
+    expect(opens('')).toBe(true);
+    expect(opens('v=1&lang=ru&phi=30')).toBe(true);
+    // A chapter that does not exist is named in a notice, and the welcome is shown.
+    expect(opens('v=1&ch=nope')).toBe(true);
+    expect(opens('v=1&ch=left')).toBe(false);
+    expect(opens('v=1&ch=complex')).toBe(false);
+    expect(opens('v=1&embed=1')).toBe(false);
+    expect(opens('v=1&embed=1&controls=0&seq=phi%3D10')).toBe(false);
   });
 });
 
