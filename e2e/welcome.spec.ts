@@ -39,7 +39,12 @@ for (const lang of LANGS) {
     // What a quaternion is, w-first, typeset; the article, its author and a plain link.
     await expect(welcome.getByRole('heading', { name: words['welcome.whatTitle'] })).toBeVisible();
     await expectFormulasTypeset(welcome);
-    await expect(welcome.getByRole('math').first()).toContainText('q=q0+iq1+jq2+kq3');
+    // Its MathML reads q, q0, q1, q2, q3 in that order (KaTeX's thin spaces taken out).
+    const spoken = await welcome
+      .getByRole('math')
+      .first()
+      .evaluate((el) => (el.textContent ?? '').replace(/\s/g, ''));
+    expect(spoken).toContain('q=q0+iq1+jq2+kq3');
     await expect(welcome).toContainText(words['welcome.articleTitle']);
     await expect(welcome).toContainText('vivkvv');
     await expect(welcome.getByRole('link', { name: 'QuaternionsGeometry' })).toHaveAttribute(
