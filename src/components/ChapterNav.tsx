@@ -44,7 +44,8 @@ function bringIntoView(row: HTMLElement, tab: HTMLElement): void {
 /** The chapters in the article's order; the current one is kept in view. */
 export function ChapterNav({ chapters, preload }: ChapterNavProps) {
   const t = useT();
-  const current = useStore((s) => s.chapter);
+  // On the welcome page no chapter is the current one.
+  const current = useStore((s) => (s.welcome ? null : s.chapter));
   const row = useRef<HTMLElement>(null);
   const index = chapters.findIndex((c) => c.id === current);
 

@@ -51,7 +51,13 @@ export interface UrlIssue {
 }
 
 export interface Choices {
+  /** The chapter shown, or the one the welcome leads to (the first) while it is shown. */
   readonly chapter: ChapterId;
+  /**
+   * The welcome page is shown before the chapters: the page's own link names no chapter. Never
+   * in an embed. A chapter's link (`ch=`) leaves it.
+   */
+  readonly welcome: boolean;
   readonly lang: Lang;
   /** The colours: a reader's way of seeing, as the language is (lock leaves it free). */
   readonly palette: PaletteId;
@@ -115,6 +121,7 @@ export const DEFAULT_TOGGLES: Toggles = {
 export function defaultChoices(lang: Lang, chapter: ChapterId = startChapter()): Choices {
   return {
     chapter,
+    welcome: false,
     lang,
     palette: 'default',
     n: DEFAULT_N,

@@ -6,7 +6,7 @@
 import { create } from 'zustand';
 import type { Lang } from '../i18n';
 import { extendRange, startRange, type Vec3, wrapAngle } from '../quaternion';
-import { type ChapterId, openingFrame, playableIn } from './chapters';
+import { type ChapterId, openingFrame, playableIn, startChapter } from './chapters';
 import {
   type AngleId,
   type AppState,
@@ -180,8 +180,23 @@ export function setChapter(chapter: ChapterId): void {
   // Every chapter opens in its own frame (the world, or the q-frame of the 2+2 planes), and
   // another chapter is another picture: its view is framed for it, and an orbit is let go.
   const frame = openingFrame(chapter);
-  if (playing === get().playing) set({ chapter, frame, ...reframed() });
-  else setFromNow({ chapter, playing, frame, ...reframed() });
+  if (playing === get().playing) set({ chapter, frame, welcome: false, ...reframed() });
+  else setFromNow({ chapter, playing, frame, welcome: false, ...reframed() });
+}
+
+/**
+ * Shows the welcome page before the chapters (from the first chapter's "Previous"). The
+ * chapter becomes the first, where the welcome's Start leads; nothing there plays.
+ */
+export function showWelcome(): void {
+  const chapter = startChapter();
+  setFromNow({
+    chapter,
+    welcome: true,
+    frame: openingFrame(chapter),
+    playing: playableIn(chapter, get().playing),
+    ...reframed(),
+  });
 }
 
 /** Shows another frame; the view is framed anew for it, and an orbit is let go. */
@@ -221,9 +236,9 @@ export function dismissUrlIssues(): void {
   set({ urlIssues: [] });
 }
 
-/** Back to the default choices, keeping the language, the palette and the chapter. */
+/** Back to the default choices, keeping the language, the palette and the chapter (or the welcome). */
 export function resetChoices(): void {
-  const { lang, palette, chapter } = get();
-  const choices = { ...defaultChoices(lang, chapter), palette };
+  const { lang, palette, chapter, welcome } = get();
+  const choices = { ...defaultChoices(lang, chapter), palette, welcome };
   changeParams({ ...choices, ...freshTraces(choices), urlIssues: [], ...reframed() });
 }
