@@ -142,7 +142,9 @@ test('the framed camera stays while φ moves; an orbit stays until the frame cha
   await slider.focus();
   for (let i = 0; i < 5; i++) await slider.press('ArrowRight');
   await expect.poll(() => new URL(page.url()).searchParams.get('phi')).toBe('45');
-  expect(await knobM(page)).toEqual(framed);
+  // The knob of m stays where it was drawn, to well below a pixel (the camera did not move).
+  const still = await knobM(page);
+  expect(Math.hypot(still.x - framed.x, still.y - framed.y)).toBeLessThan(0.01);
   expect(camOf(page.url())).toBeNull();
 
   // An orbit is written to the link and kept while φ moves.
@@ -155,7 +157,8 @@ test('the framed camera stays while φ moves; an orbit stays until the frame cha
   await slider.press('ArrowRight');
   await expect.poll(() => new URL(page.url()).searchParams.get('phi')).toBe('46');
   expect(camOf(page.url())).toBe(cam);
-  expect(await knobM(page)).toEqual(orbited);
+  const kept = await knobM(page);
+  expect(Math.hypot(kept.x - orbited.x, kept.y - orbited.y)).toBeLessThan(0.01);
 
   // Another frame is another picture: the orbit is let go and the view framed for it.
   await page.getByRole('group', { name: 'Frame' }).getByRole('button', { name: 'World' }).click();

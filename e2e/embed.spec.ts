@@ -21,7 +21,7 @@ test('the embed dialog builds a snippet that shows just the figure, locked, in a
 }) => {
   await page.goto(`${baseURL}?${STATE}`);
   await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
-  await page.getByText('Share').click();
+  await page.getByText('Share', { exact: true }).click();
   await page.getByRole('button', { name: 'Embed…' }).click();
   const dialog = page.getByRole('dialog', { name: 'Embed this figure' });
   await dialog.getByLabel('Lock the parameters').check();
@@ -55,7 +55,7 @@ test('the Embed dialog closes the Share menu, gives a responsive snippet and pre
 }) => {
   await page.goto(`${baseURL}?${STATE}`);
   await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
-  await page.getByText('Share').click();
+  await page.getByText('Share', { exact: true }).click();
   await expect(page.getByRole('button', { name: 'Copy link' })).toBeVisible();
   await page.getByRole('button', { name: 'Embed…' }).click();
   const dialog = page.getByRole('dialog', { name: 'Embed this figure' });

@@ -92,7 +92,7 @@ test('presenter mode steps through the lecture with a clicker, animating to each
 
 test('PNG export downloads the figure at 2×', async ({ page }) => {
   await gotoApp(page, `?${STATE}`);
-  await page.getByText('Share').click();
+  await page.getByText('Share', { exact: true }).click();
   const download = page.waitForEvent('download');
   await page.getByRole('button', { name: 'PNG 2×' }).click();
   const file = await download;
@@ -121,7 +121,7 @@ test('PNG export of a 2D chapter, after a 3D one, is that chapter’s figure', a
   await chapterNav(page).getByRole('button', { name: 'Complex numbers' }).click();
   const figure = page.getByTestId('complex-figure');
   await expect(figure).toBeVisible();
-  await page.getByText('Share').click();
+  await page.getByText('Share', { exact: true }).click();
   const png = await downloadedPng(page, 'PNG 1×');
   expect(png.subarray(1, 4).toString()).toBe('PNG');
   // The picture has the figure's size and shows its points in their colours, not a blank.
@@ -136,7 +136,7 @@ test('PNG export of the worked example says why there is no picture', async ({ p
   await gotoApp(page, '?v=1&ch=left&lang=en');
   await chapterNav(page).getByRole('button', { name: 'Worked example' }).click();
   await expect(page.getByRole('heading', { level: 2 })).toContainText('Worked example');
-  await page.getByText('Share').click();
+  await page.getByText('Share', { exact: true }).click();
   let downloads = 0;
   page.on('download', () => downloads++);
   await page.getByRole('button', { name: 'PNG 1×' }).click();
@@ -214,7 +214,7 @@ test('the lecture builder collects, titles, reorders and presents steps, never b
   await gotoApp(page, `?${STATE}`);
   const phi = page.getByRole('slider', { name: 'Quaternion angle φ of q' });
   const openBuilder = async () => {
-    await page.getByText('Share').click();
+    await page.getByText('Share', { exact: true }).click();
     await page.getByRole('button', { name: 'Edit the lecture…' }).click();
   };
   await openBuilder();

@@ -49,7 +49,7 @@ test('Back and Forward across a #fragment show the state their link holds', asyn
   await expect(page).not.toHaveURL(/#note/);
   await expect(slider).toHaveValue('60');
   expect(linkParam(page.url(), 'phi')).toBe('60');
-  await page.getByText('Share').click();
+  await page.getByText('Share', { exact: true }).click();
   await page.getByRole('button', { name: 'Copy link' }).click();
   await expect(page.getByText('Link copied.')).toBeVisible();
   const copied = await page.evaluate(() => (window as unknown as { __copied: string[] }).__copied);
@@ -67,7 +67,7 @@ test('opening Embed while φ plays writes the link where φ has got to', async (
   const slider = page.getByRole('slider', { name: 'Quaternion angle φ of q' });
   await page.getByRole('button', { name: 'Play φ' }).click();
   await expect(slider).not.toHaveValue('40');
-  await page.getByText('Share').click();
+  await page.getByText('Share', { exact: true }).click();
   await page.getByRole('button', { name: 'Embed…' }).click();
   await expect(page.getByRole('dialog', { name: 'Embed this figure' })).toBeVisible();
   expect(linkParam(page.url(), 'play')).toBe('phi');

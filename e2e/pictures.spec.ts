@@ -93,7 +93,7 @@ test('left multiplication says it turns by φ itself', async ({ page }) => {
 for (const chapter of ['rotation', 'matrices']) {
   test(`${chapter} names the rotation angle 2φ under φ’s slider, wrapped`, async ({ page }) => {
     await gotoApp(page, `?ch=${chapter}&${STATE.replace('phi=40', 'phi=100')}`);
-    await expect(page.getByText('rotation angle 2φ = −160.0°')).toBeVisible();
+    await expect(page.getByText('rotation angle 2φ = −160.0°', { exact: true })).toBeVisible();
   });
 }
 

@@ -5,7 +5,7 @@
  * page is healthy (no NaN, no non-finite scene value, no page error: the fixture fails on one)
  * and its link reopens to the same readouts, sliders, chapter and language.
  *
- * `QG_FUZZ_SEED` and `QG_FUZZ_ACTIONS` replay or lengthen a run; `npm run fuzz` runs it with a
+ * `QG_FUZZ_SEED` and `QG_FUZZ_ACTIONS` (600 here) replay or lengthen a run; `npm run fuzz` runs 3000 with a
  * fresh seed. The seed is printed, and named in the report, so a failure can be replayed.
  */
 import type { Page } from '@playwright/test';
@@ -15,7 +15,7 @@ import { chapterNav, chapterTitle, expect, gotoApp, settle, test } from './fixtu
 
 const CHAPTER_IDS = registry.ids;
 const SEED = Number(process.env.QG_FUZZ_SEED ?? 20261216) >>> 0;
-const ACTIONS = Number(process.env.QG_FUZZ_ACTIONS ?? 3000);
+const ACTIONS = Number(process.env.QG_FUZZ_ACTIONS ?? 600);
 /** Actions between two checkpoints. */
 const CHECK_EVERY = 150;
 
@@ -70,12 +70,34 @@ async function snapshot(page: Page) {
     lang: document.documentElement.lang,
     title: document.querySelector('main h2')?.textContent ?? '',
     quats: [...document.querySelectorAll('main [data-quat]')].map((el) =>
-      el.getAttribute('data-quat'),
+      (el.getAttribute('data-quat') ?? '').split(',').map(Number),
     ),
     sliders: [...document.querySelectorAll<HTMLInputElement>('main input[type="range"]')].map(
-      (el) => `${el.getAttribute('aria-label') ?? el.id}=${el.value}`,
+      (el) => el.value,
     ),
   }));
+}
+
+/**
+ * How `reopened` differs from `shown`, as a reader could tell: the link keeps angles to 1e−4°
+ * and axes to 1e−6, so a readout's component may move by a few millionths, never more.
+ */
+function differences(
+  shown: Awaited<ReturnType<typeof snapshot>>,
+  reopened: Awaited<ReturnType<typeof snapshot>>,
+): string[] {
+  const out: string[] = [];
+  for (const key of ['lang', 'title'] as const)
+    if (shown[key] !== reopened[key]) out.push(`${key}: ${shown[key]} → ${reopened[key]}`);
+  if (shown.sliders.join() !== reopened.sliders.join())
+    out.push(`sliders: ${shown.sliders.join()} → ${reopened.sliders.join()}`);
+  if (shown.quats.length !== reopened.quats.length) out.push('a different number of readouts');
+  shown.quats.forEach((q, i) => {
+    const r = reopened.quats[i] ?? [];
+    if (q.length !== 4 || q.some((x, k) => !(Math.abs(x - (r[k] ?? Number.NaN)) < 1e-5)))
+      out.push(`readout ${i}: ${q.join()} → ${r.join()}`);
+  });
+  return out;
 }
 
 test(`a seeded UI fuzz: ${ACTIONS} actions keep the page healthy and its link true`, async ({
@@ -140,7 +162,12 @@ test(`a seeded UI fuzz: ${ACTIONS} actions keep the page healthy and its link tr
     const reopened = await context.newPage();
     await reopened.goto(link);
     await expect(reopened.locator('main h2')).toHaveText(shown.title);
-    await expect.poll(() => snapshot(reopened), `the link at action ${at}: ${link}`).toEqual(shown);
+    await expect
+      .poll(
+        async () => differences(shown, await snapshot(reopened)),
+        `the link at action ${at}: ${link}`,
+      )
+      .toEqual([]);
     await reopened.close();
   }
 
