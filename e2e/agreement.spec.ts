@@ -1,10 +1,12 @@
 import { registry } from '../src/chapters/registry';
 import { formatQuat } from '../src/components/format';
 import {
+  conj,
   degToRad,
   fromPolar,
   inv,
   mul,
+  neg,
   type Quat,
   specialFrame,
   turnQuat,
@@ -30,6 +32,8 @@ const EXPECTED: Readonly<Record<string, Quat>> = {
   'readout-qp': qp,
   'readout-qpqInv': qpqInv,
   'readout-conj': qpqInv,
+  // The unit chapter's −q̄: over the same point of the ball as q, with the other sign of q₀.
+  'readout-otherSign': neg(conj(q)),
 };
 
 /** The 2+2 planes are read in q's special frame, which the chapter opens in. */

@@ -13,8 +13,12 @@ const NOT_DECIMALS = [
   /\d+\.\d+\.\d+(?:\.\d+)*/g,
 ];
 
-/** A number written with the other language's decimal separator. */
-const WRONG = { ru: /\d\.\d/, en: /\d,\d/ } as const;
+/**
+ * A number written with the other language's decimal separator. In English a comma between two
+ * numbers with points, "(0.603,0.211)", separates a vector's components (KaTeX spaces it); a
+ * decimal comma is a lone "0,603".
+ */
+const WRONG = { ru: /\d\.\d/, en: /(?<![\d.,])\d+,\d+(?![\d.,])/ } as const;
 
 /** What a reader sees of the chapter as text: prose, readouts, formulas (KaTeX's own glyphs) and labels, and the boxes' values and placeholders. */
 async function shownText(page: Page): Promise<string[]> {

@@ -231,11 +231,13 @@ export function App() {
             </ErrorBoundary>
           </div>
           {chapter?.Figure && (
-            <div className="figure-slot">
+            // It scrolls when its drawing is taller than its room: a keyboard must reach it too.
+            // biome-ignore lint/a11y/noNoninteractiveTabindex: a scrolling region takes focus so that its arrow keys scroll it
+            <section className="figure-slot" tabIndex={0} aria-label={t('app.figureSlot')}>
               <ErrorBoundary key={chapter.id} fallback={chapterFailed}>
                 <chapter.Figure />
               </ErrorBoundary>
-            </div>
+            </section>
           )}
           <EmbedOverlay mainAngle={chapter?.mainAngle ?? 'phi'} />
         </section>

@@ -10,6 +10,7 @@ export const commonEn = {
   'app.chapters': 'Chapters',
   'app.controls': 'Controls',
   'app.readouts': 'Numbers',
+  'app.figureSlot': 'The chapter’s drawing',
   'app.explanation': 'What to look at',
   'app.sceneAlt':
     'Three arrows from the origin: q (green), p (blue) and their product qp (red), with a translucent cylinder about the axis of q and the path of the tip of qp.',

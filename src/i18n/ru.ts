@@ -9,6 +9,7 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'app.chapters': 'Главы',
   'app.controls': 'Управление',
   'app.readouts': 'Числа',
+  'app.figureSlot': 'Рисунок главы',
   'app.explanation': 'На что смотреть',
   'app.sceneAlt':
     'Три стрелки из начала координат: q (зелёная), p (синяя) и их произведение qp (красная); полупрозрачный цилиндр вокруг оси q и след конца qp.',
