@@ -62,8 +62,11 @@ export const FRAMING_THRESHOLDS = {
 const PARALLEL = (2 * Math.PI) / 180;
 /** Shorter than this an arrow is a point (q = ±1, p = ±1). */
 const POINT = 1e-6;
-/** The elevations a z-up orbit looks from comfortably, radians. */
-const MIN_ELEVATION = (-30 * Math.PI) / 180;
+/**
+ * The elevations a z-up orbit looks from comfortably, radians. From below 15° the (x, y) plane
+ * closes to a line and the figure loses its depth, so the view keeps above it.
+ */
+const MIN_ELEVATION = (15 * Math.PI) / 180;
 const MAX_ELEVATION = (70 * Math.PI) / 180;
 const CANDIDATES = 480;
 const Z = vec3(0, 0, 1);
@@ -146,7 +149,7 @@ function satisfactions(c: Vec3, poses: readonly Prepared[], out: number[]): void
 function elevationEase(c: Vec3): number {
   const e = Math.asin(Math.min(1, Math.max(-1, c.z)));
   const deg = (e * 180) / Math.PI;
-  if (deg < 10) return clamp01(1 - (10 - deg) / 60);
+  if (deg < 20) return clamp01(1 - (20 - deg) / 20);
   if (deg > 45) return clamp01(1 - (deg - 45) / 60);
   return 1;
 }

@@ -103,3 +103,39 @@ describe('the views framed by the geometry', () => {
     }
   });
 });
+
+describe('the framed view keeps above the figure', () => {
+  // The (x, y) plane seen from below 15° closes to a line: Algebra's product at its defaults was
+  // framed from 3° up, with x and y drawn on one line.
+  const elevation = (d: { z: number }) =>
+    (Math.asin(Math.min(1, Math.max(-1, d.z))) * 180) / Math.PI;
+
+  it('looks from at least 15° up in every chapter and frame, at the defaults', () => {
+    for (const chapter of FRAMED)
+      for (const frame of FRAMES) {
+        const s = stateOf({ frame });
+        const direction = framingDirection(FRAMINGS[chapter].spec(derive(s), s));
+        expect(elevation(direction), `${chapter} in the ${frame} frame`).toBeGreaterThanOrEqual(
+          15 - 1e-9,
+        );
+      }
+  });
+
+  it('and for random q and p', () => {
+    fc.assert(
+      fc.property(
+        fc.constantFrom(...FRAMED),
+        nonZeroVec3,
+        angle,
+        nonZeroVec3,
+        angle,
+        (chapter, n, phi, m, theta) => {
+          const s = stateOf({ n, phi, m, theta });
+          const direction = framingDirection(FRAMINGS[chapter].spec(derive(s), s));
+          expect(elevation(direction)).toBeGreaterThanOrEqual(15 - 1e-9);
+        },
+      ),
+      { numRuns: PROPERTY_RUNS },
+    );
+  });
+});
