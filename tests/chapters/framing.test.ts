@@ -135,7 +135,7 @@ describe('the framed view keeps above the figure', () => {
           expect(elevation(direction)).toBeGreaterThanOrEqual(15 - 1e-9);
         },
       ),
-      { numRuns: PROPERTY_RUNS },
+      PROPERTY_RUNS,
     );
   });
 });
