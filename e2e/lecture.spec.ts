@@ -272,7 +272,8 @@ test('the lecture builder collects, titles, reorders and presents steps, never b
   await expect(bar).toContainText('Step 2 of 2');
   await expect(bar).toContainText('The cylinder of qp');
   await expect(bar).toContainText('Watch the red arrow.');
-  await expect(phi).toHaveValue('76');
+  // Step 2 is now the first view, taken on Left before φ was moved.
+  await expect(phi).toHaveValue('40');
   await bar.getByRole('button', { name: 'Leave presenter mode' }).click();
 
   // The embed of the lecture carries it, and removing a step leaves the other.
