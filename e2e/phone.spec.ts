@@ -315,6 +315,8 @@ test('on a phone the matrices wrap instead of scrolling sideways', async ({ page
   expect(await formulas.count()).toBeGreaterThanOrEqual(3);
   const overflowing = await figure.evaluate((root) =>
     [root, ...root.querySelectorAll('*')]
+      // KaTeX's MathML copy, for screen readers, is clipped to nothing and never seen.
+      .filter((el) => !el.closest('.katex-mathml'))
       .filter(
         (el) => el.scrollWidth > el.clientWidth + 1 && getComputedStyle(el).overflowX !== 'visible',
       )

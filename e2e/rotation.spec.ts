@@ -153,7 +153,7 @@ test('the chapter reads in Russian', async ({ page }) => {
   await expect(page.getByRole('heading', { level: 2 })).toContainText('Поворот q p q⁻¹');
   await expect(page.getByRole('button', { name: 'Следующий шаг' })).toBeVisible();
   await expect(
-    page.getByText('угол кватерниона φ = 40.0°; угол поворота 2φ = 80.0°'),
+    page.getByText('угол кватерниона φ = 40,0°; угол поворота 2φ = 80,0°'),
   ).toBeVisible();
 });
 

@@ -14,40 +14,35 @@ import { matrixForms } from './model';
 
 const { q: G, p: B, product: R } = PALETTE;
 
-/**
- * The entries of M(n, α) (the article's preamble), row by row; "|" marks where an entry may
- * break onto a second line.
- */
+/** The entries of M(n, α) (the article's preamble), row by row, each as two terms "a b". */
 const PREAMBLE_ENTRIES = [
   [
-    String.raw`\cos\alpha | + (1-\cos\alpha)x^2`,
-    String.raw`(1-\cos\alpha)xy | - (\sin\alpha)z`,
-    String.raw`(1-\cos\alpha)xz | + (\sin\alpha)y`,
+    String.raw`\cos\alpha + (1-\cos\alpha)x^2`,
+    String.raw`(1-\cos\alpha)xy - (\sin\alpha)z`,
+    String.raw`(1-\cos\alpha)xz + (\sin\alpha)y`,
   ],
   [
-    String.raw`(1-\cos\alpha)yx | + (\sin\alpha)z`,
-    String.raw`\cos\alpha | + (1-\cos\alpha)y^2`,
-    String.raw`(1-\cos\alpha)yz | - (\sin\alpha)x`,
+    String.raw`(1-\cos\alpha)yx + (\sin\alpha)z`,
+    String.raw`\cos\alpha + (1-\cos\alpha)y^2`,
+    String.raw`(1-\cos\alpha)yz - (\sin\alpha)x`,
   ],
   [
-    String.raw`(1-\cos\alpha)zx | - (\sin\alpha)y`,
-    String.raw`(1-\cos\alpha)zy | + (\sin\alpha)x`,
-    String.raw`\cos\alpha | + (1-\cos\alpha)z^2`,
+    String.raw`(1-\cos\alpha)zx - (\sin\alpha)y`,
+    String.raw`(1-\cos\alpha)zy + (\sin\alpha)x`,
+    String.raw`\cos\alpha + (1-\cos\alpha)z^2`,
   ],
 ] as const;
 
 /**
- * M(n, α) as TeX: each entry on one line, or (narrow, on a phone) on two, so that the matrix
- * fits the screen's width instead of running off its side.
+ * M(n, α) as TeX: the article's matrix, entry by entry; or, narrow (on a phone, where that
+ * matrix is wider than the screen even with each entry on two lines), the same matrix in
+ * Rodrigues' form, cos α I + (1 − cos α) n nᵀ + sin α [n]×, which breaks after each term.
  */
 function preambleTex(narrow: boolean): string {
-  const entry = (tex: string) => {
-    const [first, rest] = tex.split(' | ');
-    return narrow
-      ? String.raw`\begin{matrix}${first} \\ {}${rest}\end{matrix}`
-      : `${first} ${rest}`;
-  };
-  const body = PREAMBLE_ENTRIES.map((row) => row.map(entry).join(' & ')).join(' \\\\ ');
+  if (narrow) {
+    return String.raw`M(\vec n, \alpha) = \cos\alpha\, I + {(1-\cos\alpha)\,\vec n\,\vec n^{\mathsf T}} + {\sin\alpha\,[\vec n]_\times},\quad \allowbreak [\vec n]_\times = \begin{pmatrix} 0 & -z & y \\ z & 0 & -x \\ -y & x & 0 \end{pmatrix}`;
+  }
+  const body = PREAMBLE_ENTRIES.map((row) => row.join(' & ')).join(' \\\\ ');
   return String.raw`M(\vec n, \alpha) = \begin{pmatrix}${body}\end{pmatrix}`;
 }
 
