@@ -44,7 +44,17 @@ test('φ playing on Left pauses on opening Complex numbers: no frame is drawn, n
   const reached = url.searchParams.get('phi');
   expect(reached).not.toBe('0');
 
-  const drawn = await frames();
+  // The switch itself draws (the old scene leaves in the commit that shows the new title, and
+  // its frame comes on the next animation frame); from then on nothing may.
+  let drawn = -1;
+  await expect
+    .poll(async () => {
+      const before = await frames();
+      await page.evaluate(animationFrames, 3);
+      drawn = await frames();
+      return drawn - before;
+    })
+    .toBe(0);
   const written = await page.evaluate(() => window.__linkWrites ?? 0);
   await page.evaluate(animationFrames, 60);
   expect(await frames()).toBe(drawn);

@@ -11,7 +11,7 @@
 import type { Page } from '@playwright/test';
 import { registry } from '../src/chapters/registry';
 import { expectDebugHook } from './debug-hook';
-import { chapterNav, chapterTitle, expect, gotoApp, settle, test } from './fixtures';
+import { expect, gotoApp, settle, test } from './fixtures';
 
 const CHAPTER_IDS = registry.ids;
 const SEED = Number(process.env.QG_FUZZ_SEED ?? 20261216) >>> 0;
@@ -72,8 +72,16 @@ async function snapshot(page: Page) {
     quats: [...document.querySelectorAll('main [data-quat]')].map((el) =>
       (el.getAttribute('data-quat') ?? '').split(',').map(Number),
     ),
+    // An axis at a pole has no azimuth: its slider shows what float noise in n gives, and the
+    // link, which writes n to 1e−6, reopens it at 0. Any azimuth there is the same axis.
     sliders: [...document.querySelectorAll<HTMLInputElement>('main input[type="range"]')].map(
-      (el) => el.value,
+      (el) => {
+        const pair = el
+          .closest('.axis-control')
+          ?.querySelectorAll<HTMLInputElement>('input[type="range"]');
+        const atPole = pair?.[0] === el && Math.abs(Number(pair[1]?.value)) === 90;
+        return atPole ? 'any azimuth' : el.value;
+      },
     ),
   }));
 }
@@ -122,11 +130,15 @@ test(`a seeded UI fuzz: ${ACTIONS} actions keep the page healthy and its link tr
   // the test's race, not the page's failure: such an action gives up quickly and the run goes on.
   const act = { timeout: 3_000 };
   let missed = 0;
+  let doing = '';
+  const missedBy: Record<string, number> = {};
   const miss = () => {
     missed++;
+    missedBy[doing] = (missedBy[doing] ?? 0) + 1;
   };
   const counts: Record<string, number> = {};
   const did = (kind: string) => {
+    doing = kind;
     counts[kind] = (counts[kind] ?? 0) + 1;
   };
 
@@ -144,6 +156,7 @@ test(`a seeded UI fuzz: ${ACTIONS} actions keep the page healthy and its link tr
   }
 
   async function checkpoint(at: number) {
+    doing = 'pause at a checkpoint';
     // Playback paused: the link then holds every angle as shown.
     for (const button of await playButtons.all()) {
       if ((await button.getAttribute('aria-pressed')) === 'true')
@@ -152,7 +165,10 @@ test(`a seeded UI fuzz: ${ACTIONS} actions keep the page healthy and its link tr
     await expect(playButtons.and(page.locator('[aria-pressed="true"]'))).toHaveCount(0);
     await settle(page);
     await expect(page.locator('body')).not.toContainText(/NaN|Infinity/);
-    await expect(chapterTitle(page)).toBeVisible();
+    // On a phone with the sheet closed the title is in the hidden sheet, and the chapter is the
+    // tab marked current.
+    await expect(page.locator('#chapter-title')).toHaveText(/\S/);
+    await expect(page.locator('header nav [aria-current="page"]')).toHaveCount(1);
     if (await canvas.isVisible()) {
       await expectDebugHook(page);
       expect(await page.evaluate(() => window.__qgDebug?.nonFinite()), `at ${at}`).toBe(0);
@@ -239,7 +255,9 @@ test(`a seeded UI fuzz: ${ACTIONS} actions keep the page healthy and its link tr
       await page.locator('body').press(pick(PAGE_KEYS));
     } else {
       did('chapter');
-      const tab = chapterNav(page)
+      // The chapter tabs in either language (chapterNav finds them by their English name).
+      const tab = page
+        .locator('header nav')
         .getByRole('button')
         .nth(Math.floor(next() * CHAPTER_IDS.length));
       await tab.click(act).catch(miss);
@@ -247,7 +265,7 @@ test(`a seeded UI fuzz: ${ACTIONS} actions keep the page healthy and its link tr
     if (i % CHECK_EVERY === CHECK_EVERY - 1) await checkpoint(i + 1);
   }
   await checkpoint(ACTIONS);
-  console.log(`uifuzz: ${JSON.stringify(counts)}, ${missed} missed`);
+  console.log(`uifuzz: ${JSON.stringify(counts)}, ${missed} missed: ${JSON.stringify(missedBy)}`);
   // Every kind of action ran, and nearly every action found its control.
   for (const kind of [
     'slider key',
