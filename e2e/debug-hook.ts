@@ -10,6 +10,10 @@ export interface DebugHook {
   programs(): string[];
   /** Where the scene object of this name (a knob: "axis n of q") is drawn, in page pixels. */
   screenPoint(name: string): { x: number; y: number } | null;
+  /** The discs that the visible arrowheads or handles cover on screen, in page pixels. */
+  screenDiscs(kind: 'arrowhead' | 'handle'): { name: string; x: number; y: number; r: number }[];
+  /** The labels over the 3D view shown now, with their boxes in page pixels. */
+  labelBoxes(): { text: string; x: number; y: number; width: number; height: number }[];
 }
 
 declare global {

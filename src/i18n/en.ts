@@ -129,6 +129,11 @@ export const commonEn = {
   'object.path': 'whole ellipse',
   'object.axes': 'coordinate axes',
   'object.labels': 'labels',
+  // What a knob in the 3D view does (hover and focus), and its name for the keyboard.
+  'handle.hint.n': 'drag to turn the axis n of q',
+  'handle.hint.m': 'drag to turn the axis m of p',
+  'handle.keys.n': 'Axis n of q: drag the knob, or turn it with the arrow keys',
+  'handle.keys.m': 'Axis m of p: drag the knob, or turn it with the arrow keys',
 
   'control.phi': 'Quaternion angle φ of q',
   'control.theta': 'Quaternion angle θ of p',

@@ -130,6 +130,11 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'object.path': 'весь эллипс',
   'object.axes': 'оси координат',
   'object.labels': 'подписи',
+  // What a knob in the 3D view does (hover and focus), and its name for the keyboard.
+  'handle.hint.n': 'потяните, чтобы повернуть ось n кватерниона q',
+  'handle.hint.m': 'потяните, чтобы повернуть ось m кватерниона p',
+  'handle.keys.n': 'Ось n кватерниона q: потяните ручку или поворачивайте её стрелками',
+  'handle.keys.m': 'Ось m кватерниона p: потяните ручку или поворачивайте её стрелками',
 
   'control.phi': 'Угол φ кватерниона q',
   'control.theta': 'Угол θ кватерниона p',

@@ -3,15 +3,20 @@ import { type Group, type Mesh, Quaternion, Vector3 } from 'three';
 import type { Derived, Vec3 } from '../quaternion';
 import type { AppState } from '../state/store';
 import { SceneLabel } from './SceneLabel';
+import { useLabelObstacle } from './useLabelObstacle';
 import { useSceneUpdate } from './useSceneUpdate';
 
 const HEAD_LENGTH = 0.12;
 const HEAD_RADIUS = 0.045;
+/** Labels keep off this disc about the head's middle: it covers the whole cone, tip included. */
+const HEAD_CLEARANCE = 0.08;
 const SHAFT_RADIUS = 0.016;
 /** Shorter than this, an arrow is drawn as a dot at the origin: it has no direction to show. */
 const MIN_LENGTH = 1e-6;
 
 // Scratch objects at module scope: the per-frame path allocates nothing.
+/** Tells the e2e tests' debug hook (screenDiscs) which meshes are arrowheads. */
+const HEAD_TAG = { kind: 'arrowhead' } as const;
 const UP = new Vector3(0, 1, 0);
 const direction = new Vector3();
 const orientation = new Quaternion();
@@ -31,6 +36,7 @@ export function Arrow({ pick, color, label, visible = true }: ArrowProps) {
   const head = useRef<Mesh>(null);
   const tip = useRef<Group>(null);
   const dot = useRef<Mesh>(null);
+  useLabelObstacle(head, HEAD_CLEARANCE);
 
   useSceneUpdate((derived, state) => {
     if (!body.current || !shaft.current || !head.current || !tip.current || !dot.current) return;
@@ -63,7 +69,7 @@ export function Arrow({ pick, color, label, visible = true }: ArrowProps) {
           <cylinderGeometry args={[SHAFT_RADIUS, SHAFT_RADIUS, 1, 12]} />
           <meshLambertMaterial color={color} />
         </mesh>
-        <mesh ref={head}>
+        <mesh ref={head} name={`arrowhead ${label}`} userData={HEAD_TAG}>
           <coneGeometry args={[HEAD_RADIUS, HEAD_LENGTH, 16]} />
           <meshLambertMaterial color={color} />
         </mesh>
@@ -73,7 +79,7 @@ export function Arrow({ pick, color, label, visible = true }: ArrowProps) {
         <meshLambertMaterial color={color} />
       </mesh>
       <group ref={tip}>
-        <SceneLabel color={color} text={label} />
+        <SceneLabel color={color} text={label} priority={3} />
       </group>
     </group>
   );

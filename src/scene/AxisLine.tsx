@@ -61,7 +61,7 @@ export function AxisLine({ pick, color, label, visible = true }: AxisLineProps) 
     <group ref={frame} visible={visible}>
       <primitive object={line} />
       <group ref={end}>
-        <SceneLabel text={label} color={color} offset={[0, 0.08, 0]} />
+        <SceneLabel text={label} color={color} priority={2} />
       </group>
     </group>
   );

@@ -25,13 +25,13 @@ export function CoordinateAxes({ visible = true }: { readonly visible?: boolean 
         <lineBasicMaterial color={PALETTE.axis} transparent opacity={0.7} />
       </lineSegments>
       <group position={[EXTENT, 0, 0]}>
-        <SceneLabel text="x (i)" color={PALETTE.axis} offset={[0.08, 0, 0]} />
+        <SceneLabel text="x (i)" color={PALETTE.axis} priority={0} />
       </group>
       <group position={[0, EXTENT, 0]}>
-        <SceneLabel text="y (j)" color={PALETTE.axis} offset={[0, 0.08, 0]} />
+        <SceneLabel text="y (j)" color={PALETTE.axis} priority={0} />
       </group>
       <group position={[0, 0, EXTENT]}>
-        <SceneLabel text="z (k)" color={PALETTE.axis} offset={[0, 0, 0.08]} />
+        <SceneLabel text="z (k)" color={PALETTE.axis} priority={0} />
       </group>
     </group>
   );

@@ -8,6 +8,7 @@ import { AdaptiveResolution } from './AdaptiveResolution';
 import { ContextLossWatch } from './ContextLossWatch';
 import { DebugHook } from './DebugHook';
 import { InvalidateOnStoreChange } from './InvalidateOnStoreChange';
+import { LabelLayer } from './LabelLayer';
 import { Player } from './Player';
 import { PALETTE } from './palette';
 import { ReadyMarker } from './ReadyMarker';
@@ -70,6 +71,7 @@ export function SceneCanvas({ children, label, fallback }: SceneCanvasProps) {
       <AdaptiveResolution playing={playing} />
       {WITH_DEBUG_HOOK && <DebugHook />}
       <ReadyMarker />
+      <LabelLayer />
       {children}
     </Canvas>
   );

@@ -1,68 +1,89 @@
-import { useFrame, useThree } from '@react-three/fiber';
+import { useThree } from '@react-three/fiber';
 import { useLayoutEffect, useRef, useState } from 'react';
-import { type Group, Vector3 } from 'three';
-import { useStore } from '../state/store';
+import type { Group } from 'three';
+import { addSceneLabel, remeasure, type SceneLabelEntry } from './labelManager';
 import './SceneLabel.css';
-
-const projected = new Vector3();
 
 interface SceneLabelProps {
   readonly text: string;
   readonly color: string;
-  /** Offset from the parent's origin, in scene units. */
+  /** Offset of the anchor from the parent's origin, in scene units. */
   readonly offset?: readonly [number, number, number];
+  /**
+   * Higher is placed first, nearest its anchor: arrows 3, axis lines 2, the coordinate axes 0;
+   * a handle's hint 9. Labels of one priority are placed in the order they were mounted.
+   */
+  readonly priority?: number;
 }
 
 /**
- * A text label pinned to a point of the scene: one absolutely positioned span over the canvas,
- * moved each drawn frame by projecting the point (no React render per frame). It is hidden from
- * assistive technology; the canvas has a text alternative that names every object.
- * (drei's Html was tried first: its first instance can lose its content when the event
- * target connects after mounting.)
+ * A text label for a point of the scene: a span over the canvas, placed beside the point by the
+ * canvas's one label layout (./labelManager.ts), which keeps it off every other label, arrowhead
+ * and handle, with a leader line when it has to stand further off. It is hidden from assistive
+ * technology; the canvas has a text alternative that names every object.
  */
-export function SceneLabel({ text, color, offset = [0, 0, 0.07] }: SceneLabelProps) {
+export function SceneLabel({ text, color, offset = [0, 0, 0], priority = 1 }: SceneLabelProps) {
   const anchor = useRef<Group>(null);
   const gl = useThree((s) => s.gl);
-  const camera = useThree((s) => s.camera);
-  const size = useThree((s) => s.size);
-  const shown = useStore((s) => s.show.labels);
+  const invalidate = useThree((s) => s.invalidate);
   const [el] = useState(() => document.createElement('span'));
-  const lastTransform = useRef('');
+  const [leader] = useState(() => document.createElement('span'));
+  const entry = useRef<SceneLabelEntry | null>(null);
 
   useLayoutEffect(() => {
+    const at = anchor.current;
+    if (!at) return;
     el.className = 'scene-label';
-    el.setAttribute('aria-hidden', 'true');
-    gl.domElement.parentElement?.appendChild(el);
-    return () => el.remove();
-  }, [gl, el]);
+    leader.className = 'scene-label-leader';
+    for (const span of [el, leader]) {
+      span.setAttribute('aria-hidden', 'true');
+      span.style.display = 'none';
+    }
+    gl.domElement.parentElement?.append(leader, el);
+    const added: SceneLabelEntry = {
+      el,
+      leader,
+      anchor: at,
+      priority: 1,
+      width: 0,
+      height: 0,
+      measured: false,
+      previous: -1,
+      transform: '',
+      leaderTransform: '',
+      shown: false,
+      leaderShown: false,
+      line: null,
+    };
+    entry.current = added;
+    const remove = addSceneLabel(added);
+    // A change of size (a new text, the presenter's larger type) is measured again.
+    const resized = new ResizeObserver(() => {
+      remeasure(added);
+      invalidate();
+    });
+    resized.observe(el);
+    return () => {
+      remove();
+      resized.disconnect();
+      el.remove();
+      leader.remove();
+      entry.current = null;
+      invalidate();
+    };
+  }, [gl, el, leader, invalidate]);
 
   useLayoutEffect(() => {
     el.textContent = text;
     el.style.color = color;
-  }, [el, text, color]);
+    leader.style.color = color;
+    if (entry.current) remeasure(entry.current);
+    invalidate();
+  }, [el, leader, text, color, invalidate]);
 
-  useFrame(() => {
-    const a = anchor.current;
-    if (!a) return;
-    a.updateWorldMatrix(true, false);
-    projected.setFromMatrixPosition(a.matrixWorld).project(camera);
-    const visible = shown && a.parent !== null && isShown(a) && projected.z < 1;
-    el.style.display = visible ? '' : 'none';
-    if (!visible) return;
-    const x = ((projected.x + 1) / 2) * size.width;
-    const y = ((1 - projected.y) / 2) * size.height;
-    const transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px) translate(-50%, -50%)`;
-    if (transform !== lastTransform.current) {
-      el.style.transform = transform;
-      lastTransform.current = transform;
-    }
-  });
+  useLayoutEffect(() => {
+    if (entry.current) entry.current.priority = priority;
+  }, [priority]);
 
   return <group ref={anchor} position={offset as [number, number, number]} />;
-}
-
-/** True when the object and all its ancestors are visible. */
-function isShown(object: Group): boolean {
-  for (let o: Group['parent'] | Group = object; o; o = o.parent) if (!o.visible) return false;
-  return true;
 }

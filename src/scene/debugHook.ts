@@ -5,7 +5,7 @@
  * it mounts (DebugHook.tsx). Before that (a 2D chapter, whose hidden canvas draws nothing) it
  * reports what is true of a page without a scene: nothing allocated, nothing drawn.
  */
-import { type Camera, type Object3D, Vector3, type WebGLRenderer } from 'three';
+import { type Camera, type Mesh, type Object3D, Sphere, Vector3, type WebGLRenderer } from 'three';
 
 let current: {
   readonly gl: WebGLRenderer;
@@ -13,6 +13,8 @@ let current: {
   readonly camera: Camera;
 } | null = null;
 const point = new Vector3();
+const edge = new Vector3();
+const bounds = new Sphere();
 
 /** Called by the canvas: the renderer and the scene the hook reports on (null when it unmounts). */
 export function setDebugRenderer(renderer: typeof current): void {
@@ -48,6 +50,54 @@ function screenPoint(name: string): { x: number; y: number } | null {
   };
 }
 
+/** True when the object and all its ancestors are visible. */
+function isShown(object: Object3D): boolean {
+  for (let o: Object3D | null = object; o; o = o.parent) if (!o.visible) return false;
+  return true;
+}
+
+/**
+ * The discs, in CSS pixels of the page, that the visible meshes tagged `userData.kind === kind`
+ * ('arrowhead', 'handle') cover: each its geometry's bounding sphere, projected.
+ */
+function screenDiscs(kind: string): { name: string; x: number; y: number; r: number }[] {
+  if (!current) return [];
+  const { gl, scene, camera } = current;
+  const box = gl.domElement.getBoundingClientRect();
+  const toPage = (v: Vector3) => {
+    v.project(camera);
+    return { x: box.left + ((v.x + 1) / 2) * box.width, y: box.top + ((1 - v.y) / 2) * box.height };
+  };
+  const found: { name: string; x: number; y: number; r: number }[] = [];
+  scene.traverse((object) => {
+    const mesh = object as Mesh;
+    if (mesh.userData.kind !== kind || !mesh.geometry || !isShown(mesh)) return;
+    mesh.geometry.computeBoundingSphere();
+    if (!mesh.geometry.boundingSphere) return;
+    bounds.copy(mesh.geometry.boundingSphere).applyMatrix4(mesh.matrixWorld);
+    edge
+      .setFromMatrixColumn(camera.matrixWorld, 0)
+      .multiplyScalar(bounds.radius)
+      .add(bounds.center);
+    const c = toPage(point.copy(bounds.center));
+    const e = toPage(edge);
+    found.push({ name: mesh.name, x: c.x, y: c.y, r: Math.hypot(e.x - c.x, e.y - c.y) });
+  });
+  return found;
+}
+
+/** The labels over the 3D view that are shown now: their text and their boxes in the page. */
+function labelBoxes(): { text: string; x: number; y: number; width: number; height: number }[] {
+  const parent = current?.gl.domElement.parentElement;
+  if (!parent) return [];
+  return [...parent.querySelectorAll<HTMLElement>('.scene-label')]
+    .filter((el) => el.checkVisibility() && el.textContent)
+    .map((el) => {
+      const r = el.getBoundingClientRect();
+      return { text: el.textContent ?? '', x: r.left, y: r.top, width: r.width, height: r.height };
+    });
+}
+
 /** Defines `window.__qgDebug` (once). */
 export function installDebugHook(): void {
   const hook = {
@@ -59,6 +109,8 @@ export function installDebugHook(): void {
     pixelRatio: () => current?.gl.getPixelRatio() ?? window.devicePixelRatio,
     nonFinite: () => (current ? nonFinite(current.scene) : 0),
     screenPoint,
+    screenDiscs,
+    labelBoxes,
   };
   Object.defineProperty(window, '__qgDebug', { value: Object.freeze(hook), configurable: true });
 }

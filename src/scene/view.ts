@@ -4,6 +4,7 @@
  */
 import type { Camera, Scene, WebGLRenderer } from 'three';
 import { setCamera } from '../state/store';
+import { shownLeaders } from './labelManager';
 
 interface SceneControls {
   enabled: boolean;
@@ -59,15 +60,32 @@ export function exportPng(scale: number): string | null {
   gl.setPixelRatio(ratio);
   view.invalidate();
   const box = canvas.getBoundingClientRect();
+  ctx.lineWidth = scale;
+  ctx.globalAlpha = 0.75;
+  for (const line of shownLeaders()) {
+    ctx.strokeStyle = line.color || '#fff';
+    ctx.beginPath();
+    ctx.moveTo(line.x1 * scale, line.y1 * scale);
+    ctx.lineTo(line.x2 * scale, line.y2 * scale);
+    ctx.stroke();
+  }
+  ctx.globalAlpha = 1;
   for (const label of canvas.parentElement?.querySelectorAll<HTMLElement>('.scene-label') ?? []) {
     if (label.style.display === 'none') continue;
     const r = label.getBoundingClientRect();
-    ctx.font = `600 ${14 * scale}px system-ui, sans-serif`;
+    const style = getComputedStyle(label);
+    const size = Number.parseFloat(style.fontSize) || 14;
+    ctx.font = `${style.fontWeight} ${size * scale}px ${style.fontFamily}`;
     ctx.fillStyle = label.style.color || '#fff';
-    ctx.textBaseline = 'top';
+    ctx.textBaseline = 'middle';
     ctx.shadowColor = '#000';
     ctx.shadowBlur = 4 * scale;
-    ctx.fillText(label.textContent ?? '', (r.left - box.left) * scale, (r.top - box.top) * scale);
+    ctx.fillText(
+      label.textContent ?? '',
+      (r.left - box.left) * scale,
+      (r.top - box.top + r.height / 2) * scale,
+    );
   }
+  ctx.shadowBlur = 0;
   return out.toDataURL('image/png');
 }

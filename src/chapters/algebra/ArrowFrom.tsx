@@ -2,16 +2,21 @@ import { useRef } from 'react';
 import { type Group, type Mesh, Quaternion, Vector3 } from 'three';
 import type { Derived, Vec3 } from '../../quaternion';
 import { SceneLabel } from '../../scene/SceneLabel';
+import { useLabelObstacle } from '../../scene/useLabelObstacle';
 import type { AppState } from '../../state/store';
 import type { AlgebraState } from './state';
 import { useAlgebraUpdate } from './useAlgebraUpdate';
 
 const HEAD_LENGTH = 0.1;
 const HEAD_RADIUS = 0.04;
+/** Labels keep off this disc about the head's middle (it covers the whole cone). */
+const HEAD_CLEARANCE = 0.07;
 const SHAFT_RADIUS = 0.014;
 /** Shorter than this, the arrow is a dot at its start: it has no direction to show. */
 const MIN_LENGTH = 1e-6;
 
+/** Tells the e2e tests' debug hook (screenDiscs) which meshes are arrowheads. */
+const HEAD_TAG = { kind: 'arrowhead' } as const;
 const UP = new Vector3(0, 1, 0);
 const direction = new Vector3();
 const orientation = new Quaternion();
@@ -43,6 +48,7 @@ export function ArrowFrom(props: ArrowFromProps) {
   const head = useRef<Mesh>(null);
   const tip = useRef<Group>(null);
   const dot = useRef<Mesh>(null);
+  useLabelObstacle(head, HEAD_CLEARANCE);
   const width = thin ? 0.6 : 1;
 
   useAlgebraUpdate((derived, state, algebra) => {
@@ -75,7 +81,7 @@ export function ArrowFrom(props: ArrowFromProps) {
           <cylinderGeometry args={[SHAFT_RADIUS, SHAFT_RADIUS, 1, 10]} />
           <meshLambertMaterial color={color} />
         </mesh>
-        <mesh ref={head}>
+        <mesh ref={head} name={`arrowhead ${label}`} userData={HEAD_TAG}>
           <coneGeometry args={[HEAD_RADIUS, HEAD_LENGTH, 14]} />
           <meshLambertMaterial color={color} />
         </mesh>

@@ -1,12 +1,22 @@
-import { useId } from 'react';
+import { useId, useRef } from 'react';
 import type { Complex } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
+import { type PlacedText, placePlaneTexts } from './planeLabels';
 import type { PlaneCurve } from './usePlaneCurves';
 
 /** The drawing spans [−EXTENT, EXTENT] on both axes, in the plane's own units. */
 const EXTENT = 1.32;
 const VIEW_BOX = `${-EXTENT} ${-EXTENT} ${2 * EXTENT} ${2 * EXTENT}`;
 const TURN_RADIUS = 0.32;
+/** The texts' size (planes.css) and the points' radius, in the plane's units. */
+const TEXT_SIZE = 0.13;
+const POINT_RADIUS = 0.035;
+/** The fixed texts (the axes' names, the tick 1), as discs that the labels keep off. */
+const FIXED_TEXTS = [
+  { at: { re: EXTENT - 0.1, im: 0.1 }, r: 0.09 },
+  { at: { re: 0.1, im: EXTENT - 0.075 }, r: 0.09 },
+  { at: { re: 1.06, im: -0.085 }, r: 0.08 },
+];
 
 export interface PlanePoint {
   readonly id: string;
@@ -61,6 +71,27 @@ function arcPath(from: number, by: number, r: number): string {
 export function PlanePanel(props: PlanePanelProps) {
   const { title, axes, points, trace, path, turn, label, description, caption, testId } = props;
   const id = useId();
+  const previous = useRef<number[]>([]);
+  const turnAt = turn && {
+    re: TURN_RADIUS * Math.cos(turn.from + turn.by / 2),
+    im: TURN_RADIUS * Math.sin(turn.from + turn.by / 2),
+  };
+  const placed = placePlaneTexts(
+    [
+      ...points.map((pt) => ({
+        text: pt.label,
+        at: pt.value,
+        prefer: Math.hypot(pt.value.re, pt.value.im) > 1e-6 ? pt.value : { re: 1, im: 1 },
+        priority: 3,
+      })),
+      ...(turn && turnAt ? [{ text: turn.label, at: turnAt, prefer: turnAt, priority: 2 }] : []),
+    ],
+    [...points.map((pt) => ({ at: pt.value, r: POINT_RADIUS })), ...FIXED_TEXTS],
+    EXTENT,
+    TEXT_SIZE,
+    previous.current,
+  );
+  const turnLabel = placed[points.length];
   return (
     <figure className="planes-panel" data-testid={testId}>
       <figcaption className="planes-panel-title">{title}</figcaption>
@@ -96,18 +127,20 @@ export function PlanePanel(props: PlanePanelProps) {
         {turn && (
           <g className="planes-turn">
             <path d={arcPath(turn.from, turn.by, TURN_RADIUS)} />
-            <text
-              x={sx((TURN_RADIUS + 0.17) * Math.cos(turn.from + turn.by / 2))}
-              y={sy((TURN_RADIUS + 0.17) * Math.sin(turn.from + turn.by / 2))}
-              textAnchor="middle"
-              dominantBaseline="middle"
-            >
-              {turn.label}
-            </text>
+            {turnLabel && (
+              <text
+                x={turnLabel.x.toFixed(4)}
+                y={turnLabel.y.toFixed(4)}
+                textAnchor="middle"
+                dominantBaseline="middle"
+              >
+                {turn.label}
+              </text>
+            )}
           </g>
         )}
-        {points.map((pt) => (
-          <PlaneArrow key={pt.id} point={pt} />
+        {points.map((pt, i) => (
+          <PlaneArrow key={pt.id} point={pt} labelAt={placed[i]} />
         ))}
       </svg>
       <p className="planes-caption">{caption}</p>
@@ -115,18 +148,21 @@ export function PlanePanel(props: PlanePanelProps) {
   );
 }
 
-/** An arrow from the origin to a point, with its label beyond the tip (a dot when it is 0). */
-function PlaneArrow({ point }: { readonly point: PlanePoint }) {
+/** An arrow from the origin to a point (a dot when it is 0), with its label where it was placed. */
+function PlaneArrow(props: {
+  readonly point: PlanePoint;
+  readonly labelAt: PlacedText | undefined;
+}) {
+  const { point, labelAt } = props;
   const { re, im } = point.value;
   const r = Math.hypot(re, im);
-  const [ux, uy] = r > 1e-6 ? [re / r, im / r] : [Math.SQRT1_2, Math.SQRT1_2];
   return (
     <g className="planes-point" data-point={point.id}>
       {r > 1e-6 && <line x1={0} y1={0} x2={sx(re)} y2={sy(im)} stroke={point.color} />}
-      <circle cx={sx(re)} cy={sy(im)} r={0.035} fill={point.color} />
+      <circle cx={sx(re)} cy={sy(im)} r={POINT_RADIUS} fill={point.color} />
       <text
-        x={sx(re + 0.13 * ux)}
-        y={sy(im + 0.13 * uy)}
+        x={(labelAt?.x ?? re).toFixed(4)}
+        y={(labelAt?.y ?? -im).toFixed(4)}
         fill={point.color}
         textAnchor="middle"
         dominantBaseline="middle"
