@@ -136,3 +136,47 @@ test('in the 2+2 planes, no text covers another or a point', async ({ page }) =>
     expect(found, plane).toEqual([]);
   }
 });
+
+test('a knob says what it does when hovered or focused, and its arrow keys turn the axis', async ({
+  page,
+}) => {
+  await gotoApp(page, '?v=1&ch=left&lang=en');
+  await expectDebugHook(page);
+  const shown = async () =>
+    (await page.evaluate(() => window.__qgDebug?.labelBoxes() ?? [])).map((b) => b.text);
+  expect(await shown()).not.toContain('drag to turn the axis n of q');
+
+  const at = await page.evaluate(() => window.__qgDebug?.screenPoint('axis n of q') ?? null);
+  if (!at) throw new Error('no knob n');
+  await page.mouse.move(at.x, at.y);
+  await expect.poll(shown).toContain('drag to turn the axis n of q');
+  expect(await overlaps(page)).toEqual([]);
+  await page.mouse.move(at.x + 200, at.y + 200);
+  await expect.poll(shown).not.toContain('drag to turn the axis n of q');
+
+  const knob = page.getByRole('button', {
+    name: 'Axis m of p: drag the knob, or turn it with the arrow keys',
+  });
+  await knob.focus();
+  await expect.poll(shown).toContain('drag to turn the axis m of p');
+  const azimuth = page.getByRole('slider', { name: 'Azimuth of the axis of p' });
+  const before = Number(await azimuth.inputValue());
+  await page.keyboard.press('ArrowRight');
+  await expect(azimuth).toHaveValue(String(before + 5));
+  await expect(knob).toBeFocused();
+});
+
+test('a focused knob speaks Russian in the Russian page', async ({ page }) => {
+  await gotoApp(page, '?v=1&ch=rotation&lang=ru');
+  await page
+    .getByRole('button', {
+      name: 'Ось n кватерниона q: потяните ручку или поворачивайте её стрелками',
+    })
+    .focus();
+  await expect
+    .poll(async () =>
+      (await page.evaluate(() => window.__qgDebug?.labelBoxes() ?? [])).map((b) => b.text),
+    )
+    .toContain('потяните, чтобы повернуть ось n кватерниона q');
+  expect(await overlaps(page)).toEqual([]);
+});
