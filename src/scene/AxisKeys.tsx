@@ -38,7 +38,10 @@ export function AxisKeys({ knob, which, pick, name, onFocusChange }: AxisKeysPro
     el.tabIndex = 0;
     el.setAttribute('role', 'button');
     el.setAttribute('aria-keyshortcuts', 'ArrowLeft ArrowRight ArrowUp ArrowDown');
-    gl.domElement.parentElement?.append(el);
+    // Beside the canvas's role="img" box, not inside it (an image holds no controls), in the
+    // positioned slot that the box fills, so the view's pixels are the slot's.
+    const canvasBox = gl.domElement.closest('[role="img"]') ?? gl.domElement;
+    (canvasBox.parentElement ?? gl.domElement.parentElement)?.append(el);
     const onKey = (event: KeyboardEvent) => {
       const turn = {
         ArrowLeft: [-1, 0],
