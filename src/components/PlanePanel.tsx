@@ -1,15 +1,23 @@
-import { useId } from 'react';
+import { useId, useRef } from 'react';
 import type { Complex } from '../quaternion';
 import { PALETTE } from '../scene/palette';
 import './PlanePanel.css';
+import { type PlacedText, placePlaneTexts } from './planeLabels';
 
 /** The drawing spans [−EXTENT, EXTENT] on both axes, in the plane's own units. */
 const EXTENT = 1.32;
 const VIEW_BOX = `${-EXTENT} ${-EXTENT} ${2 * EXTENT} ${2 * EXTENT}`;
 /** The radius of a turn arc when its caller gives none. */
 export const TURN_RADIUS = 0.32;
-/** How far beyond its arc a turn's label sits. */
-const LABEL_GAP = 0.17;
+/** The texts' size (PlanePanel.css) and the points' radius, in the plane's units. */
+const TEXT_SIZE = 0.13;
+const POINT_RADIUS = 0.035;
+/** The fixed texts (the axes' names, the tick 1), as discs that the labels keep off. */
+const FIXED_TEXTS = [
+  { at: { re: EXTENT - 0.1, im: 0.1 }, r: 0.09 },
+  { at: { re: 0.1, im: EXTENT - 0.075 }, r: 0.09 },
+  { at: { re: 1.06, im: -0.085 }, r: 0.08 },
+];
 
 /** A curve of one plane: samples of (re, im) at `offset` within each 4-number sample. */
 export interface PlaneCurve {
@@ -35,8 +43,6 @@ export interface PlaneArc {
   /** Its stroke and label colour (the panel's turn yellow when absent). */
   readonly color?: string;
   readonly radius?: number;
-  /** Where its label sits, from the origin (just beyond the arc when absent). */
-  readonly labelRadius?: number;
 }
 
 interface PlanePanelProps {
@@ -86,6 +92,27 @@ function arcPath(from: number, by: number, r: number): string {
 export function PlanePanel(props: PlanePanelProps) {
   const { title, axes, points, trace, path, turns, label, description, caption, testId } = props;
   const id = useId();
+  const previous = useRef<number[]>([]);
+  // Every text is placed clear of the others, the points and the fixed texts; a turn's label
+  // yields to the points' labels.
+  const placed = placePlaneTexts(
+    [
+      ...points.map((pt) => ({
+        text: pt.label,
+        at: pt.value,
+        prefer: Math.hypot(pt.value.re, pt.value.im) > 1e-6 ? pt.value : { re: 1, im: 1 },
+        priority: 3,
+      })),
+      ...turns.map((turn) => {
+        const at = turnAnchor(turn);
+        return { text: turn.label, at, prefer: at, priority: 2 };
+      }),
+    ],
+    [...points.map((pt) => ({ at: pt.value, r: POINT_RADIUS })), ...FIXED_TEXTS],
+    EXTENT,
+    TEXT_SIZE,
+    previous.current,
+  );
   return (
     <figure className="planes-panel" data-testid={testId}>
       <figcaption className="planes-panel-title">{title}</figcaption>
@@ -118,11 +145,11 @@ export function PlanePanel(props: PlanePanelProps) {
         {trace && trace.count > 1 && (
           <polyline className="planes-trace" points={polyline(trace)} stroke={PALETTE.trace} />
         )}
-        {turns.map((turn) => (
-          <TurnArc key={turn.id} turn={turn} />
+        {turns.map((turn, i) => (
+          <TurnArc key={turn.id} turn={turn} labelAt={placed[points.length + i]} />
         ))}
-        {points.map((pt) => (
-          <PlaneArrow key={pt.id} point={pt} />
+        {points.map((pt, i) => (
+          <PlaneArrow key={pt.id} point={pt} labelAt={placed[i]} />
         ))}
       </svg>
       <p className="planes-caption">{caption}</p>
@@ -130,17 +157,26 @@ export function PlanePanel(props: PlanePanelProps) {
   );
 }
 
-/** A turn's arc and its label, beyond the arc's middle; `data-turn` holds the turn in radians. */
-function TurnArc({ turn }: { readonly turn: PlaneArc }) {
+/** Where a turn's label belongs: by its arc's middle. */
+function turnAnchor(turn: PlaneArc): Complex {
   const r = turn.radius ?? TURN_RADIUS;
   const middle = turn.from + turn.by / 2;
-  const at = turn.labelRadius ?? r + LABEL_GAP;
+  return { re: r * Math.cos(middle), im: r * Math.sin(middle) };
+}
+
+/** A turn's arc and its label where it was placed; `data-turn` holds the turn in radians. */
+function TurnArc(props: { readonly turn: PlaneArc; readonly labelAt: PlacedText | undefined }) {
+  const { turn, labelAt } = props;
+  const at = labelAt ?? { x: turnAnchor(turn).re, y: -turnAnchor(turn).im };
   return (
     <g className="planes-turn" data-testid={`arc-${turn.id}`} data-turn={turn.by}>
-      <path d={arcPath(turn.from, turn.by, r)} style={turn.color ? { stroke: turn.color } : {}} />
+      <path
+        d={arcPath(turn.from, turn.by, turn.radius ?? TURN_RADIUS)}
+        style={turn.color ? { stroke: turn.color } : {}}
+      />
       <text
-        x={sx(at * Math.cos(middle))}
-        y={sy(at * Math.sin(middle))}
+        x={at.x.toFixed(4)}
+        y={at.y.toFixed(4)}
         textAnchor="middle"
         dominantBaseline="middle"
         style={turn.color ? { fill: turn.color } : {}}
@@ -151,18 +187,21 @@ function TurnArc({ turn }: { readonly turn: PlaneArc }) {
   );
 }
 
-/** An arrow from the origin to a point, with its label beyond the tip (a dot when it is 0). */
-function PlaneArrow({ point }: { readonly point: PlanePoint }) {
+/** An arrow from the origin to a point (a dot when it is 0), with its label where it was placed. */
+function PlaneArrow(props: {
+  readonly point: PlanePoint;
+  readonly labelAt: PlacedText | undefined;
+}) {
+  const { point, labelAt } = props;
   const { re, im } = point.value;
   const r = Math.hypot(re, im);
-  const [ux, uy] = r > 1e-6 ? [re / r, im / r] : [Math.SQRT1_2, Math.SQRT1_2];
   return (
     <g className="planes-point" data-point={point.id}>
       {r > 1e-6 && <line x1={0} y1={0} x2={sx(re)} y2={sy(im)} stroke={point.color} />}
-      <circle cx={sx(re)} cy={sy(im)} r={0.035} fill={point.color} />
+      <circle cx={sx(re)} cy={sy(im)} r={POINT_RADIUS} fill={point.color} />
       <text
-        x={sx(re + 0.13 * ux)}
-        y={sy(im + 0.13 * uy)}
+        x={(labelAt?.x ?? re).toFixed(4)}
+        y={(labelAt?.y ?? -im).toFixed(4)}
         fill={point.color}
         textAnchor="middle"
         dominantBaseline="middle"

@@ -12,6 +12,7 @@ import { DebugHook } from './DebugHook';
 import { FramedCamera } from './FramedCamera';
 import type { ChapterFraming } from './framing';
 import { InvalidateOnStoreChange } from './InvalidateOnStoreChange';
+import { LabelLayer } from './LabelLayer';
 import { Player } from './Player';
 import { PALETTES } from './palette';
 import { ReadyMarker } from './ReadyMarker';
@@ -81,6 +82,7 @@ export function SceneCanvas({ children, label, fallback, chapter, framing }: Sce
       <AdaptiveResolution playing={playing} />
       {WITH_DEBUG_HOOK && <DebugHook />}
       <ReadyMarker />
+      <LabelLayer />
       {children}
     </Canvas>
   );

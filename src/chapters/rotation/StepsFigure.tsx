@@ -41,8 +41,6 @@ const ARCS = [
   { id: '1', color: ROTATION_COLORS.pqInv, share: 0.3 },
   { id: '2', color: ROTATION_COLORS.qpqInv, share: 0.75 },
 ] as const;
-/** How far beyond its arc a step's label sits. */
-const LABEL_GAP = 0.11;
 /** The smallest arc radius, so that a short part keeps readable arcs. */
 const MIN_ARC = 0.12;
 
@@ -121,7 +119,6 @@ export function StepsFigure() {
                   id: arc.id,
                   color: arc.color,
                   radius,
-                  labelRadius: radius + LABEL_GAP,
                   from: starts[k] ?? 0,
                   by: k === 0 ? one : two,
                   label: spec.symbols[k] ?? '',
