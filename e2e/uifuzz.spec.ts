@@ -158,9 +158,11 @@ test(`a seeded UI fuzz: ${ACTIONS} actions keep the page healthy and its link tr
   async function checkpoint(at: number) {
     doing = 'pause at a checkpoint';
     // Playback paused: the link then holds every angle as shown.
+    // A play button in a phone's closed sheet cannot be clicked; the test presses it itself.
     for (const button of await playButtons.all()) {
-      if ((await button.getAttribute('aria-pressed')) === 'true')
-        await button.click(act).catch(miss);
+      if ((await button.getAttribute('aria-pressed')) !== 'true') continue;
+      if (await button.isVisible()) await button.click(act).catch(miss);
+      else await button.evaluate((b) => (b as HTMLButtonElement).click());
     }
     await expect(playButtons.and(page.locator('[aria-pressed="true"]'))).toHaveCount(0);
     await settle(page);
@@ -205,6 +207,8 @@ test(`a seeded UI fuzz: ${ACTIONS} actions keep the page healthy and its link tr
       await box.fill(pick(GARBAGE), act).catch(miss);
       await box.press(next() < 0.5 ? 'Enter' : 'Tab', act).catch(miss);
     } else if (roll < 0.52) {
+      // A chapter with only a 2D figure has no view to drag.
+      if (!(await canvas.isVisible())) continue;
       did(roll < 0.47 ? 'left-drag' : 'right-drag');
       await drag(roll < 0.47 ? 'left' : 'right');
     } else if (roll < 0.57) {
@@ -222,10 +226,11 @@ test(`a seeded UI fuzz: ${ACTIONS} actions keep the page healthy and its link tr
         .catch(miss);
     } else if (roll < 0.68) {
       did('play storm');
-      const n = await playButtons.count();
+      const shownPlay = main.locator('.play-button:visible');
+      const n = await shownPlay.count();
       for (let k = 0, presses = 2 + Math.floor(next() * 8); k < presses; k++) {
         if (n > 0 && next() < 0.5)
-          await playButtons
+          await shownPlay
             .nth(Math.floor(next() * n))
             .click(act)
             .catch(miss);
