@@ -108,34 +108,57 @@ test('labels are laid out again when the view turns', async ({ page }) => {
   expect(await overlaps(page)).toEqual([]);
 });
 
-test('in the 2+2 planes, no text covers another or a point', async ({ page }) => {
-  await gotoApp(page, '?v=1&ch=planes&lang=en');
-  for (const plane of ['plane-wz', 'plane-xy']) {
-    const svg = page.getByTestId(plane).getByRole('img');
-    const texts = await svg.evaluate((el) =>
-      [...el.querySelectorAll('text')].map((t) => {
-        const r = t.getBoundingClientRect();
-        return { text: t.textContent ?? '', x: r.left, y: r.top, width: r.width, height: r.height };
-      }),
-    );
-    const dots = await svg.evaluate((el) =>
-      [...el.querySelectorAll('[data-point] circle')].map((c) => {
-        const r = c.getBoundingClientRect();
-        const name = `the point ${c.parentElement?.dataset.point}`;
-        return { name, x: r.left + r.width / 2, y: r.top + r.height / 2, r: r.width / 2 };
-      }),
-    );
-    // The axes' names, the tick 1, q, p, qp and the turn.
-    expect(texts.length).toBe(7);
-    const found: string[] = [];
-    texts.forEach((a, i) => {
-      for (const b of texts.slice(i + 1))
-        if (boxesMeet(a, b)) found.push(`“${a.text}” over “${b.text}”`);
-      for (const d of dots) if (boxCoversDisc(a, d)) found.push(`“${a.text}” over ${d.name}`);
-    });
-    expect(found, plane).toEqual([]);
-  }
-});
+// The 2+2 planes draw q, p, qp and the turn; the rotation's step panels p, p q⁻¹, q p q⁻¹ and
+// the two steps' arcs; each also has its axes' names and the tick 1.
+for (const { name, link, planes, count } of [
+  {
+    name: '2+2 planes',
+    link: '?v=1&ch=planes&lang=en',
+    planes: ['plane-wz', 'plane-xy'],
+    count: 7,
+  },
+  {
+    name: 'rotation steps',
+    link: '?v=1&ch=rotation&lang=ru&phi=63&n=0.6,0.64,0.48&theta=35&m=0.2,-0.9,0.39',
+    planes: ['steps-wz', 'steps-xy'],
+    count: 8,
+  },
+]) {
+  test(`in the ${name}, no text covers another or a point`, async ({ page }) => {
+    await gotoApp(page, link);
+    for (const plane of planes) {
+      const svg = page.getByTestId(plane).getByRole('img');
+      await svg.scrollIntoViewIfNeeded();
+      const texts = await svg.evaluate((el) =>
+        [...el.querySelectorAll('text')].map((t) => {
+          const r = t.getBoundingClientRect();
+          return {
+            text: t.textContent ?? '',
+            x: r.left,
+            y: r.top,
+            width: r.width,
+            height: r.height,
+          };
+        }),
+      );
+      const dots = await svg.evaluate((el) =>
+        [...el.querySelectorAll('[data-point] circle')].map((c) => {
+          const r = c.getBoundingClientRect();
+          const name = `the point ${c.parentElement?.dataset.point}`;
+          return { name, x: r.left + r.width / 2, y: r.top + r.height / 2, r: r.width / 2 };
+        }),
+      );
+      expect(texts.length, plane).toBe(count);
+      const found: string[] = [];
+      texts.forEach((a, i) => {
+        for (const b of texts.slice(i + 1))
+          if (boxesMeet(a, b)) found.push(`“${a.text}” over “${b.text}”`);
+        for (const d of dots) if (boxCoversDisc(a, d)) found.push(`“${a.text}” over ${d.name}`);
+      });
+      expect(found, plane).toEqual([]);
+    }
+  });
+}
 
 test('a knob says what it does when hovered or focused, and its arrow keys turn the axis', async ({
   page,
