@@ -12,11 +12,14 @@ import {
   type FramingSpec,
   type Quat,
   rotate,
+  scale,
   type Vec3,
   vec3,
+  vectorPart,
 } from '../quaternion';
 import type { AppState } from '../state/store';
 import type { CurveSampler } from './ActionTraces';
+import { chosenFrame } from './framePick';
 
 export interface ChapterFraming {
   /**
@@ -89,4 +92,38 @@ export function framingOf(
   extent: readonly Vec3[] = [],
 ): FramingSpec {
   return { poses, extent: [...AXES_EXTENT, ...extent], preferred: DEFAULT_LOOK };
+}
+
+/** How far an axis line is drawn beyond its cylinder's rims. */
+const AXIS_BEYOND_RIM = 0.25;
+
+/**
+ * The view of a chapter that draws q, p, qp, the axes n and m, and the cylinders on which qp
+ * runs as each of `drawn` turns it: the arrows apart, each ellipse seen broadside, each
+ * cylinder whole with its axis line beyond its rims, in the chosen frame.
+ */
+export function cylindersFraming(
+  drawn: readonly {
+    readonly action: CurveSampler;
+    readonly cylinder: (d: Derived) => CylinderShape;
+  }[],
+): ChapterFraming {
+  return {
+    spec: (d, s) => {
+      const r = chosenFrame(d, s);
+      const pose = turnedPose(r, {
+        arrows: [vectorPart(d.q), vectorPart(d.p), vectorPart(d.qp), d.n, d.m],
+        traces: drawn.map(({ action }) => wholeCurve(action, d)),
+      });
+      const ends = drawn.flatMap(({ cylinder }) => {
+        const c = cylinder(d);
+        const reach = c.halfHeight + AXIS_BEYOND_RIM;
+        return [scale(c.axis, reach), scale(c.axis, -reach), ...cylinderRims(c)];
+      });
+      return framingOf(
+        [pose],
+        ends.map((v) => rotate(r, v)),
+      );
+    },
+  };
 }
