@@ -108,7 +108,7 @@ export function PlanePanel(props: PlanePanelProps) {
         return { text: turn.label, at, prefer: at, priority: 2 };
       }),
     ],
-    [...points.map((pt) => ({ at: pt.value, r: POINT_RADIUS })), ...FIXED_TEXTS],
+    [...points.flatMap(arrowDiscs), ...FIXED_TEXTS],
     EXTENT,
     TEXT_SIZE,
     previous.current,
@@ -155,6 +155,16 @@ export function PlanePanel(props: PlanePanelProps) {
       <p className="planes-caption">{caption}</p>
     </figure>
   );
+}
+
+/** Discs along an arrow, its tip the largest, so that no label sits on its line. */
+function arrowDiscs(pt: PlanePoint): { at: Complex; r: number }[] {
+  const { re, im } = pt.value;
+  const along = [0.2, 0.35, 0.5, 0.65, 0.8].map((f) => ({
+    at: { re: f * re, im: f * im },
+    r: 0.02,
+  }));
+  return [{ at: pt.value, r: POINT_RADIUS }, ...along];
 }
 
 /** Where a turn's label belongs: by its arc's middle. */

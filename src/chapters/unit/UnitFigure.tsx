@@ -60,7 +60,8 @@ export function UnitFigure() {
           q₀
         </text>
         <text className="unit-axis-label" x={CX + R + 4} y={CY + 14}>
-          vec q·n
+          {/* The vector part in bold, as vectors are written: never a raw "vec". */}
+          <tspan fontWeight="bold">q</tspan>·<tspan fontWeight="bold">n</tspan>
         </text>
         <circle className="unit-circle" cx={CX} cy={CY} r={R} />
         {/* The two choices of q₀ over the same point of the ball. */}
