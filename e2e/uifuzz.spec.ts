@@ -166,7 +166,8 @@ test(`a seeded UI fuzz: ${ACTIONS} actions keep the page healthy and its link tr
     }
     await expect(playButtons.and(page.locator('[aria-pressed="true"]'))).toHaveCount(0);
     await settle(page);
-    await expect(page.locator('body')).not.toContainText(/NaN|Infinity/);
+    // A typed "NaN" is quoted back in the refusal (“NaN” is not a number); never shown as a value.
+    await expect(page.locator('body')).not.toContainText(/(?<![“«])(NaN|Infinity)(?![”»])/);
     // On a phone with the sheet closed the title is in the hidden sheet, and the chapter is the
     // tab marked current.
     await expect(page.locator('#chapter-title')).toHaveText(/\S/);
