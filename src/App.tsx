@@ -15,6 +15,7 @@ import { MainAngleBar, SheetBar } from './components/SheetBar';
 import { ShortcutOverlay } from './components/ShortcutOverlay';
 import { StaticFigure } from './components/StaticFigure';
 import { StatusNotice } from './components/StatusNotice';
+import { ThemeSwitch } from './components/ThemeSwitch';
 import { UrlNotice } from './components/UrlNotice';
 import { useHoldOffscreen } from './components/useHoldOffscreen';
 import { usePhoneLayout } from './components/usePhoneLayout';
@@ -27,6 +28,7 @@ import type { ChapterId } from './state/chapters';
 import { usePresenter } from './state/presenter';
 import { loadRetrying } from './state/retry';
 import { useStore } from './state/store';
+import { useShownTheme } from './state/theme';
 
 /**
  * Said in place of the 3D picture when WebGL cannot start; the panel still teaches. Shown by the
@@ -110,12 +112,25 @@ export function App() {
   const locked = useStore((s) => s.locked);
   const presenting = usePresenter((s) => s.active);
   const palette = useStore((s) => s.palette);
-  // The chosen palette's colours, as the custom properties that DOM and SVG read (palette.ts);
-  // set before the page is painted, so it never shows the other palette first.
+  const theme = useShownTheme();
+  // The chosen palette's colours in the theme shown, as the custom properties that DOM and SVG
+  // read (palette.ts), and the theme itself for the page's styles (base.css); set before the
+  // page is painted, so it never shows the other palette or theme first.
   useLayoutEffect(() => {
-    for (const [name, value] of paletteProperties(palette))
-      document.documentElement.style.setProperty(name, value);
-  }, [palette]);
+    const root = document.documentElement;
+    for (const [name, value] of paletteProperties(palette, theme))
+      root.style.setProperty(name, value);
+    root.dataset.theme = theme;
+  }, [palette, theme]);
+  // An embed with bg=transparent lets its host's background through; scale= enlarges the type.
+  const transparent = useStore((s) => s.embed && s.transparent);
+  const scale = useStore((s) => s.scale);
+  useLayoutEffect(() => {
+    const root = document.documentElement;
+    if (transparent) root.dataset.bg = 'transparent';
+    else delete root.dataset.bg;
+    root.style.setProperty('--qg-scale', String(scale));
+  }, [transparent, scale]);
   // The welcome page stands in for the chapter's page, which (with the 3D canvas) is first
   // drawn when a chapter is opened, and is then kept, hidden, while the welcome is shown.
   const welcome = useStore((s) => s.welcome && !s.embed);
@@ -190,6 +205,7 @@ export function App() {
               <span className="visually-hidden">{t('help.title')}</span>
             </button>
             <PaletteSwitch />
+            <ThemeSwitch />
             <LanguageSwitch />
           </div>
           <ChapterNav chapters={registry.list} preload={preload} />

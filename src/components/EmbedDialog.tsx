@@ -2,11 +2,13 @@ import { useEffect, useId, useRef, useState } from 'react';
 import { LANGS, type Lang } from '../i18n';
 import { useLiveState } from '../state/live';
 import { stateLink } from '../state/presenter';
-import { choicesOf } from '../state/store';
+import { choicesOf, THEME_IDS, type ThemeId } from '../state/store';
 import { copyText } from './clipboard';
 import {
+  EMBED_SCALES,
   EMBED_SIZES,
   type EmbedSize,
+  embedParams,
   iframeSnippet,
   sizeAspect,
   sizeFromKey,
@@ -74,7 +76,8 @@ function EmbedPreview({ src, size, title }: { src: string; size: EmbedSize; titl
 
 /**
  * Builds an <iframe> snippet for the current chapter and state, with options: controls shown or
- * hidden, parameters locked, language, autoplay, and the size (responsive or fixed), with a live
+ * hidden, parameters locked, language, autoplay, the theme, a transparent background, the
+ * projection scale, and the size (responsive or fixed), with a live
  * preview of the embed. A native <dialog>: focus is trapped and
  * Escape closes it. Its content follows the whole state, so it is rendered only while the
  * dialog is open: closed, it must not re-render with every change of the state.
@@ -97,6 +100,9 @@ function EmbedOptions({ id, close }: { readonly id: string; readonly close: () =
   const [lock, setLock] = useState(false);
   const [autoplay, setAutoplay] = useState(false);
   const [lang, setLang] = useState<Lang>(state.lang);
+  const [theme, setTheme] = useState<ThemeId>(state.theme);
+  const [transparent, setTransparent] = useState(false);
+  const [scale, setScale] = useState(1);
   const [size, setSize] = useState<EmbedSize>(EMBED_SIZES[0] as EmbedSize);
   const [copied, setCopied] = useState(false);
   const area = useRef<HTMLTextAreaElement>(null);
@@ -107,7 +113,14 @@ function EmbedOptions({ id, close }: { readonly id: string; readonly close: () =
     lang,
     playing: { phi: autoplay || c.playing.phi, theta: c.playing.theta },
   });
-  const extra = `&embed=1${controls ? '' : '&controls=0'}${lock ? '&lock=1' : ''}${c.sequence.length ? `&seq=${encodeURIComponent(c.sequence.join('|'))}` : ''}`;
+  const extra = embedParams({
+    controls,
+    lock,
+    theme,
+    transparent,
+    scale,
+    sequence: c.sequence,
+  });
   const src = `${pageAddress()}?${query}${extra}`;
   const snippet = iframeSnippet(src, t('app.title'), size);
   const previewSrc = useSettled(src, PREVIEW_DELAY_MS);
@@ -140,6 +153,34 @@ function EmbedOptions({ id, close }: { readonly id: string; readonly close: () =
           {LANGS.map((code) => (
             <option key={code} value={code}>
               {code === 'en' ? 'English' : 'Русский'}
+            </option>
+          ))}
+        </select>
+      </label>
+      <label className="toggle">
+        {t('share.embedTheme')}
+        <select value={theme} onChange={(e) => setTheme(e.currentTarget.value as ThemeId)}>
+          {THEME_IDS.map((id) => (
+            <option key={id} value={id}>
+              {t(`theme.${id}`)}
+            </option>
+          ))}
+        </select>
+      </label>
+      <label className="toggle">
+        <input
+          type="checkbox"
+          checked={transparent}
+          onChange={(e) => setTransparent(e.currentTarget.checked)}
+        />
+        {t('share.embedTransparent')}
+      </label>
+      <label className="toggle">
+        {t('share.embedScale')}
+        <select value={scale} onChange={(e) => setScale(Number(e.currentTarget.value))}>
+          {EMBED_SCALES.map((option) => (
+            <option key={option} value={option}>
+              {`${String(option).replace('.', state.lang === 'ru' ? ',' : '.')}×`}
             </option>
           ))}
         </select>

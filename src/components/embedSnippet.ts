@@ -2,6 +2,7 @@
  * The <iframe> snippet of the Embed dialog: the address of an embedded copy and its size, either
  * responsive (the host's width, at an aspect ratio) or fixed in pixels.
  */
+import type { ThemeId } from '../state/choices';
 
 export type EmbedSize =
   | { readonly kind: 'responsive'; readonly ratio: '16/9' | '4/3' }
@@ -31,6 +32,34 @@ export function sizeAspect(size: EmbedSize): number {
   const [w, h] = size.ratio.split('/').map(Number);
   return (w ?? 16) / (h ?? 9);
 }
+
+/** How the embedded copy is shown, beyond its state: the Embed dialog's options. */
+export interface EmbedLook {
+  readonly controls: boolean;
+  readonly lock: boolean;
+  readonly theme: ThemeId;
+  readonly transparent: boolean;
+  /** The projection scale, 1 to 2 (`scale=`). */
+  readonly scale: number;
+  /** A lecture's states, or none. */
+  readonly sequence: readonly string[];
+}
+
+/** The embed's own parameters, to follow its state's query: `&embed=1` and what differs from the defaults. */
+export function embedParams(look: EmbedLook): string {
+  return [
+    '&embed=1',
+    look.controls ? '' : '&controls=0',
+    look.lock ? '&lock=1' : '',
+    look.theme === 'auto' ? '' : `&theme=${look.theme}`,
+    look.transparent ? '&bg=transparent' : '',
+    look.scale === 1 ? '' : `&scale=${look.scale}`,
+    look.sequence.length ? `&seq=${encodeURIComponent(look.sequence.join('|'))}` : '',
+  ].join('');
+}
+
+/** The scales the dialog offers for projection. */
+export const EMBED_SCALES: readonly number[] = [1, 1.25, 1.5, 2];
 
 /** Escapes text for an HTML attribute value in double quotes. */
 function attribute(text: string): string {

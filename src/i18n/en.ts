@@ -111,7 +111,7 @@ export const commonEn = {
   'app.contextLost': 'The 3D picture was interrupted by the graphics driver; it is being restored.',
   // Storage that the browser blocks (sandboxed or third-party frames, private mode, a full disk)
   'app.storageBlocked':
-    'Your language will not be remembered here: this browser does not let the page store anything.',
+    'Your language and theme will not be remembered here: this browser does not let the page store anything.',
   'app.loading': 'Loading the chapter…',
   'app.loadError':
     'This chapter could not be loaded ({message}). It is tried again by itself as soon as the connection allows.',
@@ -278,6 +278,17 @@ export const commonEn = {
   'palette.hint':
     'Colours that people with red–green colour blindness can tell apart (Okabe–Ito); every object keeps its label.',
   'url.unknownPalette': 'no such palette',
+  // Themes for slides (issue 12): the theme switch, the embed's theme, background and scale.
+  'theme.label': 'Theme',
+  'theme.hint': 'Light for white slides and print; auto follows the system setting.',
+  'theme.auto': 'Auto',
+  'theme.dark': 'Dark',
+  'theme.light': 'Light',
+  'share.embedTheme': 'Theme',
+  'share.embedTransparent': 'Transparent background (the slide shows through)',
+  'share.embedScale': 'Scale for projection',
+  'url.unknownTheme': 'no such theme: use {list}',
+  'url.unknownBg': 'the background can only be made transparent: bg=transparent',
 } as const;
 
 export type CommonKey = keyof typeof commonEn;

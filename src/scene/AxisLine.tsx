@@ -6,6 +6,7 @@ import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import type { Derived, Vec3 } from '../quaternion';
 import type { AppState } from '../state/store';
 import { overBackground } from './lineColor';
+import { PALETTE } from './palette';
 import { SceneLabel } from './SceneLabel';
 import { useSceneColor } from './useSceneColor';
 import { useSceneUpdate } from './useSceneUpdate';
@@ -30,6 +31,7 @@ interface AxisLineProps {
 /** A line through the origin along an axis, labelled at its positive end (named `line <label>`). */
 export function AxisLine({ pick, color, label, visible = true }: AxisLineProps) {
   const shade = useSceneColor(color);
+  const background = useSceneColor(PALETTE.background);
   const frame = useRef<Group>(null);
   const end = useRef<Group>(null);
   const line = useMemo(() => {
@@ -39,8 +41,8 @@ export function AxisLine({ pick, color, label, visible = true }: AxisLineProps) 
     return new Line2(geometry, material);
   }, []);
   useEffect(() => {
-    overBackground(shade, STRENGTH, line.material.color);
-  }, [line, shade]);
+    overBackground(shade, STRENGTH, line.material.color, background);
+  }, [line, shade, background]);
   useEffect(
     () => () => {
       line.geometry.dispose();
@@ -55,7 +57,7 @@ export function AxisLine({ pick, color, label, visible = true }: AxisLineProps) 
     direction.set(axis.x, axis.y, axis.z);
     frame.current.quaternion.copy(orientation.setFromUnitVectors(UP, direction));
     line.scale.set(1, halfLength, 1);
-    line.material.linewidth = emphasis ? 4 : 1.5;
+    line.material.linewidth = (emphasis ? 4 : 1.5) * state.scale;
     end.current.position.set(0, halfLength, 0);
   });
 

@@ -14,10 +14,11 @@ import type { ChapterFraming } from './framing';
 import { InvalidateOnStoreChange } from './InvalidateOnStoreChange';
 import { LabelLayer } from './LabelLayer';
 import { Player } from './Player';
-import { PALETTES } from './palette';
+import { PALETTE } from './palette';
 import { ReadyMarker } from './ReadyMarker';
 import { RegisterView } from './RegisterView';
 import { BASE_FOV, ResponsiveFov } from './ResponsiveFov';
+import { useSceneColor } from './useSceneColor';
 
 // z is up in every 3D view (DESIGN.md, Conventions). Set before any object is made.
 Object3D.DEFAULT_UP.set(0, 0, 1);
@@ -44,11 +45,15 @@ export function SceneCanvas({ children, label, fallback, chapter, framing }: Sce
   const held = useSyncExternalStore(subscribePlayheadHeld, playheadHeld);
   // Embedded in a slide, the wheel must scroll the host page, so the figure does not zoom.
   const embed = useStore((s) => s.embed);
+  // The theme's background; an embed with bg=transparent draws none, and the canvas (made with
+  // alpha, cleared to alpha 0) lets the host page show through, in PNG exports too.
+  const background = useSceneColor(PALETTE.background);
+  const transparent = useStore((s) => s.embed && s.transparent);
   return (
     <Canvas
       frameloop={playing && !held ? 'always' : 'demand'}
       dpr={[1, 2]}
-      gl={{ antialias: false, powerPreference: 'high-performance' }}
+      gl={{ antialias: false, alpha: true, powerPreference: 'high-performance' }}
       camera={{ position: [3.1, -3.9, 2.4], fov: BASE_FOV, near: CAMERA_NEAR, far: 100 }}
       fallback={fallback}
       // R3F measures its box through react-use-measure, whose ResizeObserver calls back through
@@ -58,7 +63,7 @@ export function SceneCanvas({ children, label, fallback, chapter, framing }: Sce
       aria-label={label}
       role="img"
     >
-      <color attach="background" args={[PALETTES.default.background]} />
+      {!transparent && <color key={background} attach="background" args={[background]} />}
       <ambientLight intensity={1.4} />
       <directionalLight position={[3, -2, 5]} intensity={1.6} />
       {/* The view orbits about the origin, where every chapter's figure is, and dollies within

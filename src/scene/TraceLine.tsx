@@ -5,7 +5,8 @@ import type { Derived } from '../quaternion';
 import type { AppState } from '../state/store';
 import { FlatLine, FlatSegmentsGeometry } from './flatSegments';
 import { overBackground } from './lineColor';
-import { useSceneColor } from './useSceneColor';
+import { PALETTE } from './palette';
+import { useLineWidth, useSceneColor } from './useSceneColor';
 import { useSceneUpdate } from './useSceneUpdate';
 
 interface TraceLineProps {
@@ -38,22 +39,25 @@ export function TraceLine({
   visible = true,
 }: TraceLineProps) {
   const shade = useSceneColor(color);
+  const background = useSceneColor(PALETTE.background);
+  const shownWidth = useLineWidth(width);
   const invalidate = useThree((s) => s.invalidate);
   const latestFill = useRef(fill);
   latestFill.current = fill;
   const { line, points } = useMemo(() => {
     const geometry = new FlatSegmentsGeometry(Math.max(capacity - 1, 0));
     // Opaque, in the colour it would show over the background (lineColor.ts).
-    const material = new LineMaterial({ linewidth: width });
+    const material = new LineMaterial();
     const created = new FlatLine(geometry, material);
     created.frustumCulled = false; // its positions are quad corners, not the curve's extent
     return { line: created, points: new Float32Array(capacity * 3) };
-  }, [capacity, width]);
+  }, [capacity]);
 
   useEffect(() => {
-    overBackground(shade, opacity, line.material.color);
+    overBackground(shade, opacity, line.material.color, background);
+    line.material.linewidth = shownWidth;
     invalidate();
-  }, [line, shade, opacity, invalidate]);
+  }, [line, shade, opacity, background, shownWidth, invalidate]);
 
   useEffect(
     () => () => {

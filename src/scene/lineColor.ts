@@ -10,20 +10,25 @@
 import { Color, SRGBColorSpace } from 'three';
 import { PALETTES } from './palette';
 
-/** The background, which both palettes share (palette.ts). */
-const BACKGROUND = new Color(PALETTES.default.background);
+const background = new Color();
 const line = new Color();
 const a = { r: 0, g: 0, b: 0 };
 const b = { r: 0, g: 0, b: 0 };
 
 /**
- * Sets `target` to `color` ('#rrggbb', not a role: see useSceneColor) drawn with `opacity` over the background, mixed as the canvas blends
- * (in sRGB, after the shader's output encoding), and returns it.
+ * Sets `target` to `color` ('#rrggbb', not a role: see useSceneColor) drawn with `opacity` over
+ * the background `over` (the theme's, which both palettes share: palette.ts), mixed as the canvas
+ * blends (in sRGB, after the shader's output encoding), and returns it.
  */
-export function overBackground(color: string, opacity: number, target: Color): Color {
+export function overBackground(
+  color: string,
+  opacity: number,
+  target: Color,
+  over: string = PALETTES.default.background,
+): Color {
   const t = Math.min(1, Math.max(0, opacity));
   line.set(color).getRGB(a, SRGBColorSpace);
-  BACKGROUND.getRGB(b, SRGBColorSpace);
+  background.set(over).getRGB(b, SRGBColorSpace);
   const mix = (x: number, y: number) => t * x + (1 - t) * y;
   return target.setRGB(mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), SRGBColorSpace);
 }

@@ -77,7 +77,8 @@ export function exportPng(scale: number): string | null {
     // Computed: a label's colour is a role of the palette (a CSS custom property).
     ctx.fillStyle = style.color || '#fff';
     ctx.textBaseline = 'middle';
-    ctx.shadowColor = '#000';
+    // The halo of the theme shown (base.css), dark under light labels and white under dark ones.
+    ctx.shadowColor = style.getPropertyValue('--label-halo').trim() || '#000';
     ctx.shadowBlur = 4 * scale;
     ctx.fillText(
       label.textContent ?? '',

@@ -42,6 +42,18 @@ export type FrameId = (typeof FRAME_IDS)[number];
 export const PALETTE_IDS = ['default', 'cb'] as const;
 export type PaletteId = (typeof PALETTE_IDS)[number];
 
+/**
+ * The themes a reader can choose: `auto` follows the system's `prefers-color-scheme`, live.
+ * What is shown is always one of the two others (ShownTheme; state/theme.ts decides).
+ */
+export const THEME_IDS = ['auto', 'dark', 'light'] as const;
+export type ThemeId = (typeof THEME_IDS)[number];
+export type ShownTheme = Exclude<ThemeId, 'auto'>;
+
+/** The projection scale (`scale=`) enlarges text, labels and lines by at most this much. */
+export const MIN_SCALE = 1;
+export const MAX_SCALE = 2;
+
 /** A parameter of the link that could not be used, and why. */
 export interface UrlIssue {
   readonly param: string;
@@ -61,6 +73,12 @@ export interface Choices {
   readonly lang: Lang;
   /** The colours: a reader's way of seeing, as the language is (lock leaves it free). */
   readonly palette: PaletteId;
+  /** The theme, another way of seeing: remembered across visits, and free under lock. */
+  readonly theme: ThemeId;
+  /** Embedded with `bg=transparent`: the host page's background shows through the figure. */
+  readonly transparent: boolean;
+  /** Text, labels and line widths are this many times their size (for projection), 1 to 2. */
+  readonly scale: number;
   /** q = cos φ + n sin φ; n is kept as a unit vector. */
   readonly n: Vec3;
   readonly phi: number;
@@ -124,6 +142,9 @@ export function defaultChoices(lang: Lang, chapter: ChapterId = startChapter()):
     welcome: false,
     lang,
     palette: 'default',
+    theme: 'auto',
+    transparent: false,
+    scale: 1,
     n: DEFAULT_N,
     phi: DEFAULT_PHI,
     m: DEFAULT_M,

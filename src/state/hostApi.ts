@@ -45,7 +45,7 @@ const FIELDS: Readonly<Record<string, readonly string[]>> = {
 };
 
 /** How the figure is embedded: set by the iframe's link, never by a state. */
-const EMBEDDING: ReadonlySet<string> = new Set(['embed', 'controls', 'lock', 'keys']);
+const EMBEDDING: ReadonlySet<string> = new Set(['embed', 'controls', 'lock', 'keys', 'bg']);
 
 const isAngle = (value: unknown): value is AngleId =>
   typeof value === 'string' && (ANGLE_IDS as readonly string[]).includes(value);
@@ -69,6 +69,9 @@ function applyState(query: unknown): Outcome {
   animateTo({
     ...choicesFromLink(parsed.values, parsed.values.lang ?? s.lang),
     palette: parsed.values.palette ?? s.palette,
+    theme: parsed.values.theme ?? s.theme,
+    transparent: base.transparent,
+    scale: parsed.values.scale ?? base.scale,
     embed: base.embed,
     embedControls: base.embedControls,
     locked: base.locked,

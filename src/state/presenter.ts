@@ -43,6 +43,10 @@ export function stateLink(c: Choices): string {
     embed: false,
     embedControls: true,
     locked: false,
+    // How the page looks belongs to the whole page, not to one step.
+    theme: 'auto',
+    transparent: false,
+    scale: 1,
   });
 }
 
@@ -78,6 +82,9 @@ export function goToStep(index: number, jump = false): void {
   (jump ? applyChoices : animateTo)({
     ...choicesFromLink(values, s.lang),
     palette: s.palette,
+    theme: s.theme,
+    transparent: base.transparent,
+    scale: base.scale,
     sequence: s.sequence,
     embed: base.embed,
     embedControls: base.embedControls,

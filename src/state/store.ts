@@ -14,6 +14,7 @@ import {
   defaultChoices,
   type FrameId,
   type PaletteId,
+  type ThemeId,
   type ToggleId,
   type UrlIssue,
 } from './choices';
@@ -171,6 +172,11 @@ export function setPalette(palette: PaletteId): void {
   set({ palette });
 }
 
+/** Chooses the theme; like the palette it is the reader's, so lock leaves it free. */
+export function setTheme(theme: ThemeId): void {
+  set({ theme });
+}
+
 /**
  * Opens a chapter, in the frame it opens in. An angle that plays and that the chapter has no control for is paused where
  * it has got to (nothing may go on where nothing can stop it).
@@ -236,9 +242,19 @@ export function dismissUrlIssues(): void {
   set({ urlIssues: [] });
 }
 
-/** Back to the default choices, keeping the language, the palette and the chapter (or the welcome). */
+/**
+ * Back to the default choices, keeping the language, the palette, the theme, the background, the
+ * scale and the chapter (or the welcome).
+ */
 export function resetChoices(): void {
-  const { lang, palette, chapter, welcome } = get();
-  const choices = { ...defaultChoices(lang, chapter), palette, welcome };
+  const { lang, palette, theme, transparent, scale, chapter, welcome } = get();
+  const choices = {
+    ...defaultChoices(lang, chapter),
+    palette,
+    theme,
+    transparent,
+    scale,
+    welcome,
+  };
   changeParams({ ...choices, ...freshTraces(choices), urlIssues: [], ...reframed() });
 }

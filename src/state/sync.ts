@@ -6,11 +6,12 @@
  * fragment changes, and before the link is shared. A playing
  * angle does not write the store (playhead.ts), so the link holds where it was when playback
  * started, and where it got to once playback pauses or the link is written at once.
- * The language is also remembered across visits.
+ * The language is also remembered across visits, and so is the theme (./theme.ts).
  */
 import { browserLang, isLang, type Lang } from '../i18n';
 import { noteStorageBlocked } from './status';
 import { applyChoices, choicesOf, commitPlayhead, DEFAULT_TOGGLES, useStore } from './store';
+import { rememberedTheme } from './theme';
 import { choicesFromLink, opensWelcome, parseUrl, serializeUrl } from './url';
 
 const LANG_KEY = 'quaternion-geometry.lang';
@@ -59,7 +60,8 @@ function applyLink(): void {
   const parsed = parseUrl(window.location.search, DEFAULT_TOGGLES);
   const lang = parsed.lang ?? rememberedLang() ?? browserLang(navigator.languages);
   const welcome = opensWelcome(parsed.values);
-  const choices = { ...choicesFromLink(parsed.values, lang), welcome };
+  const theme = parsed.values.theme ?? rememberedTheme() ?? 'auto';
+  const choices = { ...choicesFromLink(parsed.values, lang), theme, welcome };
   // Autoplay from a link waits for a person to press play when they asked for less motion.
   const calm =
     typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;

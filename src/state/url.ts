@@ -29,6 +29,7 @@ import {
   readAngle,
   readAxis,
   readFlag,
+  readRange,
 } from './params';
 import {
   ANGLE_IDS,
@@ -37,7 +38,10 @@ import {
   DEFAULT_TOGGLES,
   defaultChoices,
   FRAME_IDS,
+  MAX_SCALE,
+  MIN_SCALE,
   PALETTE_IDS,
+  THEME_IDS,
   TOGGLE_IDS,
   type ToggleId,
   type UrlIssue,
@@ -122,6 +126,15 @@ const READERS: Readonly<Record<string, (raw: string) => Reading<Values>>> = {
   ch: (raw) => (isChapterId(raw) ? ok({ chapter: raw }) : bad('url.unknownChapter')),
   lang: (raw) => (isLang(raw) ? ok({ lang: raw }) : bad('url.unknownLanguage')),
   palette: (raw) => (isOneOf(PALETTE_IDS, raw) ? ok({ palette: raw }) : bad('url.unknownPalette')),
+  theme: (raw) =>
+    isOneOf(THEME_IDS, raw)
+      ? ok({ theme: raw })
+      : bad('url.unknownTheme', { list: THEME_IDS.join(', ') }),
+  bg: (raw) => (raw === 'transparent' ? ok({ transparent: true }) : bad('url.unknownBg')),
+  scale: set(
+    (raw) => readRange(raw, MIN_SCALE, MAX_SCALE),
+    (scale) => ({ scale }),
+  ),
   phi: set(readAngle, (phi) => ({ phi })),
   n: set(readAxis, (n) => ({ n })),
   theta: set(readAngle, (theta) => ({ theta })),
@@ -297,6 +310,9 @@ export function serializeUrl(c: Choices): string {
   if (!c.welcome || c.embed) params.set('ch', c.chapter);
   params.set('lang', c.lang);
   if (c.palette !== 'default') params.set('palette', c.palette);
+  if (c.theme !== 'auto') params.set('theme', c.theme);
+  if (c.embed && c.transparent) params.set('bg', 'transparent');
+  if (c.scale !== 1) params.set('scale', formatNumber(c.scale, 2));
   params.set('phi', formatAngle(c.phi, 4));
   params.set('n', formatAxis(c.n));
   params.set('theta', formatAngle(c.theta, 4));
