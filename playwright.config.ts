@@ -39,7 +39,9 @@ export default defineConfig({
     browserName: 'chromium',
     viewport: { width: 1280, height: 800 },
     deviceScaleFactor: 1,
-    colorScheme: 'light',
+    // The page follows the system's colour scheme (theme=auto): the specs and their screenshots
+    // are of the dark theme; theme.spec.ts emulates light where it tests it.
+    colorScheme: 'dark',
     locale: 'en-US',
     timezoneId: 'UTC',
     launchOptions: {

@@ -24,7 +24,12 @@ const KINDS = [
     query: `${BASE}&embed=1&controls=0&seq=${encodeURIComponent(STEPS.join('|'))}`,
   },
   { name: 'Russian', query: `${BASE}&embed=1&lang=ru` },
+  // On the white slide, for a projector: light, and half as large again.
+  { name: 'light theme', query: `${BASE}&embed=1&controls=0&theme=light&scale=1.5` },
 ] as const;
+
+/** Labels must read from the back of a lecture hall: at least this tall on screen, in CSS px. */
+const MIN_LABEL_PX = 18;
 
 function deckPage(appUrl: string): string {
   const slides = KINDS.map(
@@ -138,6 +143,27 @@ test('a deck with one slide per embed kind is driven from start to end by clicke
   await orbit(page, frame);
   await page.keyboard.press('PageUp');
   await expect.poll(() => slideIndex(page)).toBe(3);
+
+  // Light theme at scale 1.5: on to the last slide by PageDown, an orbit, and PageDown still
+  // reaches the deck (which has no slide after it and stays). Its labels are large on screen.
+  await page.keyboard.press('PageDown');
+  await expect.poll(() => slideIndex(page)).toBe(4);
+  await page.keyboard.press('PageDown');
+  await expect.poll(() => slideIndex(page)).toBe(5);
+  frame = await figure(page, 5);
+  await expect(frame.locator('html')).toHaveAttribute('data-theme', 'light');
+  await orbit(page, frame);
+  const label = frame.getByText('qp', { exact: true });
+  const drawn = await label.boundingBox();
+  if (!drawn) throw new Error('no qp label');
+  // The font's size as drawn: its CSS size times the deck's scaling of the slide.
+  const { size, height } = await label.evaluate((el) => ({
+    size: Number.parseFloat(getComputedStyle(el).fontSize),
+    height: (el as HTMLElement).offsetHeight,
+  }));
+  expect(size * (drawn.height / height)).toBeGreaterThanOrEqual(MIN_LABEL_PX);
+  await page.keyboard.press('PageUp');
+  await expect.poll(() => slideIndex(page)).toBe(4);
 });
 
 test('keys=host gives even a focused slider’s arrows to the deck', async ({ page, baseURL }) => {

@@ -3,7 +3,7 @@
  * drag handles can reach them. Only the canvas registers; everything else calls these functions.
  */
 import type { Camera, Scene, WebGLRenderer } from 'three';
-import { requestFraming } from '../state/store';
+import { requestFraming, useStore } from '../state/store';
 import { shownLeaders } from './labelManager';
 
 interface SceneControls {
@@ -37,18 +37,26 @@ export function setOrbitEnabled(enabled: boolean): void {
 }
 
 /**
- * The current figure as a PNG data URL at `scale` × the canvas's CSS size, with its labels drawn
- * in (they are DOM text over the canvas). Null when no 3D figure is shown: the canvas stays
- * mounted, hidden, in a 2D chapter, and would export an empty scene.
+ * The current figure as a PNG data URL at `scale` × the canvas's CSS size, in the theme shown,
+ * with its labels drawn in (they are DOM text over the canvas). With `transparent` (by default
+ * the link's bg=transparent) the scene's background is left out: the PNG is transparent around
+ * the figure. Null when no 3D figure is shown: the canvas stays mounted, hidden, in a 2D
+ * chapter, and would export an empty scene.
  */
-export function exportPng(scale: number): string | null {
+export function exportPng(
+  scale: number,
+  transparent = useStore.getState().transparent,
+): string | null {
   if (!view) return null;
   const { gl, scene, camera } = view;
   const canvas = gl.domElement;
   if (!canvas.checkVisibility()) return null;
   const ratio = gl.getPixelRatio();
+  const background = scene.background;
+  if (transparent) scene.background = null;
   gl.setPixelRatio(scale);
   gl.render(scene, camera);
+  scene.background = background;
   const out = document.createElement('canvas');
   out.width = canvas.width;
   out.height = canvas.height;

@@ -75,7 +75,10 @@ export interface Choices {
   readonly palette: PaletteId;
   /** The theme, another way of seeing: remembered across visits, and free under lock. */
   readonly theme: ThemeId;
-  /** Embedded with `bg=transparent`: the host page's background shows through the figure. */
+  /**
+   * `bg=transparent`: embedded, the host page's background shows through the figure; PNG exports
+   * leave the scene's background out.
+   */
   readonly transparent: boolean;
   /** Text, labels and line widths are this many times their size (for projection), 1 to 2. */
   readonly scale: number;

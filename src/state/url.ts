@@ -311,7 +311,7 @@ export function serializeUrl(c: Choices): string {
   params.set('lang', c.lang);
   if (c.palette !== 'default') params.set('palette', c.palette);
   if (c.theme !== 'auto') params.set('theme', c.theme);
-  if (c.embed && c.transparent) params.set('bg', 'transparent');
+  if (c.transparent) params.set('bg', 'transparent');
   if (c.scale !== 1) params.set('scale', formatNumber(c.scale, 2));
   params.set('phi', formatAngle(c.phi, 4));
   params.set('n', formatAxis(c.n));

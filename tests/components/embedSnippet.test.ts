@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   EMBED_SIZES,
+  embedParams,
   iframeSnippet,
   sizeAspect,
   sizeFromKey,
@@ -56,5 +57,40 @@ describe('the embed snippet', () => {
     expect(sizeAspect(sizeFromKey('r16/9'))).toBeCloseTo(16 / 9, 12);
     expect(sizeAspect(sizeFromKey('r4/3'))).toBeCloseTo(4 / 3, 12);
     expect(sizeAspect(sizeFromKey('1280x720'))).toBeCloseTo(16 / 9, 12);
+  });
+});
+
+describe('the embed’s own parameters', () => {
+  const plain = {
+    controls: true,
+    lock: false,
+    theme: 'auto',
+    transparent: false,
+    scale: 1,
+    sequence: [],
+  } as const;
+
+  it('are embed=1 alone when every option has its default', () => {
+    expect(embedParams(plain)).toBe('&embed=1');
+  });
+
+  it('name the theme, a transparent background and the scale when they are chosen', () => {
+    const tail = embedParams({ ...plain, theme: 'light', transparent: true, scale: 1.5 });
+    expect(new URLSearchParams(tail)).toEqual(
+      new URLSearchParams('embed=1&theme=light&bg=transparent&scale=1.5'),
+    );
+  });
+
+  it('keep the controls, the lock and the lecture as before', () => {
+    const tail = embedParams({
+      ...plain,
+      controls: false,
+      lock: true,
+      sequence: ['phi=1', 'phi=2'],
+    });
+    const params = new URLSearchParams(tail);
+    expect(params.get('controls')).toBe('0');
+    expect(params.get('lock')).toBe('1');
+    expect(params.get('seq')).toBe('phi=1|phi=2');
   });
 });

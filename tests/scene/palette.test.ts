@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import {
+  LIGHT_PALETTES,
   PALETTE,
   PALETTE_IDS,
   PALETTES,
@@ -113,5 +114,54 @@ describe('one source of the colours', () => {
     expect(
       resolveColors(`\\textcolor{${PALETTE.p}}{1} + \\textcolor{${PALETTE.product}}{2}`, 'cb'),
     ).toBe(`\\textcolor{${PALETTES.cb.p}}{1} + \\textcolor{${PALETTES.cb.product}}{2}`);
+  });
+});
+
+/** WCAG 2's contrast ratio of two '#rrggbb' colours: (L1 + 0.05) / (L2 + 0.05), lighter first. */
+const contrast = (a: string, b: string) => {
+  const luminance = (hex: string) => {
+    const [r, g, bl] = fromHex(hex);
+    return 0.2126 * r + 0.7152 * g + 0.0722 * bl;
+  };
+  const [high, low] = [luminance(a), luminance(b)].sort((x, y) => y - x);
+  return ((high ?? 0) + 0.05) / ((low ?? 0) + 0.05);
+};
+
+describe('the light theme', () => {
+  /**
+   * Every role may colour text (labels, formulas, legends), for which WCAG 1.4.3 asks 4.5:1;
+   * that is more than the 3:1 that WCAG 1.4.11 asks of lines and surfaces.
+   */
+  const TEXT_RATIO = 4.5;
+  const roles = (Object.keys(PALETTE) as PaletteRole[]).filter((role) => role !== 'background');
+
+  it('has a white background in both palettes, which the lines are mixed over', () => {
+    for (const id of PALETTE_IDS) expect(LIGHT_PALETTES[id].background).toBe('#ffffff');
+  });
+
+  it('gives every colour of both palettes a contrast of 4.5:1 or more on its background', () => {
+    for (const id of PALETTE_IDS)
+      for (const role of roles) {
+        const ratio = contrast(LIGHT_PALETTES[id][role], LIGHT_PALETTES[id].background);
+        expect(ratio, `${id} ${role}`).toBeGreaterThanOrEqual(TEXT_RATIO);
+      }
+  });
+
+  it('keeps q, p and the product apart in its colour-blind-safe palette, with deuteranopia and protanopia', () => {
+    for (const deficiency of ['deuteranopia', 'protanopia'] as const)
+      for (const [a, b] of MAIN)
+        expect(
+          seenApart(deficiency, LIGHT_PALETTES.cb[a], LIGHT_PALETTES.cb[b]),
+          `${a} against ${b}, ${deficiency}`,
+        ).toBeGreaterThan(APART);
+  });
+
+  it('is what the custom properties and resolved colours of the light theme carry', () => {
+    expect(paletteProperties('cb', 'light')).toContainEqual(['--qg-q', LIGHT_PALETTES.cb.q]);
+    expect(resolveColor(PALETTE.product, 'default', 'light')).toBe(LIGHT_PALETTES.default.product);
+    expect(resolveColors(`\\textcolor{${PALETTE.p}}{1}`, 'cb', 'light')).toBe(
+      `\\textcolor{${LIGHT_PALETTES.cb.p}}{1}`,
+    );
+    expect(resolveColor(PALETTE.q, 'default', 'dark')).toBe(PALETTES.default.q);
   });
 });

@@ -2,6 +2,7 @@ import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { degToRad } from '../../src/quaternion';
 import { chapterIds } from '../../src/state/chapters';
 import { advancePlayhead } from '../../src/state/playhead';
+import { usePageStatus } from '../../src/state/status';
 import {
   applyChoices,
   defaultChoices,
@@ -12,8 +13,10 @@ import {
   useStore,
 } from '../../src/state/store';
 import { flushLink, startUrlSync } from '../../src/state/sync';
+import { chooseTheme, shownTheme } from '../../src/state/theme';
 
 const LANG_KEY = 'quaternion-geometry.lang';
+const THEME_KEY = 'quaternion-geometry.theme';
 
 interface BrowserOptions {
   /** The page's query string, with its "?". */
@@ -361,5 +364,56 @@ describe('the remembered language', () => {
     expect(() => setLang('en')).not.toThrow();
     expect(useStore.getState().lang).toBe('en');
     expect(html.lang).toBe('en');
+  });
+});
+
+describe('the remembered theme', () => {
+  it('is auto at first, then the one the reader chose on the next visit', () => {
+    const visit = stubBrowser({ search: '?v=1&ch=left' });
+    stop = startUrlSync();
+    expect(useStore.getState().theme).toBe('auto');
+    chooseTheme('light');
+    expect(visit.stored.get(THEME_KEY)).toBe('light');
+    stop();
+
+    stubBrowser({ search: '?v=1&ch=left', stored: Object.fromEntries(visit.stored) });
+    stop = startUrlSync();
+    expect(useStore.getState().theme).toBe('light');
+  });
+
+  it('gives way to a link that names a theme, which is not remembered', () => {
+    const visit = stubBrowser({ search: '?v=1&theme=dark', stored: { [THEME_KEY]: 'light' } });
+    stop = startUrlSync();
+    expect(useStore.getState().theme).toBe('dark');
+    vi.advanceTimersByTime(10_000);
+    expect(visit.stored.get(THEME_KEY)).toBe('light');
+  });
+
+  it('ignores a remembered value that is no theme', () => {
+    stubBrowser({ search: '?v=1', stored: { [THEME_KEY]: 'sepia' } });
+    stop = startUrlSync();
+    expect(useStore.getState().theme).toBe('auto');
+  });
+
+  it('is auto, and choosing one still works and is said once not to be kept, when storage is blocked', () => {
+    usePageStatus.setState({ storageBlocked: 'no' });
+    stubBrowser({ search: '?v=1', storageBlocked: true });
+    expect(() => {
+      stop = startUrlSync();
+    }).not.toThrow();
+    expect(useStore.getState().theme).toBe('auto');
+    expect(() => chooseTheme('dark')).not.toThrow();
+    expect(useStore.getState().theme).toBe('dark');
+    expect(usePageStatus.getState().storageBlocked).toBe('say');
+  });
+});
+
+describe('the theme shown', () => {
+  it('follows the system for auto, is the one chosen otherwise, and is light while presenting', () => {
+    expect(shownTheme('auto', true, false)).toBe('light');
+    expect(shownTheme('auto', false, false)).toBe('dark');
+    expect(shownTheme('dark', true, false)).toBe('dark');
+    expect(shownTheme('light', false, false)).toBe('light');
+    expect(shownTheme('dark', false, true)).toBe('light');
   });
 });

@@ -380,3 +380,51 @@ describe('the palette in a link', () => {
     expect(translate('ru', 'url.unknownPalette')).not.toBe(translate('en', 'url.unknownPalette'));
   });
 });
+
+describe('the theme, the background and the scale in a link', () => {
+  it('writes theme=light and theme=dark and reads them back, and leaves auto out of the link', () => {
+    for (const theme of ['light', 'dark'] as const) {
+      const link = serializeUrl({ ...base, theme });
+      expect(new URLSearchParams(link).get('theme')).toBe(theme);
+      expect(parseUrl(link, DEFAULT_TOGGLES)).toMatchObject({ values: { theme }, issues: [] });
+    }
+    expect(new URLSearchParams(serializeUrl(base)).has('theme')).toBe(false);
+    expect(parseUrl('theme=auto', DEFAULT_TOGGLES).values.theme).toBe('auto');
+  });
+
+  it('writes bg=transparent and reads it back', () => {
+    const embedded = serializeUrl({ ...base, embed: true, transparent: true });
+    expect(new URLSearchParams(embedded).get('bg')).toBe('transparent');
+    expect(parseUrl(embedded, DEFAULT_TOGGLES)).toMatchObject({
+      values: { embed: true, transparent: true },
+      issues: [],
+    });
+    expect(new URLSearchParams(serializeUrl(base)).has('bg')).toBe(false);
+  });
+
+  it('writes the scale with two decimals at most, reads it back, and leaves 1 out', () => {
+    const link = serializeUrl({ ...base, scale: 1.5 });
+    expect(new URLSearchParams(link).get('scale')).toBe('1.5');
+    expect(parseUrl(link, DEFAULT_TOGGLES)).toMatchObject({ values: { scale: 1.5 }, issues: [] });
+    expect(parseUrl('scale=2', DEFAULT_TOGGLES).values.scale).toBe(2);
+    expect(new URLSearchParams(serializeUrl(base)).has('scale')).toBe(false);
+  });
+
+  it('refuses a bad theme, background or scale by name and keeps the rest of the link', () => {
+    const { values, issues } = parseUrl('theme=sepia&bg=white&scale=3&phi=30', DEFAULT_TOGGLES);
+    expect(issues).toEqual([
+      { param: 'theme', reason: 'url.unknownTheme', vars: { list: 'auto, dark, light' } },
+      { param: 'bg', reason: 'url.unknownBg' },
+      { param: 'scale', reason: 'url.outOfRange', vars: { min: '1', max: '2' } },
+    ]);
+    expect(values).toEqual({ phi: degToRad(30) });
+    expect(parseUrl('scale=big', DEFAULT_TOGGLES).issues).toEqual([
+      { param: 'scale', reason: 'url.notNumber' },
+    ]);
+    expect(parseUrl('scale=0.5', DEFAULT_TOGGLES).issues[0]?.reason).toBe('url.outOfRange');
+    for (const key of ['url.unknownTheme', 'url.unknownBg'] as const)
+      expect(translate('ru', key, { list: 'auto' })).not.toBe(
+        translate('en', key, { list: 'auto' }),
+      );
+  });
+});
