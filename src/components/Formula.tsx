@@ -1,6 +1,7 @@
 import { type RefObject, useEffect, useRef, useState } from 'react';
 import { loadRetrying } from '../state/retry';
 import { useStore } from '../state/store';
+import { useShownTheme } from '../state/theme';
 import { firstFrame } from './firstFrame';
 import { pageTex } from './tex';
 import { texToText } from './texToText';
@@ -98,13 +99,14 @@ export function Formula({ tex, display = false, cite, wrap = false, fallback }: 
   const playing = useStore((s) => s.playing.phi || s.playing.theta);
   const palette = useStore((s) => s.palette);
   const lang = useStore((s) => s.lang);
+  const theme = useShownTheme();
   // The TeX held while out of view in play (React's pattern for state that follows a prop:
   // set during the render, so nothing stale is ever shown and no effect runs at rest).
   const hold = playing && !onScreen;
   const [held, setHeld] = useState<string | null>(null);
   if (hold && held === null) setHeld(tex);
   if (!hold && held !== null) setHeld(null);
-  const shown = pageTex(hold ? (held ?? tex) : tex, palette, lang);
+  const shown = pageTex(hold ? (held ?? tex) : tex, palette, lang, theme);
   const breaks = display && wrap;
   const html = katex ? typesetHtml(katex, shown, display, breaks) : null;
   const Tag = display ? 'div' : 'span';

@@ -2,7 +2,7 @@
 import type { Lang } from '../i18n';
 import type { Quat, Vec3 } from '../quaternion';
 import { resolveColors } from '../scene/palette';
-import type { PaletteId } from '../state/choices';
+import type { PaletteId, ShownTheme } from '../state/choices';
 import { plainNumber, shownAngle } from './format';
 
 /**
@@ -24,10 +24,15 @@ export function localizeTex(tex: string, lang: Lang): string {
 
 /**
  * The TeX that KaTeX typesets for `tex`: its colours (roles, PALETTE.q) as palette `palette`'s
- * values, and its numbers with the decimal separator of `lang`.
+ * values in `theme`, and its numbers with the decimal separator of `lang`.
  */
-export function pageTex(tex: string, palette: PaletteId, lang: Lang): string {
-  return localizeTex(resolveColors(tex, palette), lang);
+export function pageTex(
+  tex: string,
+  palette: PaletteId,
+  lang: Lang,
+  theme: ShownTheme = 'dark',
+): string {
+  return localizeTex(resolveColors(tex, palette, theme), lang);
 }
 
 /** \textcolor{color}{body}; `color` is a role of the palette (PALETTE.q) or a '#rrggbb'. */
