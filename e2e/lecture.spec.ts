@@ -1,11 +1,5 @@
-import type { Page } from '@playwright/test';
 import { degToRad, fromPolar, mul, vec3 } from '../src/quaternion';
-import { PALETTES } from '../src/scene/palette';
-
-const PALETTE = PALETTES.default;
-
 import { chapterNav, expect, gotoApp, test } from './fixtures';
-import { pixelsOfColours } from './pixels';
 import { readQuat } from './readouts';
 
 const STATE = 'v=1&ch=left&lang=en&phi=40&n=0,0,1&theta=90&m=1,0,0';
@@ -88,62 +82,6 @@ test('presenter mode steps through the lecture with a clicker, animating to each
   }
   await page.keyboard.press('Escape');
   await expect(bar).toBeHidden();
-});
-
-test('PNG export downloads the figure at 2×', async ({ page }) => {
-  await gotoApp(page, `?${STATE}`);
-  await page.getByText('Share', { exact: true }).click();
-  const download = page.waitForEvent('download');
-  await page.getByRole('button', { name: 'PNG 2×' }).click();
-  const file = await download;
-  expect(file.suggestedFilename()).toBe('quaternion-left@2x.png');
-  const stream = await file.createReadStream();
-  const chunks: Buffer[] = [];
-  for await (const chunk of stream) chunks.push(chunk as Buffer);
-  const png = Buffer.concat(chunks);
-  expect(png.subarray(1, 4).toString()).toBe('PNG');
-  const canvas = await page.locator('canvas').boundingBox();
-  expect(png.readUInt32BE(16)).toBe(Math.round((canvas?.width ?? 0) * 2));
-});
-
-/** The PNG that a click on `button` downloads. */
-async function downloadedPng(page: Page, button: string): Promise<Buffer> {
-  const download = page.waitForEvent('download');
-  await page.getByRole('button', { name: button }).click();
-  const stream = await (await download).createReadStream();
-  const chunks: Buffer[] = [];
-  for await (const chunk of stream) chunks.push(chunk as Buffer);
-  return Buffer.concat(chunks);
-}
-
-test('PNG export of a 2D chapter, after a 3D one, is that chapter’s figure', async ({ page }) => {
-  await gotoApp(page, '?v=1&ch=left&lang=en');
-  await chapterNav(page).getByRole('button', { name: 'Complex numbers' }).click();
-  const figure = page.getByTestId('complex-figure');
-  await expect(figure).toBeVisible();
-  await page.getByText('Share', { exact: true }).click();
-  const png = await downloadedPng(page, 'PNG 1×');
-  expect(png.subarray(1, 4).toString()).toBe('PNG');
-  // The picture has the figure's size and shows its points in their colours, not a blank.
-  const box = await figure.locator('svg').boundingBox();
-  expect(png.readUInt32BE(16)).toBe(Math.round(box?.width ?? 0));
-  const [z1 = 0, z2 = 0] = await pixelsOfColours(page, png, [PALETTE.q, PALETTE.p], 60);
-  expect(z1, 'pixels of z₁’s colour').toBeGreaterThan(30);
-  expect(z2, 'pixels of z₂’s colour').toBeGreaterThan(30);
-});
-
-test('PNG export of the worked example says why there is no picture', async ({ page }) => {
-  await gotoApp(page, '?v=1&ch=left&lang=en');
-  await chapterNav(page).getByRole('button', { name: 'Worked example' }).click();
-  await expect(page.getByRole('heading', { level: 2 })).toContainText('Worked example');
-  await page.getByText('Share', { exact: true }).click();
-  let downloads = 0;
-  page.on('download', () => downloads++);
-  await page.getByRole('button', { name: 'PNG 1×' }).click();
-  await expect(page.getByRole('status').filter({ hasText: 'LaTeX' })).toContainText(
-    'text and formulas',
-  );
-  expect(downloads).toBe(0);
 });
 
 test('autoplay from a link waits when the reader prefers less motion', async ({

@@ -1,6 +1,5 @@
 import { useRef, useState } from 'react';
 import type { MessageKey } from '../i18n';
-import { exportPng } from '../scene/view';
 import type { ChapterId } from '../state/chapters';
 import { addCurrentToSequence, clearSequence, setPresenting } from '../state/presenter';
 import { useStore } from '../state/store';
@@ -8,8 +7,9 @@ import { currentLink, flushLink } from '../state/sync';
 import { MAX_LECTURE_STATES, MAX_SEQUENCE_LENGTH } from '../state/url';
 import { copyText } from './clipboard';
 import { EmbedDialog } from './EmbedDialog';
+import { ExportDialog } from './ExportDialog';
 import { LectureDialog } from './LectureDialog';
-import { exportSvgFigure } from './svgExport';
+import { downloadSingleFile, singleFileName } from './singleFile';
 import { useT } from './useT';
 import './ShareMenu.css';
 
@@ -22,23 +22,8 @@ function pageLatex(): string {
     .join('\n\n');
 }
 
-/** The chapter's own 2D figure (where it has no 3D one) as a PNG; null if it is not a drawing. */
-async function exportFigure(scale: number): Promise<string | null> {
-  const figure = document.querySelector('main .figure-slot');
-  if (!figure) return null;
-  const background = getComputedStyle(document.body).backgroundColor;
-  return exportSvgFigure(figure, scale, background).catch(() => null);
-}
-
-function download(url: string, name: string): void {
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = name;
-  a.click();
-}
-
 /**
- * Copy link, embed, export (PNG 1× and 2×, LaTeX), and the lecture: add a state, edit the
+ * Copy link, embed, export (a picture, one self-contained file, LaTeX), and the lecture: add a state, edit the
  * lecture in its builder, presenter mode. `titleOf` names a chapter (for the lecture's steps).
  */
 export function ShareMenu({ titleOf }: { readonly titleOf: (id: ChapterId) => MessageKey }) {
@@ -52,6 +37,8 @@ export function ShareMenu({ titleOf }: { readonly titleOf: (id: ChapterId) => Me
   const [status, setStatus] = useState<MessageKey | null>(null);
   const [embedOpen, setEmbedOpen] = useState(false);
   const [lectureOpen, setLectureOpen] = useState(false);
+  const exportDialog = useRef<HTMLDialogElement>(null);
+  const [exportOpen, setExportOpen] = useState(false);
 
   const openEmbed = () => {
     // The snippet and the address bar then start from the same state.
@@ -61,6 +48,12 @@ export function ShareMenu({ titleOf }: { readonly titleOf: (id: ChapterId) => Me
     lectureDialog.current?.close();
     setEmbedOpen(true);
     dialog.current?.showModal();
+  };
+
+  const openExport = () => {
+    if (menu.current) menu.current.open = false;
+    setExportOpen(true);
+    exportDialog.current?.showModal();
   };
 
   const say = (key: MessageKey) => {
@@ -84,19 +77,20 @@ export function ShareMenu({ titleOf }: { readonly titleOf: (id: ChapterId) => Me
           <button type="button" onClick={openEmbed}>
             {t('share.embed')}
           </button>
-          {[1, 2].map((scale) => (
-            <button
-              key={scale}
-              type="button"
-              onClick={async () => {
-                const png = exportPng(scale) ?? (await exportFigure(scale));
-                if (png) download(png, `quaternion-${chapter}@${scale}x.png`);
-                else say('share.noFigure');
-              }}
-            >
-              {t('share.png', { scale })}
-            </button>
-          ))}
+          <button type="button" onClick={openExport}>
+            {t('export.open')}
+          </button>
+          <button
+            type="button"
+            onClick={async () => {
+              flushLink();
+              const query = window.location.search.replace(/^\?/, '');
+              const name = singleFileName(chapter, steps > 0);
+              if (!(await downloadSingleFile(query, name))) say('export.singleFileFailed');
+            }}
+          >
+            {t('export.singleFile')}
+          </button>
           <button
             type="button"
             onClick={async () => {
@@ -141,6 +135,7 @@ export function ShareMenu({ titleOf }: { readonly titleOf: (id: ChapterId) => Me
         {status && t(status, { max: MAX_SEQUENCE_LENGTH })}
       </span>
       <EmbedDialog dialog={dialog} open={embedOpen} onClose={() => setEmbedOpen(false)} />
+      <ExportDialog dialog={exportDialog} open={exportOpen} onClose={() => setExportOpen(false)} />
       <LectureDialog
         dialog={lectureDialog}
         open={lectureOpen}

@@ -57,7 +57,6 @@ export const commonEn = {
   'share.copySnippet': 'Copy HTML',
   'share.copied': 'Copied',
   'share.close': 'Close',
-  'share.png': 'PNG {scale}×',
   'share.noFigure':
     'This chapter’s figure is text and formulas, not a picture: copy them with “Copy formulas as LaTeX”.',
   'share.latex': 'Copy formulas as LaTeX',
@@ -69,6 +68,24 @@ export const commonEn = {
   'share.lectureFull': 'The lecture is full: it holds at most {max} states',
   // the lecture builder
   'share.editLecture': 'Edit the lecture…',
+  // exports: the export dialog and the single-file download
+  'export.open': 'Export picture…',
+  'export.title': 'Export the figure',
+  'export.size': 'Size',
+  'export.sizeSlide': 'Slide, {size}',
+  'export.sizeCurrent': 'As shown, {size}',
+  'export.sizeDouble': 'Twice as shown, {size}',
+  'export.transparent': 'Transparent background',
+  'export.hint3d':
+    'The view is drawn again at this size, labels included; the camera keeps its place, and a wider picture shows more at the sides.',
+  'export.hint2d':
+    'The drawing is scaled to fit the picture. The SVG file has its colours written in and opens on its own.',
+  'export.png': 'Download PNG',
+  'export.svg': 'Download SVG',
+  'export.failed': 'The picture could not be made in this browser.',
+  'export.singleFile': 'Download as one file',
+  'export.singleFileFailed':
+    'The one-file copy is not part of this site’s build, so it cannot be downloaded here.',
   'lecture.title': 'The lecture',
   'lecture.intro':
     'Collect the views you want to show, in order. Each step can have a title and a note, which presenter mode and a lecture embed show with it. The lecture travels in the link, so nothing is stored anywhere else.',

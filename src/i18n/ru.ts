@@ -56,7 +56,6 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'share.copySnippet': 'Скопировать HTML',
   'share.copied': 'Скопировано',
   'share.close': 'Закрыть',
-  'share.png': 'PNG {scale}×',
   'share.noFigure':
     'Рисунок этой главы — текст и формулы, а не картинка: скопируйте их кнопкой «Скопировать формулы для LaTeX».',
   'share.latex': 'Скопировать формулы для LaTeX',
@@ -68,6 +67,24 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'share.lectureFull': 'Лекция заполнена: в ней может быть не больше {max} состояний',
   // the lecture builder
   'share.editLecture': 'Редактировать лекцию…',
+  // exports: the export dialog and the single-file download
+  'export.open': 'Экспорт картинки…',
+  'export.title': 'Экспорт рисунка',
+  'export.size': 'Размер',
+  'export.sizeSlide': 'Слайд, {size}',
+  'export.sizeCurrent': 'Как на экране, {size}',
+  'export.sizeDouble': 'Вдвое больше экрана, {size}',
+  'export.transparent': 'Прозрачный фон',
+  'export.hint3d':
+    'Вид рисуется заново в этом размере, вместе с подписями; камера остаётся на месте, а на более широкой картинке видно больше по бокам.',
+  'export.hint2d':
+    'Рисунок масштабируется по размеру картинки. В SVG-файл вписаны цвета, и он открывается сам по себе.',
+  'export.png': 'Скачать PNG',
+  'export.svg': 'Скачать SVG',
+  'export.failed': 'В этом браузере картинку получить не удалось.',
+  'export.singleFile': 'Скачать одним файлом',
+  'export.singleFileFailed':
+    'Копии одним файлом нет в сборке этого сайта, поэтому скачать её здесь нельзя.',
   'lecture.title': 'Лекция',
   'lecture.intro':
     'Соберите виды, которые хотите показать, в нужном порядке. У каждого шага может быть заголовок и заметка: их показывают режим докладчика и встроенная лекция. Лекция хранится в самой ссылке и больше нигде.',

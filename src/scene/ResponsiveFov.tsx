@@ -6,15 +6,20 @@ export const MIN_HORIZONTAL_FOV = 44;
 /** The vertical field of view, degrees, where the canvas is wide enough for it. */
 export const BASE_FOV = 38;
 
+/** The vertical field of view, degrees, for a view of `aspect` (width / height). */
+export function fovForAspect(aspect: number): number {
+  const half = (MIN_HORIZONTAL_FOV * Math.PI) / 360;
+  const needed = (2 * Math.atan(Math.tan(half) / aspect) * 180) / Math.PI;
+  return Math.min(Math.max(BASE_FOV, needed), 100);
+}
+
 /** Widens the vertical field of view on narrow canvases, so nothing is cut at the sides. */
 export function ResponsiveFov() {
   const camera = useThree((s) => s.camera);
   const aspect = useThree((s) => s.size.width / Math.max(s.size.height, 1));
   useEffect(() => {
     if (!('fov' in camera)) return;
-    const half = (MIN_HORIZONTAL_FOV * Math.PI) / 360;
-    const needed = (2 * Math.atan(Math.tan(half) / aspect) * 180) / Math.PI;
-    camera.fov = Math.min(Math.max(BASE_FOV, needed), 100);
+    camera.fov = fovForAspect(aspect);
     camera.updateProjectionMatrix();
   }, [camera, aspect]);
   return null;

@@ -203,24 +203,6 @@ export function layoutSceneLabels(
   });
 }
 
-/**
- * The leader lines shown now, with their colours as drawn (for the PNG export; a label's colour
- * is a role of the palette, a CSS custom property that a canvas cannot read).
- */
-export function shownLeaders(): {
-  x1: number;
-  y1: number;
-  x2: number;
-  y2: number;
-  color: string;
-}[] {
-  const lines = [];
-  for (const entry of labels)
-    if (entry.shown && entry.line)
-      lines.push({ ...entry.line, color: getComputedStyle(entry.el).color });
-  return lines;
-}
-
 function placePins(camera: Camera, width: number, height: number): void {
   for (const pin of pins) {
     v.setFromMatrixPosition(pin.object.matrixWorld);
@@ -274,4 +256,74 @@ function hide(entry: SceneLabelEntry): void {
   if (!entry.shown) return;
   entry.el.style.display = 'none';
   entry.shown = false;
+}
+
+/** A label as the PNG export draws it: its box's top-left corner and its leader, if any. */
+export interface ExportedLabel {
+  readonly el: HTMLElement;
+  readonly x: number;
+  readonly y: number;
+  readonly height: number;
+  readonly line: { x1: number; y1: number; x2: number; y2: number } | null;
+}
+
+/**
+ * The labels laid out afresh for a view of `width` × `height` CSS pixels seen by `camera` (the
+ * export's own size and aspect), without moving the spans on screen. Only labels measured on
+ * screen take part: their size is known. `shown` is the user's "labels" switch.
+ */
+export function labelsForExport(
+  camera: Camera,
+  width: number,
+  height: number,
+  shown: boolean,
+): ExportedLabel[] {
+  if (!shown) return [];
+  const visible: SceneLabelEntry[] = [];
+  const anchors: { x: number; y: number }[] = [];
+  for (const entry of labels) {
+    if (!entry.measured || !isShown(entry.anchor)) continue;
+    v.setFromMatrixPosition(entry.anchor.matrixWorld);
+    toScreen(v, camera, width, height);
+    if (v.z >= 1) continue;
+    visible.push(entry);
+    anchors.push({ x: v.x, y: v.y });
+  }
+  const discs: Disc[] = [];
+  side.setFromMatrixColumn(camera.matrixWorld, 0);
+  for (const { object, radius } of obstacles) {
+    if (!isShown(object)) continue;
+    v.setFromMatrixPosition(object.matrixWorld);
+    const r = radius * scale.setFromMatrixScale(object.matrixWorld).x;
+    edge.copy(side).multiplyScalar(r).add(v);
+    toScreen(v, camera, width, height);
+    if (v.z >= 1) continue;
+    toScreen(edge, camera, width, height);
+    discs.push({ x: v.x, y: v.y, r: Math.hypot(edge.x - v.x, edge.y - v.y) });
+  }
+  v.set(0, 0, 0);
+  toScreen(v, camera, width, height);
+  const origin = { x: v.x, y: v.y };
+  const requests: LabelRequest[] = visible.map((entry, i) => {
+    const anchor = anchors[i] ?? origin;
+    return {
+      anchor,
+      width: entry.width,
+      height: entry.height,
+      priority: entry.priority,
+      prefer: { x: anchor.x - origin.x, y: anchor.y - origin.y },
+      previous: -1,
+    };
+  });
+  return layoutLabels(requests, discs, { width, height }).map((p, i) => {
+    const request = requests[i] as LabelRequest;
+    const end = p.leader ? leaderEnd(request.anchor, p, request.width, request.height) : null;
+    return {
+      el: (visible[i] as SceneLabelEntry).el,
+      x: p.x,
+      y: p.y,
+      height: request.height,
+      line: end ? { x1: request.anchor.x, y1: request.anchor.y, x2: end.x, y2: end.y } : null,
+    };
+  });
 }

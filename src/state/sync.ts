@@ -14,6 +14,8 @@ import { applyChoices, choicesOf, commitPlayhead, DEFAULT_TOGGLES, useStore } fr
 import { choicesFromLink, opensWelcome, parseUrl, serializeUrl } from './url';
 
 const LANG_KEY = 'quaternion-geometry.lang';
+/** The name of the meta tag that carries a one-file copy's link. */
+export const WRITTEN_LINK_META = 'qg-link';
 const WRITE_DELAY_MS = 250;
 
 /** Writes the link of the store's state now; set while the link is kept in step. */
@@ -52,11 +54,21 @@ function rememberLang(lang: Lang): void {
 }
 
 /**
- * Applies the address bar's link to the store, over the defaults: what it names, and what it
- * could not use as notices.
+ * The link written into a downloaded one-file copy (`<meta name="qg-link">`), which it opens on
+ * when its address has no query of its own; empty when there is none.
+ */
+export function writtenInLink(): string {
+  const meta = document.querySelector<HTMLMetaElement>(`meta[name="${WRITTEN_LINK_META}"]`);
+  return meta?.content ?? '';
+}
+
+/**
+ * Applies the address bar's link (or, with none, the link written into the page) to the store,
+ * over the defaults: what it names, and what it could not use as notices.
  */
 function applyLink(): void {
-  const parsed = parseUrl(window.location.search, DEFAULT_TOGGLES);
+  const search = window.location.search || writtenInLink();
+  const parsed = parseUrl(search, DEFAULT_TOGGLES);
   const lang = parsed.lang ?? rememberedLang() ?? browserLang(navigator.languages);
   const welcome = opensWelcome(parsed.values);
   const choices = { ...choicesFromLink(parsed.values, lang), welcome };
