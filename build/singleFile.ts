@@ -44,6 +44,21 @@ function singleFileCsp(): Plugin {
   };
 }
 
+/**
+ * KaTeX's style sheet names each font three times (woff2, woff, ttf); every browser that runs
+ * the app reads woff2, so the one file inlines only that and is a third of the size.
+ */
+function woff2Only(): Plugin {
+  return {
+    name: 'qg-single-file-woff2',
+    enforce: 'pre',
+    transform(code, id) {
+      if (!/katex(\.min)?\.css$/.test(id)) return null;
+      return code.replace(/,\s*url\([^)]*\.(?:woff|ttf)\)\s*format\("(?:woff|truetype)"\)/g, '');
+    },
+  };
+}
+
 /** Builds the one-file copy into the site's output folder once the site itself is written. */
 export function singleFileCopy(): Plugin {
   let outDir = 'dist';
@@ -62,7 +77,12 @@ export function singleFileCopy(): Plugin {
         base: './',
         logLevel: 'warn',
         mode: 'production',
-        plugins: [react(), singleFileCsp(), viteSingleFile({ removeViteModuleLoader: true })],
+        plugins: [
+          woff2Only(),
+          react(),
+          singleFileCsp(),
+          viteSingleFile({ removeViteModuleLoader: true }),
+        ],
         build: { target: 'es2022', write: false, chunkSizeWarningLimit: 8000 },
       });
       const outputs = Array.isArray(output) ? output : [output];

@@ -1,5 +1,6 @@
 import { useThree } from '@react-three/fiber';
 import { useEffect } from 'react';
+import { renderPng } from './exportFrame';
 import { registerView } from './view';
 
 /**
@@ -10,7 +11,12 @@ export function RegisterView() {
   const controls = useThree((s) => s.controls) as unknown as { enabled: boolean } | null;
   const { gl, scene, camera, invalidate } = useThree();
   useEffect(() => {
-    registerView({ controls, gl, scene, camera, invalidate });
+    const frame = { gl, scene, camera, invalidate };
+    registerView({
+      ...frame,
+      controls,
+      exportPng: (width, height, transparent) => renderPng(frame, width, height, transparent),
+    });
     return () => registerView(null);
   }, [controls, gl, scene, camera, invalidate]);
   return null;
