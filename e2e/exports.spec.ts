@@ -161,6 +161,33 @@ test('a 2D figure exports as a PNG of the chosen size and as a standalone SVG', 
   await fresh.close();
 });
 
+test('the planes beside the 3D view go to SVG, standalone, with their colours', async ({
+  page,
+  browser,
+}, testInfo) => {
+  await gotoApp(page, '?v=1&ch=planes&lang=en');
+  const dialog = await openExport(page);
+  const svg = await downloaded(page, () =>
+    dialog.getByRole('button', { name: 'Download SVG' }).click(),
+  );
+  expect(svg.name).toBe('quaternion-planes.svg');
+  expect(svg.bytes.toString('utf8')).not.toContain('var(');
+  const path = testInfo.outputPath('planes.svg');
+  await svg.file.saveAs(path);
+  const fresh = await browser.newPage();
+  await fresh.goto(pathToFileURL(path).href);
+  // As many panels as the page shows, and the panels' text in a generic family.
+  const panels = await page.locator('main .figure-slot svg:not(svg svg)').count();
+  expect(await fresh.locator('svg > svg').count()).toBe(panels);
+  const families = await fresh.evaluate(() =>
+    [...document.querySelectorAll('text')].map((el) => getComputedStyle(el).fontFamily),
+  );
+  expect(families.length).toBeGreaterThan(0);
+  for (const family of families) expect(['sans-serif', 'serif', 'monospace']).toContain(family);
+  await fresh.screenshot({ path: testInfo.outputPath('planes-svg.png') });
+  await fresh.close();
+});
+
 test('the export dialog of a text-only chapter says why there is no picture', async ({ page }) => {
   await gotoApp(page, '?v=1&ch=left&lang=en');
   await chapterNav(page).getByRole('button', { name: 'Worked example' }).click();
@@ -174,6 +201,8 @@ test('the one-file copy opens from disk on the state it was saved in, with no ne
   page,
   browser,
 }, testInfo) => {
+  // It opens a 2 MB page twice in a browser of its own, in software WebGL.
+  test.slow();
   await gotoApp(page, `?${STATE.replace('lang=en', 'lang=ru')}`);
   await page.getByText('Поделиться', { exact: true }).click();
   const single = await downloaded(page, () =>
@@ -213,6 +242,12 @@ test('the one-file copy opens from disk on the state it was saved in, with no ne
     .getByRole('button', { name: 'Комплексные числа' })
     .click();
   await expect(offline.getByTestId('complex-figure')).toBeVisible();
+  // A query of its own goes over the saved state: here an embed of it, at another angle.
+  await offline.goto(`${pathToFileURL(path).href}?embed=1&phi=-60`);
+  await offline.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+  await expect(offline).toHaveURL(/[?&]ch=left(&|$)/);
+  await expect(offline).toHaveURL(/[?&]embed=1(&|$)/);
+  await expect(offline.getByRole('slider', { name: /φ/ }).first()).toHaveValue('-60');
   expect(requests).toEqual([]);
   expect(problems).toEqual([]);
   await context.close();

@@ -26,13 +26,20 @@ function figureRoot(): Element | null {
   return document.querySelector('main .figure-slot');
 }
 
-/** What there is to export: the 3D view if it is shown, else the 2D figure's drawings. */
-function shownFigure(): { kind: '3d' | '2d'; size: PixelSize } | null {
-  const view = viewSize();
-  if (view) return { kind: '3d', size: view };
+interface ShownFigure {
+  /** What the PNG is of: the 3D view if it is shown, else the 2D figure's drawings. */
+  readonly kind: '3d' | '2d';
+  readonly size: PixelSize;
+  /** The chapter has 2D drawings (beside its 3D view or alone), which also go to SVG. */
+  readonly drawings: boolean;
+}
+
+function shownFigure(): ShownFigure | null {
   const root = figureRoot();
   const drawn = root && figureSize(root);
-  return drawn ? { kind: '2d', size: drawn } : null;
+  const view = viewSize();
+  if (view) return { kind: '3d', size: view, drawings: !!drawn };
+  return drawn ? { kind: '2d', size: drawn, drawings: true } : null;
 }
 
 function download(url: string, name: string): void {
@@ -135,11 +142,12 @@ function ExportOptions({ close }: { readonly close: () => void }) {
         {t('export.transparent')}
       </label>
       <p className="hint">{figure.kind === '3d' ? t('export.hint3d') : t('export.hint2d')}</p>
+      {figure.kind === '3d' && figure.drawings && <p className="hint">{t('export.hintSvg')}</p>}
       <div className="button-row wrap">
         <button type="button" onClick={downloadPng}>
           {t('export.png')}
         </button>
-        {figure.kind === '2d' && (
+        {figure.drawings && (
           <button type="button" onClick={downloadSvg}>
             {t('export.svg')}
           </button>

@@ -80,6 +80,8 @@ export const commonEn = {
     'The view is drawn again at this size, labels included; the camera keeps its place, and a wider picture shows more at the sides.',
   'export.hint2d':
     'The drawing is scaled to fit the picture. The SVG file has its colours written in and opens on its own.',
+  'export.hintSvg':
+    'The SVG file holds the 2D drawings beside the view, with their colours written in.',
   'export.png': 'Download PNG',
   'export.svg': 'Download SVG',
   'export.failed': 'The picture could not be made in this browser.',

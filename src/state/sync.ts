@@ -55,7 +55,7 @@ function rememberLang(lang: Lang): void {
 
 /**
  * The link written into a downloaded one-file copy (`<meta name="qg-link">`), which it opens on
- * when its address has no query of its own; empty when there is none.
+ * (under its address's own query); empty when there is none.
  */
 export function writtenInLink(): string {
   const meta = document.querySelector<HTMLMetaElement>(`meta[name="${WRITTEN_LINK_META}"]`);
@@ -63,11 +63,26 @@ export function writtenInLink(): string {
 }
 
 /**
- * Applies the address bar's link (or, with none, the link written into the page) to the store,
+ * The link a page opens on: `search` (the address's query) over `written` (the link written into
+ * a one-file copy): each parameter the address names takes the place of the written one, so
+ * `quaternion-left.html?embed=1&lock=1` is the saved state, embedded and locked. Without a
+ * written link, `search` as it is.
+ */
+export function linkOver(written: string, search: string): string {
+  if (!written) return search;
+  const merged = new URLSearchParams(written.replace(/^\?/, ''));
+  const over = new URLSearchParams(search.replace(/^\?/, ''));
+  for (const name of new Set(over.keys())) merged.delete(name);
+  for (const [name, value] of over) merged.append(name, value);
+  return merged.toString();
+}
+
+/**
+ * Applies the address bar's link (over the link written into the page, if any) to the store,
  * over the defaults: what it names, and what it could not use as notices.
  */
 function applyLink(): void {
-  const search = window.location.search || writtenInLink();
+  const search = linkOver(writtenInLink(), window.location.search);
   const parsed = parseUrl(search, DEFAULT_TOGGLES);
   const lang = parsed.lang ?? rememberedLang() ?? browserLang(navigator.languages);
   const welcome = opensWelcome(parsed.values);

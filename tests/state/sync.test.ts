@@ -11,7 +11,7 @@ import {
   setPlaying,
   useStore,
 } from '../../src/state/store';
-import { flushLink, startUrlSync } from '../../src/state/sync';
+import { flushLink, linkOver, startUrlSync } from '../../src/state/sync';
 
 const LANG_KEY = 'quaternion-geometry.lang';
 
@@ -24,6 +24,8 @@ interface BrowserOptions {
   /** What was stored by an earlier visit. */
   readonly stored?: Readonly<Record<string, string>>;
   readonly reducedMotion?: boolean;
+  /** The link written into a one-file copy (its `<meta name="qg-link">`). */
+  readonly written?: string;
 }
 
 /**
@@ -59,6 +61,10 @@ function stubBrowser(options: BrowserOptions = {}) {
   const doc = Object.assign(new EventTarget(), {
     documentElement: html,
     visibilityState: 'visible' as DocumentVisibilityState,
+    querySelector: (selector: string) =>
+      options.written !== undefined && selector === 'meta[name="qg-link"]'
+        ? { content: options.written }
+        : null,
   });
   vi.stubGlobal('window', win);
   vi.stubGlobal('document', doc);
@@ -361,5 +367,36 @@ describe('the remembered language', () => {
     expect(() => setLang('en')).not.toThrow();
     expect(useStore.getState().lang).toBe('en');
     expect(html.lang).toBe('en');
+  });
+});
+
+describe('a one-file copy’s written link', () => {
+  it('is the link a copy opens on when its address has no query', () => {
+    const { location } = stubBrowser({ search: '', written: 'v=1&ch=right&lang=ru&phi=30' });
+    stop = startUrlSync();
+    expect(useStore.getState().chapter).toBe('right');
+    expect(useStore.getState().phi).toBeCloseTo(degToRad(30), 12);
+    // And it is written to the address, as any link is.
+    expect(paramsOf(location).get('phi')).toBe('30');
+  });
+
+  it('lies under the address’s own query, parameter by parameter', () => {
+    stubBrowser({ search: '?phi=-60&embed=1', written: 'v=1&ch=right&lang=ru&phi=30' });
+    stop = startUrlSync();
+    const s = useStore.getState();
+    expect(s.chapter).toBe('right');
+    expect(s.phi).toBeCloseTo(degToRad(-60), 12);
+    expect(s.embed).toBe(true);
+    expect(s.urlIssues).toEqual([]);
+  });
+});
+
+describe('linkOver', () => {
+  it('keeps the address’s query as it is when nothing is written', () => {
+    expect(linkOver('', '?v=1&phi=abc&phi=2')).toBe('?v=1&phi=abc&phi=2');
+  });
+
+  it('replaces each written parameter the address names, and keeps the others', () => {
+    expect(linkOver('v=1&ch=left&phi=40', '?phi=10&lock=1')).toBe('v=1&ch=left&phi=10&lock=1');
   });
 });
