@@ -120,8 +120,12 @@ test('a PNG export with bg=transparent is transparent around the figure, in the 
 }) => {
   await gotoApp(page, `?${STATE}&theme=light&bg=transparent`);
   await page.getByText('Share', { exact: true }).click();
+  await page.getByRole('button', { name: 'Export picture…' }).click();
+  const dialog = page.getByRole('dialog', { name: 'Export the figure' });
+  // bg=transparent starts the export transparent too.
+  await expect(dialog.getByRole('checkbox', { name: 'Transparent background' })).toBeChecked();
   const download = page.waitForEvent('download');
-  await page.getByRole('button', { name: 'PNG 1×' }).click();
+  await dialog.getByRole('button', { name: 'Download PNG' }).click();
   const stream = await (await download).createReadStream();
   const chunks: Buffer[] = [];
   for await (const chunk of stream) chunks.push(chunk as Buffer);
