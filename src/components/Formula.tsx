@@ -2,6 +2,7 @@ import { type RefObject, useEffect, useRef, useState } from 'react';
 import { loadRetrying } from '../state/retry';
 import { useStore } from '../state/store';
 import { firstFrame } from './firstFrame';
+import { recordFormula } from './shownFormulas';
 import { pageTex } from './tex';
 import { texToText } from './texToText';
 import { useOnScreen } from './useOnScreen';
@@ -107,6 +108,10 @@ export function Formula({ tex, display = false, cite, wrap = false, fallback }: 
   const shown = pageTex(hold ? (held ?? tex) : tex, palette, lang);
   const breaks = display && wrap;
   const html = katex ? typesetHtml(katex, shown, display, breaks) : null;
+  // What the LaTeX export reads: the formula as shown, after each render.
+  useEffect(() => {
+    if (box.current) recordFormula(box.current, { tex: shown, display, cite });
+  });
   const Tag = display ? 'div' : 'span';
   return (
     // A display formula may scroll sideways on a narrow screen: it takes focus so that the

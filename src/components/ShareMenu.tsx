@@ -9,18 +9,11 @@ import { MAX_LECTURE_STATES, MAX_SEQUENCE_LENGTH } from '../state/url';
 import { copyText } from './clipboard';
 import { EmbedDialog } from './EmbedDialog';
 import { LectureDialog } from './LectureDialog';
+import { latexExport } from './latexExport';
+import { currentLatexPage } from './latexPage';
 import { exportSvgFigure } from './svgExport';
 import { useT } from './useT';
 import './ShareMenu.css';
-
-/** Every TeX source typeset on the page (KaTeX keeps it in a MathML annotation). */
-function pageLatex(): string {
-  const sources = [...document.querySelectorAll('main annotation[encoding="application/x-tex"]')];
-  return sources
-    .map((a) => a.textContent?.trim() ?? '')
-    .filter(Boolean)
-    .join('\n\n');
-}
 
 /** The chapter's own 2D figure (where it has no 3D one) as a PNG; null if it is not a drawing. */
 async function exportFigure(scale: number): Promise<string | null> {
@@ -38,7 +31,7 @@ function download(url: string, name: string): void {
 }
 
 /**
- * Copy link, embed, export (PNG 1× and 2×, LaTeX), and the lecture: add a state, edit the
+ * Copy link, embed, export (PNG 1× and 2×, LaTeX to copy or as an article or beamer .tex), and the lecture: add a state, edit the
  * lecture in its builder, presenter mode. `titleOf` names a chapter (for the lecture's steps).
  */
 export function ShareMenu({ titleOf }: { readonly titleOf: (id: ChapterId) => MessageKey }) {
@@ -100,12 +93,34 @@ export function ShareMenu({ titleOf }: { readonly titleOf: (id: ChapterId) => Me
           <button
             type="button"
             onClick={async () => {
-              const tex = pageLatex();
-              say(tex && (await copyText(tex)) ? 'share.latexCopied' : 'share.copyFailed');
+              const page = currentLatexPage();
+              if (!page) say('share.latexNone');
+              else
+                say(
+                  (await copyText(latexExport(page, 'body')))
+                    ? 'share.latexCopied'
+                    : 'share.copyFailed',
+                );
             }}
           >
             {t('share.latex')}
           </button>
+          {(['article', 'beamer'] as const).map((shape) => (
+            <button
+              key={shape}
+              type="button"
+              onClick={() => {
+                const page = currentLatexPage();
+                if (!page) return say('share.latexNone');
+                const file = new Blob([latexExport(page, shape)], { type: 'application/x-tex' });
+                const url = URL.createObjectURL(file);
+                download(url, `quaternion-${chapter}-${shape}.tex`);
+                window.setTimeout(() => URL.revokeObjectURL(url), 0);
+              }}
+            >
+              {t(shape === 'article' ? 'share.latexArticle' : 'share.latexBeamer')}
+            </button>
+          ))}
           <button
             type="button"
             onClick={() => {

@@ -59,14 +59,25 @@ export const commonEn = {
   'share.close': 'Close',
   'share.png': 'PNG {scale}×',
   'share.noFigure':
-    'This chapter’s figure is text and formulas, not a picture: copy them with “Copy formulas as LaTeX”.',
-  'share.latex': 'Copy formulas as LaTeX',
-  'share.latexCopied': 'Formulas copied as LaTeX.',
+    'This chapter’s figure is text and formulas, not a picture: copy them with “Copy LaTeX” or download them as .tex.',
+  'share.latex': 'Copy LaTeX',
+  'share.latexCopied':
+    'LaTeX copied: the formulas and their sentences, for a document with amsmath, amssymb and xcolor.',
   'share.addStep': 'Add this state to the lecture ({count} so far)',
   'share.clearSteps': 'Clear the lecture',
   'share.present': 'Presenter mode',
   // A lecture's limit (seq=).
   'share.lectureFull': 'The lecture is full: it holds at most {max} states',
+  // LaTeX export: the .tex downloads and the sentence on the frame of the numbers
+  'share.latexArticle': 'Download .tex (article)',
+  'share.latexBeamer': 'Download .tex (beamer)',
+  'share.latexNone': 'This view has no formulas to export.',
+  'latex.frameNote':
+    'The numbers are those of the view at the link in this file’s header, with the figure in the {frame}.',
+  'latex.noFrameNote': 'The numbers are those of the view at the link in this file’s header.',
+  'latex.frame.world': 'world frame',
+  'latex.frame.q': 'q-frame',
+  'latex.frame.p': 'p-frame',
   // the lecture builder
   'share.editLecture': 'Edit the lecture…',
   'lecture.title': 'The lecture',

@@ -58,14 +58,25 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'share.close': 'Закрыть',
   'share.png': 'PNG {scale}×',
   'share.noFigure':
-    'Рисунок этой главы — текст и формулы, а не картинка: скопируйте их кнопкой «Скопировать формулы для LaTeX».',
-  'share.latex': 'Скопировать формулы для LaTeX',
-  'share.latexCopied': 'Формулы для LaTeX скопированы.',
+    'Рисунок этой главы — текст и формулы, а не картинка: скопируйте их кнопкой «Скопировать LaTeX» или скачайте как .tex.',
+  'share.latex': 'Скопировать LaTeX',
+  'share.latexCopied':
+    'LaTeX скопирован: формулы с поясняющими их фразами, для документа с amsmath, amssymb и xcolor.',
   'share.addStep': 'Добавить это состояние в лекцию (сейчас в ней {count})',
   'share.clearSteps': 'Очистить лекцию',
   'share.present': 'Режим докладчика',
   // A lecture's limit (seq=).
   'share.lectureFull': 'Лекция заполнена: в ней может быть не больше {max} состояний',
+  // LaTeX export: the .tex downloads and the sentence on the frame of the numbers
+  'share.latexArticle': 'Скачать .tex (article)',
+  'share.latexBeamer': 'Скачать .tex (beamer)',
+  'share.latexNone': 'В этом виде нет формул для экспорта.',
+  'latex.frameNote':
+    'Числа соответствуют виду по ссылке в начале этого файла; рисунок показан в {frame}.',
+  'latex.noFrameNote': 'Числа соответствуют виду по ссылке в начале этого файла.',
+  'latex.frame.world': 'исходной системе координат',
+  'latex.frame.q': 'системе q',
+  'latex.frame.p': 'системе p',
   // the lecture builder
   'share.editLecture': 'Редактировать лекцию…',
   'lecture.title': 'Лекция',
