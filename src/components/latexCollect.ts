@@ -20,6 +20,13 @@ function leadOf(formula: Element, root: Element): Element | null {
   return before && LEADS.has(before.tagName) ? before : null;
 }
 
+/** An equation number, a glossary term's definition, or anything hidden. */
+const NOT_TEXT = (element: Element): boolean =>
+  element.classList.contains('eq-number') ||
+  element.getAttribute('role') === 'tooltip' ||
+  element.hasAttribute('hidden') ||
+  element.getAttribute('aria-hidden') === 'true';
+
 /** A paragraph's words and inline formulas, in order; an equation number is not text. */
 function runsOf(node: Node, runs: LatexRun[]): LatexRun[] {
   for (const child of node.childNodes) {
@@ -29,8 +36,8 @@ function runsOf(node: Node, runs: LatexRun[]): LatexRun[] {
       const element = child as Element;
       const formula = shownFormula(element);
       if (formula) runs.push({ math: formula.tex });
-      // A glossary term in a sentence is a button: its words belong to the sentence.
-      else if (!element.classList.contains('eq-number')) runsOf(element, runs);
+      // A glossary term's words belong to the sentence; its definition (a tooltip) does not.
+      else if (!NOT_TEXT(element)) runsOf(element, runs);
     }
   }
   return runs;

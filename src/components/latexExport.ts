@@ -108,23 +108,30 @@ export function latexArticle(page: LatexPage): string {
 
 /**
  * A `beamer` document: one frame per paragraph and the formulas it leads to (a frame that is too
- * tall breaks onto the next slide), the frame note under the first frame's title.
+ * tall breaks onto the next slide), the frame note at the top of the first frame.
  */
 export function latexBeamer(page: LatexPage): string {
   const cyrillic = page.lang === 'ru';
   const title = latexText(page.title, cyrillic);
-  const groups: string[][] = [[`{\\small ${latexText(page.frameNote, cyrillic)}}`]];
+  // A frame opens at a paragraph that follows a formula; the paragraphs before a formula share it.
+  const groups: { readonly latex: string; readonly paragraph: boolean }[][] = [];
   const latex = blocksLatex(page);
   page.blocks.forEach((block, i) => {
-    const last = groups[groups.length - 1] ?? [];
-    const lastIsLead = last.length === 1 && groups.length > 1;
-    if (block.kind === 'paragraph' && !lastIsLead) groups.push([latex[i] ?? '']);
-    else last.push(latex[i] ?? '');
+    const last = groups[groups.length - 1];
+    const paragraph = block.kind === 'paragraph';
+    if (!last || (paragraph && last.some((b) => !b.paragraph))) groups.push([]);
+    groups[groups.length - 1]?.push({ latex: latex[i] ?? '', paragraph });
   });
+  if (groups.length === 0) groups.push([]);
+  const note = `{\\small ${latexText(page.frameNote, cyrillic)}}`;
+  groups[0]?.unshift({ latex: note, paragraph: true });
   const frames = groups.map((body) =>
-    ['\\begin{frame}[allowframebreaks]', `\\frametitle{${title}}`, ...body, '\\end{frame}'].join(
-      '\n',
-    ),
+    [
+      '\\begin{frame}[allowframebreaks]',
+      `\\frametitle{${title}}`,
+      ...body.map((b) => b.latex),
+      '\\end{frame}',
+    ].join('\n'),
   );
   return [
     '\\documentclass{beamer}',
