@@ -68,6 +68,12 @@ for (const c of CASES) {
       if (ru) expect(text).toMatch(/\d\{,\}\d/);
       expect(strictProblems(text)).toEqual([]);
       if (pdflatex) expect(pdflatexError(text, shape)).toBeNull();
+      else {
+        test.info().annotations.push({
+          type: 'skip',
+          description: `pdflatex is not installed here: ${shape} parsed, not compiled (CI requires it)`,
+        });
+      }
     }
   });
 }
