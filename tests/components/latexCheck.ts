@@ -72,7 +72,7 @@ export function hasPdflatex(): boolean {
   const found = spawnSync('pdflatex', ['--version'], { stdio: 'ignore' }).status === 0;
   if (!found && process.env.CI) {
     throw new Error(
-      'pdflatex is missing in CI: .ci/run installs texlive-latex-base, -recommended and -lang-cyrillic',
+      'pdflatex is missing in CI: .ci/run installs texlive-latex-base, -latex-recommended, -pictures and -lang-cyrillic',
     );
   }
   return found;
