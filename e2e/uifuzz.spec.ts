@@ -179,6 +179,9 @@ test(`a seeded UI fuzz: ${ACTIONS} actions keep the page healthy and its link tr
     const shown = await snapshot(page);
     const link = page.url();
     const reopened = await context.newPage();
+    // The same size, so the same layout: a phone's sheet bar has a slider of its own.
+    const size = page.viewportSize();
+    if (size) await reopened.setViewportSize(size);
     await reopened.goto(link);
     await expect(reopened.locator('main h2')).toHaveText(shown.title);
     await expect
