@@ -190,9 +190,14 @@ test('the lecture builder collects, titles, reorders and presents steps, never b
   await expect(builder.getByRole('button', { name: 'Move step 1 down' })).toBeFocused();
 
   // The link carries the lecture: reopened, it holds both steps in the new order with their words.
+  // The link is written a moment after a change: wait for the new order, not only two steps.
   await expect
-    .poll(async () => new URL(page.url()).searchParams.get('seq')?.split('|').length)
-    .toBe(2);
+    .poll(async () =>
+      (new URL(page.url()).searchParams.get('seq')?.split('|') ?? []).map((step) =>
+        new URLSearchParams(step).get('ch'),
+      ),
+    )
+    .toEqual(['right', 'left']);
   const seq = new URL(page.url()).searchParams.get('seq')?.split('|') ?? [];
   expect(new URLSearchParams(seq[0]).get('ch')).toBe('right');
   expect(new URLSearchParams(seq[0]).get('title')).toBe('θ turns the other way');

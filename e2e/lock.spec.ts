@@ -59,6 +59,8 @@ for (const chapter of registry.ids) {
     await expectDebugHook(page);
     const before = lockedPart(await linkNow(page));
     expect(before.lock).toBe('1');
+    // A knob that cannot turn its axis offers no keys for it.
+    await expect(page.getByRole('button', { name: /turn it with the arrow keys/ })).toHaveCount(0);
 
     const controls = page
       .getByRole('main')

@@ -41,6 +41,8 @@ export function AxisHandle({ which, pick, color, label }: AxisHandleProps) {
   const [hover, setHover] = useState(false);
   const [focused, setFocused] = useState(false);
   const lang = useStore((s) => s.lang);
+  // A locked figure's axes do not turn: its knob offers no hint and no keys.
+  const locked = useStore((s) => s.locked);
   useLabelObstacle(knob, CLEARANCE);
 
   useSceneUpdate((derived) => {
@@ -86,17 +88,19 @@ export function AxisHandle({ which, pick, color, label }: AxisHandleProps) {
           emissive={shade}
           emissiveIntensity={hover || focused ? 0.6 : 0.2}
         />
-        {(hover || focused) && (
+        {!locked && (hover || focused) && (
           <SceneLabel text={translate(lang, `handle.hint.${which}`)} color={color} priority={9} />
         )}
       </mesh>
-      <AxisKeys
-        knob={knob}
-        which={which}
-        pick={pick}
-        name={translate(lang, `handle.keys.${which}`)}
-        onFocusChange={setFocused}
-      />
+      {!locked && (
+        <AxisKeys
+          knob={knob}
+          which={which}
+          pick={pick}
+          name={translate(lang, `handle.keys.${which}`)}
+          onFocusChange={setFocused}
+        />
+      )}
     </>
   );
 }
