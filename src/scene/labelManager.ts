@@ -88,6 +88,23 @@ export function addScenePin(el: HTMLElement, object: Object3D): () => void {
 }
 
 /** True when the object and all its ancestors are visible. */
+/** The discs the shown obstacles (arrowheads, knobs) cover on a screen of this size. */
+function obstacleDiscs(camera: Camera, width: number, height: number): Disc[] {
+  const discs: Disc[] = [];
+  side.setFromMatrixColumn(camera.matrixWorld, 0);
+  for (const { object, radius } of obstacles) {
+    if (!isShown(object)) continue;
+    v.setFromMatrixPosition(object.matrixWorld);
+    const r = radius * scale.setFromMatrixScale(object.matrixWorld).x;
+    edge.copy(side).multiplyScalar(r).add(v);
+    toScreen(v, camera, width, height);
+    if (v.z >= 1) continue;
+    toScreen(edge, camera, width, height);
+    discs.push({ x: v.x, y: v.y, r: Math.hypot(edge.x - v.x, edge.y - v.y) });
+  }
+  return discs;
+}
+
 function isShown(object: Object3D): boolean {
   for (let o: Object3D | null = object; o; o = o.parent) if (!o.visible) return false;
   return true;
@@ -131,19 +148,8 @@ export function layoutSceneLabels(
       if (!entry.measured) dirty = true;
     } else next.push(Number.NaN);
   }
-  const discs: Disc[] = [];
-  side.setFromMatrixColumn(camera.matrixWorld, 0);
-  for (const { object, radius } of obstacles) {
-    if (!isShown(object)) continue;
-    v.setFromMatrixPosition(object.matrixWorld);
-    const r = radius * scale.setFromMatrixScale(object.matrixWorld).x;
-    edge.copy(side).multiplyScalar(r).add(v);
-    toScreen(v, camera, width, height);
-    if (v.z >= 1) continue;
-    toScreen(edge, camera, width, height);
-    discs.push({ x: v.x, y: v.y, r: Math.hypot(edge.x - v.x, edge.y - v.y) });
-    next.push(v.x, v.y);
-  }
+  const discs = obstacleDiscs(camera, width, height);
+  for (const d of discs) next.push(d.x, d.y);
   for (const pin of pins) {
     v.setFromMatrixPosition(pin.object.matrixWorld);
     toScreen(v, camera, width, height);
@@ -289,18 +295,7 @@ export function labelsForExport(
     visible.push(entry);
     anchors.push({ x: v.x, y: v.y });
   }
-  const discs: Disc[] = [];
-  side.setFromMatrixColumn(camera.matrixWorld, 0);
-  for (const { object, radius } of obstacles) {
-    if (!isShown(object)) continue;
-    v.setFromMatrixPosition(object.matrixWorld);
-    const r = radius * scale.setFromMatrixScale(object.matrixWorld).x;
-    edge.copy(side).multiplyScalar(r).add(v);
-    toScreen(v, camera, width, height);
-    if (v.z >= 1) continue;
-    toScreen(edge, camera, width, height);
-    discs.push({ x: v.x, y: v.y, r: Math.hypot(edge.x - v.x, edge.y - v.y) });
-  }
+  const discs = obstacleDiscs(camera, width, height);
   v.set(0, 0, 0);
   toScreen(v, camera, width, height);
   const origin = { x: v.x, y: v.y };
