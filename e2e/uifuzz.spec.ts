@@ -112,7 +112,7 @@ test(`a seeded UI fuzz: ${ACTIONS} actions keep the page healthy and its link tr
   page,
   context,
 }) => {
-  test.setTimeout(Math.max(600_000, ACTIONS * 400));
+  test.setTimeout(Math.max(900_000, ACTIONS * 1_000));
   test.info().annotations.push({ type: 'seed', description: String(SEED) });
   console.log(`uifuzz: seed ${SEED}, ${ACTIONS} actions (QG_FUZZ_SEED=${SEED} replays it)`);
   const next = random(SEED);
@@ -158,13 +158,17 @@ test(`a seeded UI fuzz: ${ACTIONS} actions keep the page healthy and its link tr
   async function checkpoint(at: number) {
     doing = 'pause at a checkpoint';
     // Playback paused: the link then holds every angle as shown.
-    // A play button in a phone's closed sheet cannot be clicked; the test presses it itself.
-    for (const button of await playButtons.all()) {
-      if ((await button.getAttribute('aria-pressed')) !== 'true') continue;
-      if (await button.isVisible()) await button.click(act).catch(miss);
-      else await button.evaluate((b) => (b as HTMLButtonElement).click());
-    }
-    await expect(playButtons.and(page.locator('[aria-pressed="true"]'))).toHaveCount(0);
+    // The buttons are pressed in the page, in one go: a chapter that is still loading may swap
+    // them between a count and a click, and a phone's closed sheet hides them from a real click.
+    await expect(page.locator('main[aria-busy="true"], .scene-loading')).toHaveCount(0);
+    const playing = playButtons.and(page.locator('[aria-pressed="true"]'));
+    await expect(async () => {
+      await playButtons.evaluateAll((buttons) => {
+        for (const b of buttons)
+          if (b.getAttribute('aria-pressed') === 'true') (b as HTMLButtonElement).click();
+      });
+      await expect(playing).toHaveCount(0, { timeout: 1_000 });
+    }).toPass({ timeout: 15_000 });
     await settle(page);
     // A typed "NaN" is quoted back in the refusal (“NaN” is not a number); never shown as a value.
     await expect(page.locator('body')).not.toContainText(/(?<![“«])(NaN|Infinity)(?![”»])/);

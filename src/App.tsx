@@ -219,6 +219,8 @@ export function App() {
       <main
         className={showPanel ? 'chapter' : 'chapter figure-only'}
         data-chapter={chapterId}
+        // The chosen chapter's code is still coming: the old one is shown until it has.
+        aria-busy={chapter?.id !== chapterId || undefined}
         hidden={welcome}
       >
         <section
