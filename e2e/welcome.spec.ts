@@ -197,3 +197,23 @@ test('the ? overlay says how to use the page, beside its keys', async ({ page })
   await page.keyboard.press('Escape');
   await expect(dialog).toBeHidden();
 });
+
+test('the welcome page loads no three.js; the first 3D chapter does', async ({ page }) => {
+  // three.js is most of the code: the welcome page, which draws nothing in 3D, must not wait
+  // for it. Its renderer's class name marks the script that holds it.
+  const scripts: Promise<string>[] = [];
+  page.on('response', (response) => {
+    if (response.request().resourceType() === 'script') scripts.push(response.text());
+  });
+  const holdsThree = async () =>
+    (await Promise.all(scripts)).some((text) => text.includes('WebGLRenderer'));
+  await gotoApp(page, '?v=1&lang=en');
+  await expect(welcomeOf(page, 'en')).toBeVisible();
+  expect(await holdsThree()).toBe(false);
+  await welcomeOf(page, 'en')
+    .getByRole('navigation', { name: en['welcome.chapters'] })
+    .getByRole('button', { name: en['chapter.left.title'] })
+    .click();
+  await expect(chapterFigure(page, en['chapter.left.title'])).toBeVisible();
+  await expect.poll(holdsThree).toBe(true);
+});

@@ -1,9 +1,10 @@
 import { useThree } from '@react-three/fiber';
 import { useLayoutEffect } from 'react';
-import { setDebugRenderer } from './debugHook';
+import { setDebugProbe } from './debugHook';
+import { debugProbe, setDebugRenderer } from './debugProbe';
 
 /**
- * Hands the renderer, the scene and the camera to `window.__qgDebug` (./debugHook.ts). Rendered only in
+ * Hands the renderer, the scene and the camera to `window.__qgDebug` (./debugHook.ts, through ./debugProbe.ts). Rendered only in
  * builds made with VITE_QG_DEBUG=1, so a production build leaves it out.
  */
 export function DebugHook() {
@@ -13,7 +14,11 @@ export function DebugHook() {
   // A layout effect: in place before the first frame (and so before data-ready) is drawn.
   useLayoutEffect(() => {
     setDebugRenderer({ gl, scene, camera });
-    return () => setDebugRenderer(null);
+    setDebugProbe(debugProbe);
+    return () => {
+      setDebugProbe(null);
+      setDebugRenderer(null);
+    };
   }, [gl, scene, camera]);
   return null;
 }

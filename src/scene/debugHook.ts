@@ -1,175 +1,49 @@
 /**
  * `window.__qgDebug`, a read-only window into the renderer for the e2e tests and the bench
  * (e2e/debug-hook.ts describes it). It exists only in builds made with VITE_QG_DEBUG=1: main.tsx
- * installs it at start, so it is there on every page, and the canvas hands it its renderer when
- * it mounts (DebugHook.tsx). Before that (a 2D chapter, whose hidden canvas draws nothing) it
- * reports what is true of a page without a scene: nothing allocated, nothing drawn.
+ * installs it at start, so it is there on every page. It reads the renderer through the probe
+ * that the canvas hands it when it mounts (DebugHook.tsx, ./debugProbe.ts); this file imports
+ * no three.js, so that the page's first script does not carry it. Before a canvas is mounted (a
+ * 2D chapter, the welcome page) it reports what is true of a page without a scene: nothing
+ * allocated, nothing drawn.
  */
-import { type Camera, type Mesh, type Object3D, Sphere, Vector3, type WebGLRenderer } from 'three';
+import type { DebugProbe } from './debugProbe';
 
-let current: {
-  readonly gl: WebGLRenderer;
-  readonly scene: Object3D;
-  readonly camera: Camera;
-} | null = null;
-const point = new Vector3();
-const edge = new Vector3();
-const bounds = new Sphere();
+const NO_SCENE: DebugProbe = {
+  memory: () => ({ geometries: 0, textures: 0 }),
+  render: () => ({ frame: 0, calls: 0 }),
+  programs: () => [],
+  pixelRatio: () => window.devicePixelRatio,
+  nonFinite: () => 0,
+  colours: () => [],
+  screenPoint: () => null,
+  worldPoint: () => null,
+  arrowOnScreen: () => null,
+  screenDiscs: () => [],
+  labelBoxes: () => [],
+};
 
-/** Called by the canvas: the renderer and the scene the hook reports on (null when it unmounts). */
-export function setDebugRenderer(renderer: typeof current): void {
-  current = renderer;
+let probe: DebugProbe = NO_SCENE;
+
+/** Called by the canvas with its probe when it mounts, and with null when it unmounts. */
+export function setDebugProbe(next: DebugProbe | null): void {
+  probe = next ?? NO_SCENE;
 }
 
-/** How many numbers in the scene's vertex buffers and transforms are not finite. */
-function nonFinite(scene: Object3D): number {
-  let count = 0;
-  const scan = (values: ArrayLike<number>) => {
-    for (let i = 0; i < values.length; i++) if (!Number.isFinite(values[i] ?? 0)) count++;
-  };
-  scene.traverse((object) => {
-    scan(object.matrixWorld.elements);
-    const geometry = (object as { geometry?: { attributes?: Record<string, unknown> } }).geometry;
-    for (const attribute of Object.values(geometry?.attributes ?? {})) {
-      const a = attribute as { array?: ArrayLike<number>; data?: { array: ArrayLike<number> } };
-      scan(a.data?.array ?? a.array ?? []);
-    }
-  });
-  return count;
-}
-
-/** The colours of the visible objects' materials, as sorted distinct '#rrggbb'. */
-function colours(scene: Object3D): string[] {
-  const seen = new Set<string>();
-  scene.traverseVisible((object) => {
-    const material = (object as { material?: unknown }).material;
-    for (const m of Array.isArray(material) ? material : [material]) {
-      const color = (m as { color?: { getHexString?: () => string } } | undefined)?.color;
-      if (color?.getHexString) seen.add(`#${color.getHexString()}`);
-    }
-  });
-  return [...seen].sort();
-}
-
-/** Where the scene object named `name` is drawn, in CSS pixels of the page; null if absent. */
-function screenPoint(name: string): { x: number; y: number } | null {
-  const object = current?.scene.getObjectByName(name);
-  if (!current || !object) return null;
-  object.getWorldPosition(point).project(current.camera);
-  const box = current.gl.domElement.getBoundingClientRect();
-  return {
-    x: box.left + ((point.x + 1) / 2) * box.width,
-    y: box.top + ((1 - point.y) / 2) * box.height,
-  };
-}
-
-/**
- * Where the scene object named `name` is, in the coordinates the scene is drawn in (those of its
- * still coordinate axes, so in the q-frame n's tip is along +z); null if absent.
- */
-function worldPoint(name: string): { x: number; y: number; z: number } | null {
-  const object = current?.scene.getObjectByName(name);
-  if (!object) return null;
-  object.getWorldPosition(point);
-  return { x: point.x, y: point.y, z: point.z };
-}
-
-const tipPoint = new Vector3();
-const originPoint = new Vector3();
-const right = new Vector3();
-
-/**
- * How the arrow from the origin named `tip <label>` (scene/Arrow.tsx) is drawn: its tip and
- * the origin in CSS pixels of the page, its length in scene units, and how many pixels a unit
- * across the line of sight spans at the origin. Null if there is no such arrow.
- */
-function arrowOnScreen(name: string) {
-  const object = current?.scene.getObjectByName(`tip ${name}`);
-  if (!current || !object) return null;
-  const { camera, gl } = current;
-  const box = gl.domElement.getBoundingClientRect();
-  const toPage = (p: Vector3) => {
-    p.project(camera);
-    return { x: box.left + ((p.x + 1) / 2) * box.width, y: box.top + ((1 - p.y) / 2) * box.height };
-  };
-  object.getWorldPosition(tipPoint);
-  const length = tipPoint.length();
-  const tip = toPage(tipPoint);
-  const origin = toPage(originPoint.set(0, 0, 0));
-  right.setFromMatrixColumn(camera.matrixWorld, 0).normalize();
-  const across = toPage(right);
-  return {
-    tip,
-    origin,
-    length,
-    pixelsPerUnit: Math.hypot(across.x - origin.x, across.y - origin.y),
-  };
-}
-
-/** True when the object and all its ancestors are visible. */
-function isShown(object: Object3D): boolean {
-  for (let o: Object3D | null = object; o; o = o.parent) if (!o.visible) return false;
-  return true;
-}
-
-/**
- * The discs, in CSS pixels of the page, that the visible meshes tagged `userData.kind === kind`
- * ('arrowhead', 'handle') cover: each its geometry's bounding sphere, projected.
- */
-function screenDiscs(kind: string): { name: string; x: number; y: number; r: number }[] {
-  if (!current) return [];
-  const { gl, scene, camera } = current;
-  const box = gl.domElement.getBoundingClientRect();
-  const toPage = (v: Vector3) => {
-    v.project(camera);
-    return { x: box.left + ((v.x + 1) / 2) * box.width, y: box.top + ((1 - v.y) / 2) * box.height };
-  };
-  const found: { name: string; x: number; y: number; r: number }[] = [];
-  scene.traverse((object) => {
-    const mesh = object as Mesh;
-    if (mesh.userData.kind !== kind || !mesh.geometry || !isShown(mesh)) return;
-    mesh.geometry.computeBoundingSphere();
-    if (!mesh.geometry.boundingSphere) return;
-    bounds.copy(mesh.geometry.boundingSphere).applyMatrix4(mesh.matrixWorld);
-    edge
-      .setFromMatrixColumn(camera.matrixWorld, 0)
-      .multiplyScalar(bounds.radius)
-      .add(bounds.center);
-    const c = toPage(point.copy(bounds.center));
-    const e = toPage(edge);
-    found.push({ name: mesh.name, x: c.x, y: c.y, r: Math.hypot(e.x - c.x, e.y - c.y) });
-  });
-  return found;
-}
-
-/** The labels over the 3D view that are shown now: their text and their boxes in the page. */
-function labelBoxes(): { text: string; x: number; y: number; width: number; height: number }[] {
-  const parent = current?.gl.domElement.parentElement;
-  if (!parent) return [];
-  return [...parent.querySelectorAll<HTMLElement>('.scene-label')]
-    .filter((el) => el.checkVisibility() && el.textContent)
-    .map((el) => {
-      const r = el.getBoundingClientRect();
-      return { text: el.textContent ?? '', x: r.left, y: r.top, width: r.width, height: r.height };
-    });
-}
-
-/** Defines `window.__qgDebug` (once). */
+/** Defines `window.__qgDebug` (once): each call asks the probe of the canvas mounted then. */
 export function installDebugHook(): void {
-  const hook = {
-    memory: () => (current ? { ...current.gl.info.memory } : { geometries: 0, textures: 0 }),
-    render: () => (current ? { ...current.gl.info.render } : { frame: 0, calls: 0 }),
-    /** The shader programs compiled so far, as `material type:cache key`. */
-    programs: () => (current?.gl.info.programs ?? []).map((p) => `${p.name}:${p.cacheKey}`),
-    /** The canvas's pixel ratio now (it drops while an angle plays on a slow machine). */
-    pixelRatio: () => current?.gl.getPixelRatio() ?? window.devicePixelRatio,
-    nonFinite: () => (current ? nonFinite(current.scene) : 0),
-    colours: () => (current ? colours(current.scene) : []),
-    screenPoint,
-    worldPoint,
-    arrowOnScreen,
-    screenDiscs,
-    labelBoxes,
+  const hook: DebugProbe = {
+    memory: () => probe.memory(),
+    render: () => probe.render(),
+    programs: () => probe.programs(),
+    pixelRatio: () => probe.pixelRatio(),
+    nonFinite: () => probe.nonFinite(),
+    colours: () => probe.colours(),
+    screenPoint: (name) => probe.screenPoint(name),
+    worldPoint: (name) => probe.worldPoint(name),
+    arrowOnScreen: (name) => probe.arrowOnScreen(name),
+    screenDiscs: (kind) => probe.screenDiscs(kind),
+    labelBoxes: () => probe.labelBoxes(),
   };
   Object.defineProperty(window, '__qgDebug', { value: Object.freeze(hook), configurable: true });
 }
