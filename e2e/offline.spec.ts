@@ -94,3 +94,20 @@ test('inline styles are allowed only as attributes, and formulas render with no 
     await page.evaluate(() => (window as unknown as { __cspViolations: string[] }).__cspViolations),
   ).toEqual([]);
 });
+
+test('the service worker is registered only once the first frame is drawn', async ({ page }) => {
+  // Its precache fetches and parses the whole site; before the first frame it would compete
+  // with the figure for the network and the processor.
+  await page.addInitScript(() => {
+    const log: string[] = ((window as unknown as { __order: string[] }).__order = []);
+    const register = ServiceWorkerContainer.prototype.register;
+    ServiceWorkerContainer.prototype.register = function (...args) {
+      log.push(document.documentElement.dataset.ready === 'true' ? 'after' : 'before');
+      return register.apply(this, args);
+    };
+  });
+  await gotoApp(page, '?v=1&ch=left');
+  await expect
+    .poll(() => page.evaluate(() => (window as unknown as { __order: string[] }).__order))
+    .toEqual(['after']);
+});

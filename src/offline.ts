@@ -1,3 +1,8 @@
+import { firstFrameOr } from './components/firstFrame';
+
+/** How long the worker waits for a first frame that never comes (a figure held offscreen). */
+const REGISTER_WAIT_MS = 15_000;
+
 /**
  * Registers the service worker of the build (see build/offline.ts), so the page works offline
  * once loaded. Relative URL: the worker's scope is the folder the site is served from.
@@ -14,10 +19,14 @@ export function registerOffline(onUpdate: () => void): void {
     if (controlled) onUpdate();
     controlled = true;
   });
+  // The worker's precache fetches and parses the whole site: it waits until the figure has been
+  // drawn, so that it never competes with the first frame for the network or the processor.
   window.addEventListener('load', () => {
-    workers.register('./sw.js').catch(() => {
-      // Offline use is a bonus: without it (private mode, file://) the page still works.
-    });
+    firstFrameOr(REGISTER_WAIT_MS).then(() =>
+      workers.register('./sw.js').catch(() => {
+        // Offline use is a bonus: without it (private mode, file://) the page still works.
+      }),
+    );
   });
 }
 

@@ -13,8 +13,14 @@ const isReady = () =>
 
 /** Resolves once the first frame has been drawn, or after FIRST_FRAME_WAIT_MS. */
 export function firstFrame(): Promise<void> {
+  drawn ??= firstFrameOr(FIRST_FRAME_WAIT_MS);
+  return drawn;
+}
+
+/** Resolves once the first frame has been drawn, or after `maxWaitMs`, whichever comes first. */
+export function firstFrameOr(maxWaitMs: number): Promise<void> {
   if (isReady()) return Promise.resolve();
-  drawn ??= new Promise((resolve) => {
+  return new Promise((resolve) => {
     const root = document.documentElement;
     const done = () => {
       observer.disconnect();
@@ -25,7 +31,6 @@ export function firstFrame(): Promise<void> {
       if (isReady()) done();
     });
     observer.observe(root, { attributes: true, attributeFilter: ['data-ready'] });
-    const timer = setTimeout(done, FIRST_FRAME_WAIT_MS);
+    const timer = setTimeout(done, maxWaitMs);
   });
-  return drawn;
 }
