@@ -11,6 +11,7 @@ import { registry } from './chapters/registry';
 import { loadLanguage } from './i18n';
 import { registerOffline } from './offline';
 import { installDebugHook } from './scene/debugHook';
+import { webglAvailable } from './scene/webglSupport';
 import { startHostApi } from './state/hostApi';
 import { openLecture } from './state/presenter';
 import { usePageStatus } from './state/status';
@@ -25,6 +26,10 @@ startHostApi();
 // The linked chapter's code starts loading now, while React sets the page up, rather than
 // after its first render. A failure is said by the chapter's own slot (useChapter).
 registry.load(useStore.getState().chapter).catch(() => {});
+// So does the 3D canvas's (three.js and react-three-fiber), which every chapter's page mounts;
+// the welcome page has none. App.tsx loads it again, and reports a failure, when it renders.
+if (!(useStore.getState().welcome && !useStore.getState().embed) && webglAvailable())
+  import('./scene/SceneCanvas').catch(() => {});
 registerOffline(() => usePageStatus.setState({ updateReady: true }));
 
 const root = document.getElementById('root');

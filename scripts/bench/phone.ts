@@ -9,7 +9,7 @@
  * Chromium's own, set through CDP on the page before it navigates: Network.emulateNetworkConditions
  * (200 000 bytes/s down, 93 750 up, 150 ms latency) and Emulation.setCPUThrottlingRate 4. It
  * applies to the page's requests only, so the service worker's precache (which the app starts
- * at the load event) is fetched at full speed rather than competing for the link as on a phone.
+ * after its first frame) is fetched at full speed rather than competing for the link as on a phone.
  * The two pages alternate, the first of each round swapping, RUNS loads each, at the benchmark
  * viewport; the figure is the time from navigation start to data-ready (./ready-stamp.ts), and
  * the ratio is that of the medians. Exits 1 when the budget is missed, 2 when it could not
@@ -18,6 +18,7 @@
 import { availableParallelism, loadavg } from 'node:os';
 import type { Browser } from '@playwright/test';
 import {
+  appUrl,
   buildApp,
   buildEmptyCanvas,
   launchChromium,
@@ -30,6 +31,12 @@ import {
 } from './browser';
 import { median, printTable, writeResults } from './harness';
 import { readReady, stampReady } from './ready-stamp';
+
+/**
+ * The app's page: the heaviest 3D chapter opened directly, as a lecturer's link does, so that
+ * both pages end on a first WebGL frame (the bare link's welcome page draws none).
+ */
+const APP_PAGE = { ch: 'left' } as const;
 
 const BUDGET_RATIO = 1.25;
 const RUNS = 5;
@@ -95,7 +102,7 @@ async function main(): Promise<boolean> {
     for (let run = 0; run < RUNS; run++) {
       const order = run % 2 === 0 ? (['app', 'empty'] as const) : (['empty', 'app'] as const);
       for (const which of order) {
-        const load = await phoneLoad(browser, which === 'app' ? app.url : empty.url);
+        const load = await phoneLoad(browser, which === 'app' ? appUrl(app, APP_PAGE) : empty.url);
         loads[which].push(load);
         console.log(
           `  #${run + 1} ${which.padEnd(5)} first frame ${load.readyMs.toFixed(0)} ms, ` +
