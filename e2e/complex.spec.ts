@@ -128,3 +128,31 @@ test('the plane looks as it should', async ({ page }) => {
   await page.getByRole('slider', { name: 'Point z₁' }).focus();
   await expect(page.getByTestId('complex-figure')).toHaveScreenshot('complex.png');
 });
+
+for (const [width, height] of [
+  [390, 844],
+  [1280, 800],
+] as const) {
+  test(`the axes' names stay clear of the zoom buttons at ${width}×${height}`, async ({ page }) => {
+    await page.setViewportSize({ width, height });
+    await gotoApp(page, STATE);
+    const figure = page.getByTestId('complex-figure');
+    const names = figure.locator('svg text').filter({ hasText: /^(Re|Im)$/ });
+    await expect(names).toHaveCount(2);
+    const buttons = figure.getByRole('button', { name: /^Zoom (in|out)$/ });
+    await expect(buttons).toHaveCount(2);
+    for (const name of await names.all()) {
+      const a = await name.boundingBox();
+      for (const button of await buttons.all()) {
+        const b = await button.boundingBox();
+        if (!a || !b) throw new Error('an axis name or a zoom button has no box');
+        const apart =
+          a.x + a.width <= b.x ||
+          b.x + b.width <= a.x ||
+          a.y + a.height <= b.y ||
+          b.y + b.height <= a.y;
+        expect(apart, `${await name.textContent()} under ${await button.textContent()}`).toBe(true);
+      }
+    }
+  });
+}

@@ -33,6 +33,33 @@ function useSize() {
   return { ref, ...size };
 }
 
+/**
+ * Where the zoom buttons' row sits over the plane: its left edge and its bottom, in px from the
+ * plane's top-left corner (null before it is measured), so that no axis name goes under it.
+ */
+function useRowOver(plane: React.RefObject<HTMLDivElement | null>) {
+  const row = useRef<HTMLDivElement>(null);
+  const [box, setBox] = useState<{ left: number; bottom: number } | null>(null);
+  useLayoutEffect(() => {
+    const over = plane.current;
+    const el = row.current;
+    if (!over || !el) return;
+    const measure = () => {
+      const p = over.getBoundingClientRect();
+      const r = el.getBoundingClientRect();
+      const left = r.left - p.left;
+      const bottom = r.bottom - p.top;
+      setBox((b) => (b && b.left === left && b.bottom === bottom ? b : { left, bottom }));
+    };
+    measure();
+    const observer = new ResizeObserver(measure);
+    observer.observe(over);
+    observer.observe(el);
+    return () => observer.disconnect();
+  }, [plane]);
+  return { row, box };
+}
+
 /** The complex plane of §2: two movable factors, their product, arcs, conjugates. */
 export function ComplexPlane() {
   const t = useT();
@@ -43,6 +70,7 @@ export function ComplexPlane() {
   const locked = useStore((s) => s.locked);
   const picture = complexPicture(z1, z2);
   const { ref, width, height } = useSize();
+  const { row, box: rowBox } = useRowOver(ref);
   const svg = useRef<SVGSVGElement>(null);
   const frame = planeFrame(width, height, EXTENTS[view.zoom] ?? 2.5);
 
@@ -78,7 +106,7 @@ export function ComplexPlane() {
             role="group"
             aria-label={t('chapter.complex.alt')}
           >
-            <PlaneGrid frame={frame} />
+            <PlaneGrid frame={frame} keepClear={rowBox} />
             <PlaneDrawing
               frame={frame}
               picture={picture}
@@ -118,7 +146,7 @@ export function ComplexPlane() {
         {t('complex.pointHelp', { max: MAX_MODULUS })}
       </p>
       <div className="complex-overlay">
-        <div className="button-row">
+        <div ref={row} className="button-row">
           <button
             type="button"
             onClick={() => setComplexView({ zoom: view.zoom - 1 })}

@@ -1,9 +1,23 @@
 import { formatNumber } from '../../components/format';
 import { gridStep, type PlaneFrame } from './planeGeometry';
 
-/** The grid, the axes with their numbers, and the unit circle: the still part of the plane. */
-export function PlaneGrid({ frame }: { readonly frame: PlaneFrame }) {
+/** How far right of the imaginary axis its name reaches, in px (the name starts 8 px off it). */
+const IM_NAME_REACH = 30;
+
+/**
+ * The grid, the axes with their numbers, and the unit circle: the still part of the plane.
+ * `keepClear` is the corner that the zoom buttons cover (their row's left edge and bottom): the
+ * imaginary axis's name goes below it when the axis runs under it, as on a phone.
+ */
+export function PlaneGrid({
+  frame,
+  keepClear = null,
+}: {
+  readonly frame: PlaneFrame;
+  readonly keepClear?: { readonly left: number; readonly bottom: number } | null;
+}) {
   const { width, height, cx, cy, scale } = frame;
+  const imY = keepClear && cx + IM_NAME_REACH > keepClear.left ? keepClear.bottom + 14 : 14;
   const step = gridStep(frame.extent);
   const reach = Math.ceil(Math.max(width, height) / 2 / scale);
   const lines: number[] = [];
@@ -33,7 +47,7 @@ export function PlaneGrid({ frame }: { readonly frame: PlaneFrame }) {
       <text className="complex-axis-name" x={width - 8} y={cy - 8} textAnchor="end">
         Re
       </text>
-      <text className="complex-axis-name" x={cx + 8} y={14}>
+      <text className="complex-axis-name" x={cx + 8} y={imY}>
         Im
       </text>
       <circle className="complex-unit-circle" cx={cx} cy={cy} r={scale} />
