@@ -1,5 +1,7 @@
 import { angleDegrees } from '../../components/format';
+import { InlineProse } from '../../components/InlineProse';
 import { NumberSlider } from '../../components/NumberSlider';
+import { parseInline } from '../../components/prose';
 import { useT } from '../../components/useT';
 import { absComplex, complex, degToRad, fromPolarComplex } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
@@ -95,7 +97,7 @@ export function ComplexControls() {
             checked={showEuler}
             onChange={(e) => setComplexView({ euler: e.currentTarget.checked })}
           />
-          {t('complex.showEuler')}
+          <InlineProse pieces={parseInline(t('complex.showEuler'))} />
         </label>
       </fieldset>
     </>

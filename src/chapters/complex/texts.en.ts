@@ -22,7 +22,7 @@ export const texts = {
   'complex.presetMinusOne': '−1 (a half turn)',
   'complex.presetConjugate': 'z̄₁ (the mirror of z₁)',
   'complex.showConjugates': 'conjugates z̄₁, z̄₂',
-  'complex.showEuler': 'e^(iφ₁) on the unit circle, with cos φ₁ and sin φ₁',
+  'complex.showEuler': '$e^{i\\varphi_1}$ on the unit circle, with cos φ₁ and sin φ₁',
   'complex.rule': 'By the rule (2.7): r₁r₂ = {r}, φ₁ + φ₂ = {phi}.',
   'complex.wrapped': 'φ₁ + φ₂ = {sum} points the same way as {wrapped}: a full turn is 360°.',
   'complex.zero':
@@ -36,7 +36,7 @@ export const texts = {
   'complex.notice':
     'The red distance is always the green one times the blue one, and the red arc is the green arc followed by the blue one. A factor on the unit circle (r = 1) does not stretch anything: it only turns. The mirror image z̄ across the real axis has the opposite angle, so z z̄ has angle 0 and lies on the positive real axis, at |z|².',
   'complex.why':
-    'Writing z = r(cos φ + i sin φ) and multiplying out with i² = −1 gives r₁r₂(cos(φ₁ + φ₂) + i sin(φ₁ + φ₂)) by the addition formulas of sine and cosine. That is why multiplying by z stretches the whole plane by r and turns it by φ about 0, and why e^(iφ) is a fair name for cos φ + i sin φ: angles add the way exponents do.',
+    'Writing z = r(cos φ + i sin φ) and multiplying out with i² = −1 gives r₁r₂(cos(φ₁ + φ₂) + i sin(φ₁ + φ₂)) by the addition formulas of sine and cosine. That is why multiplying by z stretches the whole plane by r and turns it by φ about 0, and why $e^{i\\varphi}$ is a fair name for cos φ + i sin φ: angles add the way exponents do.',
   'complex.bridge':
     'Keep this picture: a unit factor turns the plane by its angle. A unit quaternion cos φ + n sin φ does the same, turning two planes at once by φ; the later chapters show which planes.',
 } as const;

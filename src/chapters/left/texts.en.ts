@@ -15,7 +15,7 @@ export const texts = {
   'left.answer':
     'Counter-clockwise as seen from the tip of n, by the angle φ itself (not 2φ). Play it and watch the trace.',
   'left.frame':
-    'In the [[qframe|q-frame]] (n along z, m in the yz-plane) p has two parts: its (w, z) part [[p03|p₀₃]] = p₀ + k p₃, with length |p₀₃| and angle [[theta03|θ₀₃]], and its (x, y) part, which there is just j p₂. The same product then reads as two turns by φ: (6.18) adds φ to θ₀₃ in the (w, z) plane and turns j p₂ by φ in the (x, y) plane (e^(−kφ) on the right of j is the same turn as e^(kφ) on its left).',
+    'In the [[qframe|q-frame]] (n along z, m in the yz-plane) p has two parts: its (w, z) part [[p03|p₀₃]] = p₀ + k p₃, with length |p₀₃| and angle [[theta03|θ₀₃]], and its (x, y) part, which there is just j p₂. The same product then reads as two turns by φ: (6.18) adds φ to θ₀₃ in the (w, z) plane and turns j p₂ by φ in the (x, y) plane ($e^{-k\\varphi}$ on the right of j is the same turn as $e^{k\\varphi}$ on its left).',
   'left.degenerateRadius':
     '$\\vec p$ lies on the axis of q, so the cylinder has shrunk to its axis line: qp moves along the line.',
 

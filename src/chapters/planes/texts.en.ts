@@ -53,7 +53,7 @@ export const texts = {
 
   // The split of a quaternion into its two planes, before the formulas that use it.
   'planes.split':
-    'Each quaternion splits into two “complex numbers” with k as the imaginary unit: its (w, z) part [[p03|p₀₃]] = p₀ + k p₃ and its (x, y) part p₁₂ = p₁ + k p₂, so that p = p₀₃ + p₁₂ i; (6.7) writes the same for q. In polar form p₀₃ = |p₀₃| e^(kθ₀₃), where [[theta03|θ₀₃]] is its angle in the (w, z) plane, and p₁₂ has the angle θ₁₂ in the (x, y) plane (6.8). For qp the two angles are called ψ₀₃ and ψ₁₂.',
+    'Each quaternion splits into two “complex numbers” with k as the imaginary unit: its (w, z) part [[p03|p₀₃]] = p₀ + k p₃ and its (x, y) part p₁₂ = p₁ + k p₂, so that p = p₀₃ + p₁₂ i; (6.7) writes the same for q. In polar form p₀₃ = |p₀₃| $e^{k\\theta_{03}}$, where [[theta03|θ₀₃]] is its angle in the (w, z) plane, and p₁₂ has the angle θ₁₂ in the (x, y) plane (6.8). For qp the two angles are called ψ₀₃ and ψ₁₂.',
 } as const;
 
 declare module '../../i18n' {

@@ -57,7 +57,7 @@ export const texts = {
     'Each multiplication moves p on the cylinder about n. q⁻¹ on the right turns the part perpendicular to n by +φ and turns the (w, n) part (the scalar part with the height along n) by −φ, so p q⁻¹ slides along the cylinder and its scalar part changes. q on the left turns the perpendicular part by another +φ but turns the (w, n) part by +φ, back to where it was. Together the perpendicular part has turned by 2φ and everything else is as in p. With q⁻¹ on the left (q⁻¹ p, then q⁻¹ p q) every turn goes the other way.',
   'rotation.formulas.world': 'The product itself, with the current numbers:',
   'rotation.formulas.frame':
-    'The article’s computation, in the [[qframe|q-frame]] (n along k and p with no i-part; choose “q-frame” to see the scene in it: n then points up the labelled z-axis and p lies in the yz-plane). There p = |p₀₃| e^(kθ₀₃) + j p₂, with [[p03|p₀₃]] = p₀ + k p₃ the (w, z) part of p and [[theta03|θ₀₃]] its angle:',
+    'The article’s computation, in the [[qframe|q-frame]] (n along k and p with no i-part; choose “q-frame” to see the scene in it: n then points up the labelled z-axis and p lies in the yz-plane). There p = |p₀₃| $e^{k\\theta_{03}}$ + j p₂, with [[p03|p₀₃]] = p₀ + k p₃ the (w, z) part of p and [[theta03|θ₀₃]] its angle:',
   'rotation.formulas.steps': 'The two steps in the same frame:',
   // The two steps on the 2+2 planes (StepsFigure): the half angle made visible.
   'rotation.planes.figure': 'The two steps on the 2+2 planes, in the q-frame',
