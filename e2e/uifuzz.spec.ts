@@ -195,6 +195,8 @@ test(`a seeded UI fuzz: ${ACTIONS} actions keep the page healthy and its link tr
       )
       .toEqual([]);
     await reopened.close();
+    // Progress, so that a run cut short by its timeout says how far it came.
+    console.log(`uifuzz: checkpoint at action ${at} passed (${missed} missed so far)`);
   }
 
   for (let i = 0; i < ACTIONS; i++) {
