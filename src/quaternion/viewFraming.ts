@@ -66,8 +66,9 @@ const POINT = 1e-6;
  * The elevations a z-up orbit looks from comfortably, radians. From below 15° the (x, y) plane
  * closes to a line and the figure loses its depth, so the view keeps above it.
  */
-const MIN_ELEVATION = (15 * Math.PI) / 180;
-const MAX_ELEVATION = (70 * Math.PI) / 180;
+/** The elevations a framed camera may take (radians): never from below, never from straight above. */
+export const MIN_ELEVATION = (15 * Math.PI) / 180;
+export const MAX_ELEVATION = (70 * Math.PI) / 180;
 const CANDIDATES = 480;
 const Z = vec3(0, 0, 1);
 

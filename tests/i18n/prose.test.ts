@@ -91,13 +91,13 @@ describe('texts with markup', () => {
     expect(marked.length).toBeGreaterThan(10);
   });
 
-  it('are shown only by components that render markup (Prose or a glossary term)', () => {
+  it('are shown only by components that render markup (Prose, InlineProse or a glossary term)', () => {
     for (const key of marked) {
       if (key.startsWith('glossary.')) continue; // read by GlossaryTerm itself
       const users = files.filter((f) => f.code.includes(`'${key}'`));
       expect(users.length, `${key} is used somewhere`).toBeGreaterThan(0);
       for (const user of users) {
-        expect(user.code, `${user.path} shows ${key}`).toMatch(/<Prose\b/);
+        expect(user.code, `${user.path} shows ${key}`).toMatch(/<(Inline)?Prose\b/);
       }
     }
   });

@@ -9,6 +9,8 @@ import {
   framingDirection,
   framingDistance,
   length,
+  MAX_ELEVATION,
+  MIN_ELEVATION,
   scale,
   type Vec3,
   vec3,
@@ -50,7 +52,7 @@ const PROBES: readonly Vec3[] = (() => {
   for (let i = 0; i < count; i++) {
     const z = 1 - (2 * (i + 0.5)) / count;
     const e = Math.asin(z);
-    if (e < (-30 * Math.PI) / 180 || e > (70 * Math.PI) / 180) continue;
+    if (e < MIN_ELEVATION || e > MAX_ELEVATION) continue;
     const a = i * Math.PI * (3 - Math.sqrt(5));
     out.push(vec3(Math.cos(e) * Math.cos(a), Math.cos(e) * Math.sin(a), z));
   }
@@ -75,6 +77,9 @@ describe('framingDirection', () => {
         nonZeroVec3,
         nonZeroVec3,
         (a, b, c, u, v) => {
+          // A trace flattened into a segment has no side to be seen from: only a trace that is
+          // visibly a curve (its axes at least 1:100) must face the camera.
+          fc.pre(length(cross(u, v)) >= 0.01 * Math.max(length(u), length(v)) ** 2);
           const s = spec([a, b, c], [ellipse(u, v)]);
           fc.pre(allowsAView(s));
           const r = reportView(s, framingDirection(s));
