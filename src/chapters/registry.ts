@@ -15,6 +15,7 @@ import planes from './planes';
 import reciprocity from './reciprocity';
 import right from './right';
 import rotation from './rotation';
+import sphere from './sphere';
 import unit from './unit';
 
 /** The chapters in the article's order. */
@@ -30,6 +31,7 @@ export const CHAPTERS = [
   unit,
   matrices,
   example,
+  sphere,
 ] as const;
 
 type RegisteredId = (typeof CHAPTERS)[number]['id'];

@@ -31,7 +31,13 @@ describe('the registry', () => {
     expect(registry.pathEnd).toBe('example');
     expect(registry.neighbours('complex').previous).toBeUndefined();
     expect(registry.neighbours('complex').next?.id).toBe('algebra');
-    expect(registry.neighbours('example').next).toBeUndefined();
+    // The pager leads on past the article's end to the chapters beyond it.
+    expect(registry.neighbours('example').next?.id).toBe(
+      registry.ids[registry.ids.indexOf('example') + 1],
+    );
+    expect(
+      registry.neighbours(registry.ids[registry.ids.length - 1] as ChapterId).next,
+    ).toBeUndefined();
   });
 
   it('refuses two chapters with one id, and an id a link cannot carry', () => {
@@ -51,7 +57,8 @@ describe('a twelfth chapter, added by one folder and one line', () => {
       createElement(ChapterNav, { chapters: withFixture.list, preload: () => {} }),
     );
     expect(html).toContain('Fixture chapter');
-    expect(withFixture.neighbours('example').next?.id).toBe('fixture');
+    const last = registry.ids[registry.ids.length - 1] as ChapterId;
+    expect(withFixture.neighbours(last).next?.id).toBe('fixture');
   });
 
   it('has its title and its texts in the dictionaries of both languages', async () => {

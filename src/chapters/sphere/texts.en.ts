@@ -1,0 +1,74 @@
+import type { ChapterMetaKeys } from '../../i18n';
+
+/** The 3-sphere chapter's English texts. Their keys are the chapter's message keys. */
+export const texts = {
+  'chapter.sphere.alt':
+    'The unit quaternions projected from −1 into 3-space: 1 at the origin, the pure unit quaternions on a faint unit sphere, −1 at infinity. q (green) on its line along n, p (blue) and qp (red) on the white circle of p’s Hopf fibre, and a field of coloured fibres, each a circle linked once with every other.',
+  'sphere.label.qLine': 'cos t + n sin t',
+  'sphere.toggle.sphere': 'pure unit quaternions (the unit sphere)',
+  'sphere.toggle.qLine': 'q’s great circle (the line along n)',
+  'sphere.field.legend': 'Field of fibres',
+  'sphere.field.count': 'Fibres in the field: {count}',
+  'sphere.field.side': 'Which fibres',
+  'sphere.field.left': 'Left: (cos t + n sin t) x',
+  'sphere.field.right': 'Right: x (cos t + n sin t)',
+  'sphere.field.hintLeft':
+    'Each circle is the orbit of one starting point under left multiplication. The starting points are (cos s + m sin s) p, spread over s from 0 to 180°.',
+  'sphere.field.hintRight':
+    'Each circle is the orbit of one starting point under right multiplication. The starting points are p (cos s + m sin s), spread over s from 0 to 180°.',
+  'sphere.preset.legend': 'Examples for this chapter',
+  'sphere.preset.clifford': 'Round torus (n ⊥ m)',
+  'sphere.preset.thin': 'Thin torus (n close to m)',
+  'sphere.preset.pMinusOne': 'p = −1',
+  'sphere.preset.qMinusOne': 'q = −1 (φ = 180°)',
+  'sphere.preset.parallel': 'n ∥ m',
+  'sphere.readout.atInfinity': 'at infinity (the point −1)',
+  'sphere.readout.sigmaQ': 'σ(q) = tan(φ/2) n',
+  'sphere.readout.sigmaP': 'σ(p)',
+  'sphere.readout.sigmaQp': 'σ(qp)',
+  'sphere.readout.orbitCenter': 'centre of p’s fibre (the white circle)',
+  'sphere.readout.orbitRadius': 'radius of p’s fibre',
+  'sphere.readout.orbitLine': 'p’s fibre passes through −1: a line, direction',
+  'sphere.readout.linkingLeft': 'linking number of the first two left fibres (Gauss integral)',
+  'sphere.readout.linkingRight': 'linking number of the first two right fibres (Gauss integral)',
+  'sphere.readout.linkingFew': 'needs at least two fibres',
+  'sphere.readout.linkingLine': 'not computed: a fibre through −1 is a line',
+  'sphere.readout.linkingValue': '{rounded} (integral {value})',
+  'sphere.plane.wzTitle': '(w, z) plane: w + k z',
+  'sphere.plane.xyTitle': '(x, y) plane: x + k y',
+  'sphere.plane.label': '{plane}, in q’s frame (n along z)',
+  'sphere.plane.atOrigin': 'at the origin (no angle)',
+  'sphere.plane.pointAt': 'angle {angle}, radius {radius}',
+  'sphere.plane.describe': 'q: {q}. p: {p}. qp: {qp}. qp’s whole circle as φ runs is drawn.',
+  'sphere.plane.turnNone': 'p has no part in this plane, so there is no angle to compare.',
+  'sphere.plane.turnCaption': 'qp is p turned by {turn}; φ = {phi}',
+  'sphere.plane.figure': 'The same turn in the 2+2 planes, in q’s frame',
+  'sphere.try':
+    'Press “Play φ”. q runs out along its line and comes back from the other side, while qp runs round the white circle through p. Then add fibres to the field and switch between left and right fibres.',
+  'sphere.predict':
+    'Before you look closely: any two of the coloured circles, are they linked like two rings of a chain, or could you pull them apart? And for right fibres?',
+  'sphere.reveal': 'Show the answer',
+  'sphere.answer':
+    'Every two of them are linked, once. The Gauss integral in the readouts gives +1 for left fibres. Right fibres are linked too, but the other way round: −1. Together the circles of one field fill a torus, and each of them winds once round it and once through its hole (Villarceau circles).',
+  'sphere.notice':
+    'A unit quaternion has four components with q₀² + q₁² + q₂² + q₃² = 1: it is a point of the 3-sphere S³ in ℝ⁴. To see it, project from −1: 1 goes to the origin, the pure unit quaternions (q₀ = 0) to the unit sphere, and −1 to infinity. Points close to −1 fly far out; the picture fades them and then cuts them off.',
+  'sphere.why':
+    'As φ runs, qp = (cos φ + n sin φ) p runs round a great circle of S³, and the projection takes a great circle to an exact circle, or to a line when it passes through −1. That circle is p’s Hopf fibre. Through every point of S³ there is exactly one such fibre, and no two of them meet. q itself is the fibre through 1: cos t + n sin t lands at tan(t/2) n, on the line along n.',
+  'sphere.planes':
+    'Why the article’s 2+2 picture works: left multiplication by q is one rigid turn of ℝ⁴ that turns two orthogonal planes by the same φ. In q’s frame (n along z) these are the (w, z) and (x, y) planes, drawn below. Right multiplication turns (x, y) the other way, which is why its fibres link the other way.',
+  'sphere.formula.circle': 'circle,',
+  'sphere.formula.line': 'line',
+  'sphere.degenerate.pMinusOne':
+    'p = −1 is the point at infinity: it cannot be drawn, and its fibre is the line along n. Choose θ ≠ 180° to bring p back.',
+  'sphere.degenerate.qMinusOne':
+    'q = −1 (φ = 180°) is the point at infinity: its line goes off to ∞ in both directions. qp = −p is still drawn.',
+  'sphere.degenerate.line':
+    'p lies on q’s own great circle (m ∥ n), which passes through −1: its fibre is drawn as a line, the line along n.',
+  'sphere.degenerate.parallel':
+    'n ∥ m, the field’s axis: all the starting points lie on p’s own fibre, so the field is a single circle. Turn m away from n to spread it out.',
+} as const;
+
+declare module '../../i18n' {
+  interface ChapterMessages
+    extends Record<keyof typeof texts | ChapterMetaKeys<'sphere'>, string> {}
+}
