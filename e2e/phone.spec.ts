@@ -192,6 +192,14 @@ const PHONE_LAYOUT: Record<
     slider: en['control.phi'],
     figures: (page) => [page.getByRole('region', { name: en['chapter.matrices.alt'] })],
   },
+  sphere: {
+    scene: true,
+    slider: en['control.phi'],
+    figures: (page) => {
+      const planes = page.getByRole('figure', { name: en['sphere.plane.figure'] });
+      return [planes, planes.getByRole('img').first(), planes.getByRole('img').last()];
+    },
+  },
   example: {
     scene: false,
     slider: null,

@@ -166,7 +166,7 @@ describe('fieldView: a field of Hopf fibres', () => {
   it('draws each fibre as the core’s exact shape through its starting point', () => {
     const d = derive(CLIFFORD);
     const field = fieldView(d, 'left', 5);
-    const starts = fieldStarts('left', d.m, d.p, 5);
+    const starts = fieldStarts('left', d.n, d.p, 5);
     expect(field.fibres).toHaveLength(5);
     field.fibres.forEach((f, j) => {
       expect(f.start).toEqual(starts[j]);
@@ -174,6 +174,21 @@ describe('fieldView: a field of Hopf fibres', () => {
     });
     // The first starting point is p itself.
     expect(starts[0]).toEqual(d.p);
+  });
+
+  it('fills a torus of revolution about q’s line: congruent circles, equally far from it', () => {
+    for (const side of ['left', 'right'] as const) {
+      const field = fieldView(derive(CLIFFORD), side, 6);
+      const [first, ...others] = field.fibres.map((f) => f.shape);
+      if (first?.kind !== 'circle') throw new Error('the first fibre is not a circle');
+      const off = (c: Vec3) => Math.hypot(c.x, c.y); // n = k: the distance from the z axis
+      for (const shape of others) {
+        if (shape.kind !== 'circle') throw new Error('a fibre is not a circle');
+        expect(shape.radius).toBeCloseTo(first.radius, 9);
+        expect(off(shape.center)).toBeCloseTo(off(first.center), 9);
+        expect(shape.center.z).toBeCloseTo(first.center.z, 9);
+      }
+    }
   });
 
   it('collapses to one fibre when n ∥ m, the field’s axis', () => {

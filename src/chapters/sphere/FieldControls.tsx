@@ -11,9 +11,12 @@ export function FieldControls() {
   return (
     <fieldset className="sphere-field">
       <legend className="control-label">{t('sphere.field.legend')}</legend>
-      <label htmlFor={id} className="control-label">
-        {t('sphere.field.count', { count: String(count) })}
-      </label>
+      <p className="control-label">
+        <label htmlFor={id}>{t('sphere.field.count')}</label>
+        <output htmlFor={id} className="sphere-field-count">
+          {count}
+        </output>
+      </p>
       <input
         id={id}
         type="range"

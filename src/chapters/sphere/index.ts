@@ -25,8 +25,6 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.sphere.alt',
   parts: () => import('./parts').then((m) => m.parts),
-  // Only φ plays here: the field depends on p, and is not resampled while an angle plays.
-  plays: ['phi'],
   state: sphereState,
   flat: { product: 'qp', traces: ['left'] },
 });

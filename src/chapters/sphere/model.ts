@@ -19,6 +19,7 @@ import {
   sampleFibre,
   stereographic,
   type Vec3,
+  vec3,
 } from '../../quaternion';
 
 /** Within this radius a curve is drawn in full strength; beyond it, faint. */
@@ -45,9 +46,9 @@ export interface DrawnFibre {
 
 export interface FieldView {
   readonly side: FibreSide;
-  /** The fibres through (cos s + m sin s) p (left) or p (cos s + m sin s) (right), s = jπ/N. */
+  /** The fibres through p (cos s + n sin s) (left) or (cos s + n sin s) p (right), s = jπ/N. */
   readonly fibres: readonly DrawnFibre[];
-  /** n ∥ m: every starting point lies on p's own fibre, so the field is one circle. */
+  /** vec p ∥ n: every starting point lies on p's own fibre, so the field is one circle. */
   readonly collapsed: boolean;
 }
 
@@ -108,14 +109,23 @@ export function drawnFibre(side: FibreSide, n: Vec3, start: Quat): DrawnFibre {
   };
 }
 
-/** The starting points of the field: p moved along m's great circle, by s = jπ/count. */
-export function fieldStarts(side: FibreSide, m: Vec3, p: Quat, count: number): Quat[] {
-  return Array.from({ length: count }, (_, j) => fibrePoint(side, m, p, (Math.PI * j) / count));
+/**
+ * The starting points of the field: p moved round its fibre of the other side, by s = jπ/count
+ * (a half turn is enough: s and s + π give x and −x, which lie on one fibre). Their Hopf images
+ * x̄ n x (left) or x n x̄ (right) then run round a circle about n, so their fibres fill a torus of
+ * revolution about q's line, and are congruent Villarceau circles of it.
+ */
+export function fieldStarts(side: FibreSide, n: Vec3, p: Quat, count: number): Quat[] {
+  const other: FibreSide = side === 'left' ? 'right' : 'left';
+  return Array.from({ length: count }, (_, j) => fibrePoint(other, n, p, (Math.PI * j) / count));
 }
 
-/** Whether n ∥ m, so that every starting point lies on one fibre. */
-export function fieldCollapses(n: Vec3, m: Vec3): boolean {
-  return length(cross(n, m)) < PARALLEL;
+/**
+ * Whether vec p ∥ n (m ∥ n, or p = ±1): then p commutes with cos s + n sin s, its left and
+ * right fibres are one circle, and every starting point lies on it.
+ */
+export function fieldCollapses(n: Vec3, p: Quat): boolean {
+  return length(cross(n, vec3(p.x, p.y, p.z))) < PARALLEL;
 }
 
 /** The Gauss linking integral of two fibres, or null when either passes through −1. */
@@ -128,16 +138,16 @@ export function fibreLinking(side: FibreSide, n: Vec3, a: Quat, b: Quat): number
   return linkingNumber(sa as Vec3[], sb as Vec3[]);
 }
 
-/** The field depends on n, m, θ, the side and the count, not on φ: kept while φ plays. */
+/** The field depends on n, p, the side and the count, not on φ: kept while φ plays. */
 let lastField: { key: string; view: FieldView } | null = null;
 
 /** The field of `count` fibres of `side` about n through the starting points of fieldStarts. */
 export function fieldView(d: Derived, side: FibreSide, count: number): FieldView {
-  const { n, m, p } = d;
-  const key = [n.x, n.y, n.z, m.x, m.y, m.z, p.w, p.x, p.y, p.z, side, count].join(' ');
+  const { n, p } = d;
+  const key = [n.x, n.y, n.z, p.w, p.x, p.y, p.z, side, count].join(' ');
   if (lastField?.key === key) return lastField.view;
-  const collapsed = fieldCollapses(n, m);
-  const starts = count === 0 ? [] : fieldStarts(side, m, p, collapsed ? 1 : count);
+  const collapsed = fieldCollapses(n, p);
+  const starts = count === 0 ? [] : fieldStarts(side, n, p, collapsed ? 1 : count);
   const fibres = starts.map((start) => drawnFibre(side, n, start));
   const view: FieldView = { side, fibres, collapsed };
   lastField = { key, view };

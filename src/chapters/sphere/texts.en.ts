@@ -8,14 +8,14 @@ export const texts = {
   'sphere.toggle.sphere': 'pure unit quaternions (the unit sphere)',
   'sphere.toggle.qLine': 'q’s great circle (the line along n)',
   'sphere.field.legend': 'Field of fibres',
-  'sphere.field.count': 'Fibres in the field: {count}',
+  'sphere.field.count': 'Fibres in the field',
   'sphere.field.side': 'Which fibres',
   'sphere.field.left': 'Left: (cos t + n sin t) x',
   'sphere.field.right': 'Right: x (cos t + n sin t)',
   'sphere.field.hintLeft':
-    'Each circle is the orbit of one starting point under left multiplication. The starting points are (cos s + m sin s) p, spread over s from 0 to 180°.',
+    'Each circle is the orbit of one starting point under left multiplication. The starting points are p (cos s + n sin s), for s from 0 to 180°: they lie on p’s right orbit, so their fibres fill a torus about q’s line.',
   'sphere.field.hintRight':
-    'Each circle is the orbit of one starting point under right multiplication. The starting points are p (cos s + m sin s), spread over s from 0 to 180°.',
+    'Each circle is the orbit of one starting point under right multiplication. The starting points are (cos s + n sin s) p, for s from 0 to 180°: they lie on p’s left orbit, so their fibres fill a torus about q’s line.',
   'sphere.preset.legend': 'Examples for this chapter',
   'sphere.preset.clifford': 'Round torus (n ⊥ m)',
   'sphere.preset.thin': 'Thin torus (n close to m)',
@@ -65,7 +65,7 @@ export const texts = {
   'sphere.degenerate.line':
     'p lies on q’s own great circle (m ∥ n), which passes through −1: its fibre is drawn as a line, the line along n.',
   'sphere.degenerate.parallel':
-    'n ∥ m, the field’s axis: all the starting points lie on p’s own fibre, so the field is a single circle. Turn m away from n to spread it out.',
+    'n ∥ m, the field’s axis (or p = ±1): p commutes with cos s + n sin s, so all the starting points lie on p’s own fibre and the field is a single circle. Turn m away from n to spread it out.',
 } as const;
 
 declare module '../../i18n' {
