@@ -41,10 +41,12 @@ for (const lang of LANGS) {
   });
 }
 
-test('the last chapter ends with the article’s four ideas, each a way back to its chapter', async ({
+test('the article’s last chapter ends with its four ideas, each a way back to its chapter', async ({
   page,
 }) => {
-  const last = CHAPTER_IDS[CHAPTER_IDS.length - 1];
+  // The recap follows the end of the reading path, before the chapters beyond the article.
+  const last = registry.pathEnd;
+  expect(last).toBeDefined();
   const { en } = dictionaries;
   await gotoApp(page, `?v=1&ch=${last}&lang=en`);
   const recap = page.getByRole('region', { name: en['recap.title'] });
@@ -54,7 +56,7 @@ test('the last chapter ends with the article’s four ideas, each a way back to 
     await recap.getByRole('button', { name: en[`chapter.${id}.title`] }).click();
     await expect(chapterTitle(page)).toContainText(en[`chapter.${id}.title`]);
     await expect(chapterTitle(page)).toBeFocused();
-    // Only the last chapter has it.
+    // Only the path's last chapter has it.
     await expect(page.getByRole('region', { name: en['recap.title'] })).toHaveCount(0);
   }
 });

@@ -27,6 +27,8 @@ interface WelcomeProps {
   }[];
   /** Starts loading a chapter's code before it is chosen. */
   readonly preload: (id: ChapterId) => void;
+  /** The article's last chapter: those after it go beyond the article, and are listed apart. */
+  readonly pathEnd?: ChapterId;
 }
 
 /** `text` with each `{name}` replaced by the node `parts[name]`. */
@@ -42,7 +44,7 @@ function fill(text: string, parts: Readonly<Record<string, ReactNode>>): ReactNo
  * pictures show and in which colours (the scenes' own palette), where the explorer comes from,
  * and where to start. Text and a few SVG marks: it needs no WebGL.
  */
-export function Welcome({ chapters, preload }: WelcomeProps) {
+export function Welcome({ chapters, preload, pathEnd }: WelcomeProps) {
   const t = useT();
   const heading = useRef<HTMLHeadingElement>(null);
   useEffect(() => {
@@ -54,6 +56,22 @@ export function Welcome({ chapters, preload }: WelcomeProps) {
     return () => cancelAnimationFrame(id);
   }, []);
   const [first] = chapters;
+  const split = pathEnd === undefined ? -1 : chapters.findIndex((c) => c.id === pathEnd);
+  const article = split < 0 ? chapters : chapters.slice(0, split + 1);
+  const beyond = split < 0 ? [] : chapters.slice(split + 1);
+  const item = (c: WelcomeProps['chapters'][number], compact = false) => (
+    <li key={c.id}>
+      <button
+        type="button"
+        title={compact ? t(c.short) : undefined}
+        onClick={() => openChapter(c.id)}
+        onPointerEnter={() => preload(c.id)}
+      >
+        <span className="welcome-chapter-title">{t(c.title)}</span>
+        {!compact && <span className="welcome-chapter-short">{t(c.short)}</span>}
+      </button>
+    </li>
+  );
   const source = fill(t('welcome.source'), {
     article: <cite lang="ru">{t('welcome.articleTitle')}</cite>,
     program: <a href={PROGRAM_URL}>QuaternionsGeometry</a>,
@@ -97,20 +115,15 @@ export function Welcome({ chapters, preload }: WelcomeProps) {
         </section>
         <nav className="welcome-chapters" aria-labelledby="welcome-chapters">
           <h3 id="welcome-chapters">{t('welcome.chapters')}</h3>
-          <ol>
-            {chapters.map((c) => (
-              <li key={c.id}>
-                <button
-                  type="button"
-                  onClick={() => openChapter(c.id)}
-                  onPointerEnter={() => preload(c.id)}
-                >
-                  <span className="welcome-chapter-title">{t(c.title)}</span>
-                  <span className="welcome-chapter-short">{t(c.short)}</span>
-                </button>
-              </li>
-            ))}
-          </ol>
+          <ol>{article.map((c) => item(c))}</ol>
+          {beyond.length > 0 && (
+            <>
+              <h3 id="welcome-beyond">{t('welcome.beyond')}</h3>
+              <ol className="welcome-beyond" aria-labelledby="welcome-beyond">
+                {beyond.map((c) => item(c, true))}
+              </ol>
+            </>
+          )}
           <p className="welcome-note">{t('welcome.chaptersNote')}</p>
         </nav>
       </div>

@@ -176,6 +176,8 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'welcome.chapters': 'Главы в порядке статьи',
   'welcome.chaptersNote':
     'В конце каждой главы есть кнопка «Следующая глава», так что их можно читать подряд.',
+  // The welcome: the chapters after the article's own.
+  'welcome.beyond': 'За пределами статьи',
   'welcome.help':
     'Кнопка ? вверху или клавиша ? покажет, как пользоваться страницей, и список клавиш.',
   'welcome.backDirection': 'Перед главами',
