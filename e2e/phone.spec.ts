@@ -197,6 +197,11 @@ const PHONE_LAYOUT: Record<
     slider: null,
     figures: (page) => [page.getByRole('region', { name: en['chapter.example.alt'] })],
   },
+  cover: {
+    scene: true,
+    slider: en['control.phi'],
+    figures: (page) => [page.getByRole('img', { name: startOf(en['cover.figure.alt']) })],
+  },
 };
 
 test('the phone layout table names every chapter', () => {

@@ -7,6 +7,7 @@
 import algebra from './algebra';
 import { buildRegistry } from './buildRegistry';
 import complex from './complex';
+import cover from './cover';
 import example from './example';
 import frames from './frames';
 import left from './left';
@@ -30,6 +31,7 @@ export const CHAPTERS = [
   unit,
   matrices,
   example,
+  cover,
 ] as const;
 
 type RegisteredId = (typeof CHAPTERS)[number]['id'];

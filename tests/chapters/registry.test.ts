@@ -31,7 +31,12 @@ describe('the registry', () => {
     expect(registry.pathEnd).toBe('example');
     expect(registry.neighbours('complex').previous).toBeUndefined();
     expect(registry.neighbours('complex').next?.id).toBe('algebra');
-    expect(registry.neighbours('example').next).toBeUndefined();
+    // The pager goes on past the recap to the chapters beyond the article; the last has no next.
+    const last = registry.ids[registry.ids.length - 1] ?? 'example';
+    expect(registry.neighbours(last).next).toBeUndefined();
+    expect(registry.neighbours('example').next?.id).toBe(
+      registry.ids[registry.ids.indexOf('example') + 1],
+    );
   });
 
   it('refuses two chapters with one id, and an id a link cannot carry', () => {
@@ -51,7 +56,8 @@ describe('a twelfth chapter, added by one folder and one line', () => {
       createElement(ChapterNav, { chapters: withFixture.list, preload: () => {} }),
     );
     expect(html).toContain('Fixture chapter');
-    expect(withFixture.neighbours('example').next?.id).toBe('fixture');
+    const last = registry.ids[registry.ids.length - 1] ?? 'example';
+    expect(withFixture.neighbours(last).next?.id).toBe('fixture');
   });
 
   it('has its title and its texts in the dictionaries of both languages', async () => {

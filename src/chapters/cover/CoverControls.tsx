@@ -1,0 +1,133 @@
+import { CommonControls } from '../../components/CommonControls';
+import { NumberSlider } from '../../components/NumberSlider';
+import { QuatControls } from '../../components/QuatControls';
+import { ToggleList } from '../../components/ToggleList';
+import { useT } from '../../components/useT';
+import { degToRad, Z_AXIS } from '../../quaternion';
+import { patchChoices } from '../../state/store';
+import {
+  COVER_VIEWS,
+  type CoverSlice,
+  coverState,
+  setCoverView,
+  setHalfTurn,
+  setShrink,
+  useCover,
+} from './state';
+
+const VIEW_LABELS = {
+  die: 'cover.view.die',
+  ball: 'cover.view.ball',
+  belt: 'cover.view.belt',
+} as const;
+
+/** Ready-made states: a picture, its choices, and q about the vertical axis. */
+const PRESETS: readonly {
+  readonly id: string;
+  readonly label: 'cover.preset.minusOne' | 'cover.preset.twist' | 'cover.preset.shrunk';
+  readonly phi: number;
+  readonly slice: CoverSlice;
+}[] = [
+  {
+    id: 'minusOne',
+    label: 'cover.preset.minusOne',
+    phi: Math.PI,
+    slice: { view: 'die', half: false, shrink: 0 },
+  },
+  {
+    id: 'twist',
+    label: 'cover.preset.twist',
+    phi: Math.PI,
+    slice: { view: 'belt', half: false, shrink: 0 },
+  },
+  {
+    id: 'shrunk',
+    label: 'cover.preset.shrunk',
+    phi: degToRad(120),
+    slice: { view: 'ball', half: false, shrink: 0.5 },
+  },
+];
+
+/**
+ * The picture (die, ball, belt), q's angle with play and its axis, whether the object turns
+ * 720° or 360°, the shrink of the loop in the ball, presets, and what to show.
+ */
+export function CoverControls() {
+  const t = useT();
+  const view = useCover((s) => s.view);
+  const half = useCover((s) => s.half);
+  const shrink = useCover((s) => s.shrink);
+  return (
+    <>
+      <fieldset className="cover-views">
+        <legend className="control-label">{t('cover.view.legend')}</legend>
+        <div className="button-row wrap">
+          {COVER_VIEWS.map((id) => (
+            <button
+              key={id}
+              type="button"
+              aria-pressed={id === view}
+              onClick={() => setCoverView(id)}
+            >
+              {t(VIEW_LABELS[id])}
+            </button>
+          ))}
+        </div>
+      </fieldset>
+      <QuatControls which="q" rotationNote />
+      {view !== 'die' && (
+        <fieldset className="cover-turn">
+          <legend className="control-label">{t('cover.turn.legend')}</legend>
+          <div className="button-row wrap">
+            <button type="button" aria-pressed={!half} onClick={() => setHalfTurn(false)}>
+              {t('cover.turn.full')}
+            </button>
+            <button type="button" aria-pressed={half} onClick={() => setHalfTurn(true)}>
+              {t('cover.turn.half')}
+            </button>
+          </div>
+          <p className="hint">{t(half ? 'cover.turn.halfHint' : 'cover.turn.fullHint')}</p>
+        </fieldset>
+      )}
+      {view === 'ball' && (
+        <>
+          <NumberSlider
+            label={t('cover.shrink.label')}
+            inputLabel={t('cover.shrink.input')}
+            value={shrink}
+            min={0}
+            max={1}
+            step={0.01}
+            digits={2}
+            onChange={setShrink}
+          />
+          <p className="hint">{t('cover.shrink.hint')}</p>
+        </>
+      )}
+      <fieldset className="cover-presets">
+        <legend className="control-label">{t('cover.preset.legend')}</legend>
+        <div className="button-row wrap">
+          {PRESETS.map((p) => (
+            <button
+              key={p.id}
+              type="button"
+              onClick={() => {
+                patchChoices({ phi: p.phi, n: Z_AXIS });
+                coverState.patch(p.slice);
+              }}
+            >
+              {t(p.label)}
+            </button>
+          ))}
+        </div>
+      </fieldset>
+      <CommonControls traces={false} />
+      <ToggleList
+        items={[
+          { id: 'axes', label: 'object.axes' },
+          { id: 'labels', label: 'object.labels' },
+        ]}
+      />
+    </>
+  );
+}
