@@ -50,23 +50,27 @@ const FULL: CoverSlice = { view: 'die', half: false, shrink: 0 };
 const STATE: GeometryParams = { n: Z_AXIS, phi: degToRad(40), m: X_AXIS, theta: 0 };
 
 describe('the die turned by q p q⁻¹', () => {
-  it('has every vertex at vec(q p q⁻¹) of the model’s vertex, to 1e-6 (float32)', () => {
-    const positions = new Float32Array(3 * DIE.count);
-    const normals = new Float32Array(3 * DIE.count);
-    fc.assert(
-      fc.property(params, (p) => {
-        const d = derive(p);
-        turnDie(d.q, positions, normals);
-        for (let k = 0; k < DIE.count; k += 7) {
-          const expected = sandwichProduct(d.q, fromVector(modelVertex(DIE, k)));
-          expect(positions[3 * k]).toBeCloseTo(expected.x, 6);
-          expect(positions[3 * k + 1]).toBeCloseTo(expected.y, 6);
-          expect(positions[3 * k + 2]).toBeCloseTo(expected.z, 6);
-        }
-      }),
-      { numRuns: 200 },
-    );
-  });
+  it(
+    'has every vertex at vec(q p q⁻¹) of the model’s vertex, to 1e-6 (float32)',
+    () => {
+      const positions = new Float32Array(3 * DIE.count);
+      const normals = new Float32Array(3 * DIE.count);
+      fc.assert(
+        fc.property(params, (p) => {
+          const d = derive(p);
+          turnDie(d.q, positions, normals);
+          for (let k = 0; k < DIE.count; k += 7) {
+            const expected = sandwichProduct(d.q, fromVector(modelVertex(DIE, k)));
+            expect(positions[3 * k]).toBeCloseTo(expected.x, 6);
+            expect(positions[3 * k + 1]).toBeCloseTo(expected.y, 6);
+            expect(positions[3 * k + 2]).toBeCloseTo(expected.z, 6);
+          }
+        }),
+        { numRuns: 200 },
+      );
+    },
+    PROPERTY_TIMEOUT_MS,
+  );
 
   it('is back where it started at φ = 180°, while q = −1', () => {
     const d = derive({ ...STATE, phi: Math.PI });

@@ -74,7 +74,8 @@ export function CoverControls() {
           ))}
         </div>
       </fieldset>
-      <QuatControls which="q" rotationNote />
+      {/* No 2φ note under the slider: the readouts count 2φ on from 0 to 720°. */}
+      <QuatControls which="q" />
       {view !== 'die' && (
         <fieldset className="cover-turn">
           <legend className="control-label">{t('cover.turn.legend')}</legend>

@@ -164,8 +164,8 @@ export const BELT_DIE_HALF = 0.3;
 export const BELT_DIE: SolidModel = dieModel(BELT_DIE_HALF);
 
 /** The belt: from the wall at WALL_AT (in H's frame, along i) for BELT_LENGTH, BELT_WIDTH wide. */
-export const WALL_AT = vec3(-1.3, 0, 0);
-export const BELT_LENGTH = 1.9;
+export const WALL_AT = vec3(-0.75, 0, 0);
+export const BELT_LENGTH = 1.6;
 export const BELT_WIDTH = 0.42;
 export const BELT_SECTIONS = 97;
 export const WALL: SolidModel = slabModel(1.1, 0.06, [0.42, 0.45, 0.5]);
