@@ -14,6 +14,7 @@ for (const lang of LANGS) {
   test(`a reader goes through every chapter in order with “${words['app.nextChapter']}”, and back (${lang})`, async ({
     page,
   }) => {
+    test.slow(); // every chapter, forwards and back
     await gotoApp(page, `?v=1&ch=${CHAPTER_IDS[0]}&lang=${lang}`);
     const title = chapterTitle(page);
     const panel = page.getByRole('complementary', { name: words['app.panel'] });
@@ -41,10 +42,11 @@ for (const lang of LANGS) {
   });
 }
 
-test('the last chapter ends with the article’s four ideas, each a way back to its chapter', async ({
+test('the chapter that ends the reading path has the article’s four ideas, each a way back to its chapter', async ({
   page,
 }) => {
-  const last = CHAPTER_IDS[CHAPTER_IDS.length - 1];
+  // The recap follows the article's last chapter; the chapters beyond the article come after it.
+  const last = registry.pathEnd ?? CHAPTER_IDS[CHAPTER_IDS.length - 1];
   const { en } = dictionaries;
   await gotoApp(page, `?v=1&ch=${last}&lang=en`);
   const recap = page.getByRole('region', { name: en['recap.title'] });
@@ -54,7 +56,7 @@ test('the last chapter ends with the article’s four ideas, each a way back to 
     await recap.getByRole('button', { name: en[`chapter.${id}.title`] }).click();
     await expect(chapterTitle(page)).toContainText(en[`chapter.${id}.title`]);
     await expect(chapterTitle(page)).toBeFocused();
-    // Only the last chapter has it.
+    // Only the chapter that ends the path has it.
     await expect(page.getByRole('region', { name: en['recap.title'] })).toHaveCount(0);
   }
 });

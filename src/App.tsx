@@ -215,7 +215,7 @@ export function App() {
       <UrlNotice />
       <StatusNotice />
       <PresenterBar />
-      {welcome && <Welcome chapters={registry.list} preload={preload} />}
+      {welcome && <Welcome chapters={registry.list} preload={preload} pathEnd={registry.pathEnd} />}
       <main
         className={showPanel ? 'chapter' : 'chapter figure-only'}
         data-chapter={chapterId}

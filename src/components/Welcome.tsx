@@ -27,6 +27,11 @@ interface WelcomeProps {
   }[];
   /** Starts loading a chapter's code before it is chosen. */
   readonly preload: (id: ChapterId) => void;
+  /**
+   * The chapter that ends the article's reading path: those after it go beyond the article and
+   * are listed apart, by title only.
+   */
+  readonly pathEnd?: ChapterId;
 }
 
 /** `text` with each `{name}` replaced by the node `parts[name]`. */
@@ -42,7 +47,7 @@ function fill(text: string, parts: Readonly<Record<string, ReactNode>>): ReactNo
  * pictures show and in which colours (the scenes' own palette), where the explorer comes from,
  * and where to start. Text and a few SVG marks: it needs no WebGL.
  */
-export function Welcome({ chapters, preload }: WelcomeProps) {
+export function Welcome({ chapters, preload, pathEnd }: WelcomeProps) {
   const t = useT();
   const heading = useRef<HTMLHeadingElement>(null);
   useEffect(() => {
@@ -54,6 +59,9 @@ export function Welcome({ chapters, preload }: WelcomeProps) {
     return () => cancelAnimationFrame(id);
   }, []);
   const [first] = chapters;
+  const endsAt = chapters.findIndex((c) => c.id === pathEnd);
+  const article = endsAt < 0 ? chapters : chapters.slice(0, endsAt + 1);
+  const beyond = endsAt < 0 ? [] : chapters.slice(endsAt + 1);
   const source = fill(t('welcome.source'), {
     article: <cite lang="ru">{t('welcome.articleTitle')}</cite>,
     program: <a href={PROGRAM_URL}>QuaternionsGeometry</a>,
@@ -94,11 +102,29 @@ export function Welcome({ chapters, preload }: WelcomeProps) {
           <h3 id="welcome-see">{t('welcome.seeTitle')}</h3>
           <WelcomeLegend />
           <p className="welcome-help">{t('welcome.help')}</p>
+          {beyond.length > 0 && (
+            <nav className="welcome-beyond" aria-labelledby="welcome-beyond">
+              <h3 id="welcome-beyond">{t('welcome.beyond')}</h3>
+              <ul>
+                {beyond.map((c) => (
+                  <li key={c.id}>
+                    <button
+                      type="button"
+                      onClick={() => openChapter(c.id)}
+                      onPointerEnter={() => preload(c.id)}
+                    >
+                      {t(c.title)}
+                    </button>
+                  </li>
+                ))}
+              </ul>
+            </nav>
+          )}
         </section>
         <nav className="welcome-chapters" aria-labelledby="welcome-chapters">
           <h3 id="welcome-chapters">{t('welcome.chapters')}</h3>
           <ol>
-            {chapters.map((c) => (
+            {article.map((c) => (
               <li key={c.id}>
                 <button
                   type="button"

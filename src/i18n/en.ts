@@ -175,6 +175,8 @@ export const commonEn = {
     'Every object is also labelled, so colour is never the only cue. The scalar part of each quaternion is in the numbers beside the figure.',
   'welcome.chapters': 'The chapters, in the article’s order',
   'welcome.chaptersNote': 'Each chapter ends with “Next chapter”, so you can read them in turn.',
+  // Welcome: the chapters beyond the article (issue 14)
+  'welcome.beyond': 'Beyond the article, after its recap',
   'welcome.help': 'The ? button at the top, or the ? key, shows how to use the page and its keys.',
   'welcome.backDirection': 'Before the chapters',
   // The ? overlay: how to use the page, beside its keys.

@@ -176,6 +176,8 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'welcome.chapters': 'Главы в порядке статьи',
   'welcome.chaptersNote':
     'В конце каждой главы есть кнопка «Следующая глава», так что их можно читать подряд.',
+  // Welcome: the chapters beyond the article (issue 14)
+  'welcome.beyond': 'За пределами статьи, после её итогов',
   'welcome.help':
     'Кнопка ? вверху или клавиша ? покажет, как пользоваться страницей, и список клавиш.',
   'welcome.backDirection': 'Перед главами',
