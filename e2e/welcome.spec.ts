@@ -51,12 +51,23 @@ for (const lang of LANGS) {
       'href',
       'https://vivkvv.github.io/QuaternionsGeometry/',
     );
-    // Start, and every chapter with its one-line description.
+    // Start, and every chapter of the article with its one-line description; then the chapters
+    // beyond the article, after its recap, by title.
     await expect(startButton(page, lang)).toBeVisible();
+    const end = registry.pathEnd ? registry.ids.indexOf(registry.pathEnd) : registry.ids.length - 1;
     const chapters = welcome.getByRole('navigation', { name: words['welcome.chapters'] });
     await expect(chapters.getByRole('button')).toHaveText(
-      registry.ids.map((id) => `${words[`chapter.${id}.title`]}${words[`chapter.${id}.short`]}`),
+      registry.ids
+        .slice(0, end + 1)
+        .map((id) => `${words[`chapter.${id}.title`]}${words[`chapter.${id}.short`]}`),
     );
+    const beyond = registry.ids.slice(end + 1);
+    if (beyond.length > 0) {
+      const further = welcome.getByRole('navigation', { name: words['welcome.beyond'] });
+      await expect(further.getByRole('button')).toHaveText(
+        beyond.map((id) => words[`chapter.${id}.title`]),
+      );
+    }
     // No tab is the current chapter, and no WebGL canvas was made for the welcome.
     const nav = page.getByRole('navigation', { name: words['app.chapters'], exact: true });
     await expect(nav.locator('[aria-current="page"]')).toHaveCount(0);
