@@ -14,6 +14,7 @@ for (const lang of LANGS) {
   test(`a reader goes through every chapter in order with “${words['app.nextChapter']}”, and back (${lang})`, async ({
     page,
   }) => {
+    test.slow(); // every chapter, forwards and back
     await gotoApp(page, `?v=1&ch=${CHAPTER_IDS[0]}&lang=${lang}`);
     const title = chapterTitle(page);
     const panel = page.getByRole('complementary', { name: words['app.panel'] });

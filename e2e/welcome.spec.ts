@@ -51,7 +51,8 @@ for (const lang of LANGS) {
       'href',
       'https://vivkvv.github.io/QuaternionsGeometry/',
     );
-    // Start, and every chapter with its one-line description.
+    // Start, and every chapter of the article with its one-line description; then the chapters
+    // beyond the article, after its recap, by title.
     await expect(startButton(page, lang)).toBeVisible();
     // The chapters beyond the article follow under their own heading, by title, their few words
     // in the tooltip.

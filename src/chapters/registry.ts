@@ -7,6 +7,7 @@
 import algebra from './algebra';
 import { buildRegistry } from './buildRegistry';
 import complex from './complex';
+import cover from './cover';
 import example from './example';
 import frames from './frames';
 import left from './left';
@@ -32,6 +33,7 @@ export const CHAPTERS = [
   matrices,
   example,
   sphere,
+  cover,
 ] as const;
 
 type RegisteredId = (typeof CHAPTERS)[number]['id'];
