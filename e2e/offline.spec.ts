@@ -99,7 +99,8 @@ test('the service worker is registered only once the first frame is drawn', asyn
   // Its precache fetches and parses the whole site; before the first frame it would compete
   // with the figure for the network and the processor.
   await page.addInitScript(() => {
-    const log: string[] = ((window as unknown as { __order: string[] }).__order = []);
+    const log: string[] = [];
+    (window as unknown as { __order: string[] }).__order = log;
     const register = ServiceWorkerContainer.prototype.register;
     ServiceWorkerContainer.prototype.register = function (...args) {
       log.push(document.documentElement.dataset.ready === 'true' ? 'after' : 'before');
