@@ -51,26 +51,20 @@ for (const lang of LANGS) {
       'href',
       'https://vivkvv.github.io/QuaternionsGeometry/',
     );
-    // Start, and every chapter of the article with its one-line description; then the chapters
-    // beyond the article, after its recap, by title.
+    // Start, and every chapter with its one-line description: the article's, then, under their
+    // own heading, those beyond it.
     await expect(startButton(page, lang)).toBeVisible();
-    // The chapters beyond the article follow under their own heading, by title, their few words
-    // in the tooltip.
     const chapters = welcome.getByRole('navigation', { name: words['welcome.chapters'] });
     const end = registry.pathEnd ? registry.ids.indexOf(registry.pathEnd) : registry.ids.length - 1;
     await expect(chapters.getByRole('button')).toHaveText(
-      registry.ids.map((id, i) =>
-        i <= end
-          ? `${words[`chapter.${id}.title`]}${words[`chapter.${id}.short`]}`
-          : words[`chapter.${id}.title`],
-      ),
+      registry.ids.map((id) => `${words[`chapter.${id}.title`]}${words[`chapter.${id}.short`]}`),
     );
     const beyond = chapters.getByRole('list', { name: words['welcome.beyond'] });
-    await expect(beyond.getByRole('button')).toHaveCount(registry.ids.length - end - 1);
-    for (const id of registry.ids.slice(end + 1))
-      await expect(
-        beyond.getByRole('button', { name: words[`chapter.${id}.title`] }),
-      ).toHaveAttribute('title', words[`chapter.${id}.short`]);
+    await expect(beyond.getByRole('button')).toHaveText(
+      registry.ids
+        .slice(end + 1)
+        .map((id) => `${words[`chapter.${id}.title`]}${words[`chapter.${id}.short`]}`),
+    );
     // No tab is the current chapter, and no WebGL canvas was made for the welcome.
     const nav = page.getByRole('navigation', { name: words['app.chapters'], exact: true });
     await expect(nav.locator('[aria-current="page"]')).toHaveCount(0);

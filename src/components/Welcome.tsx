@@ -59,16 +59,11 @@ export function Welcome({ chapters, preload, pathEnd }: WelcomeProps) {
   const split = pathEnd === undefined ? -1 : chapters.findIndex((c) => c.id === pathEnd);
   const article = split < 0 ? chapters : chapters.slice(0, split + 1);
   const beyond = split < 0 ? [] : chapters.slice(split + 1);
-  const item = (c: WelcomeProps['chapters'][number], compact = false) => (
+  const item = (c: WelcomeProps['chapters'][number]) => (
     <li key={c.id}>
-      <button
-        type="button"
-        title={compact ? t(c.short) : undefined}
-        onClick={() => openChapter(c.id)}
-        onPointerEnter={() => preload(c.id)}
-      >
+      <button type="button" onClick={() => openChapter(c.id)} onPointerEnter={() => preload(c.id)}>
         <span className="welcome-chapter-title">{t(c.title)}</span>
-        {!compact && <span className="welcome-chapter-short">{t(c.short)}</span>}
+        <span className="welcome-chapter-short">{t(c.short)}</span>
       </button>
     </li>
   );
@@ -120,7 +115,7 @@ export function Welcome({ chapters, preload, pathEnd }: WelcomeProps) {
             <>
               <h3 id="welcome-beyond">{t('welcome.beyond')}</h3>
               <ol className="welcome-beyond" aria-labelledby="welcome-beyond">
-                {beyond.map((c) => item(c, true))}
+                {beyond.map((c) => item(c))}
               </ol>
             </>
           )}
