@@ -34,7 +34,7 @@ for (const width of [1024, 1366]) {
         }),
       );
       expect(tabs.map((tab) => tab.name)).toEqual(
-        registry.ids.map((id) => dictionaries[lang][registry.title(id)]),
+        registry.ids.map((id) => dictionaries[lang][registry.tab(id)]),
       );
       for (const tab of tabs) {
         expect(tab.left, tab.name).toBeGreaterThanOrEqual(0);
@@ -64,7 +64,7 @@ test('the tabs are reached with Tab and opened with Enter, in order', async ({ p
   const nav = page.getByRole('navigation', { name: dictionaries.ru['app.chapters'], exact: true });
   const last = registry.ids[registry.ids.length - 1];
   if (!last) throw new Error('no chapters');
-  const tab = nav.getByRole('button', { name: dictionaries.ru[registry.title(last)], exact: true });
+  const tab = nav.getByRole('button', { name: dictionaries.ru[registry.tab(last)], exact: true });
   await tab.focus();
   await page.keyboard.press('Enter');
   await expect(tab).toHaveAttribute('aria-current', 'page');

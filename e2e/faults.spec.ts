@@ -1,4 +1,5 @@
 import type { Page } from '@playwright/test';
+import { registry } from '../src/chapters/registry';
 import {
   chapterFigure,
   chapterNav,
@@ -144,7 +145,7 @@ test.describe('a chapter that fails', () => {
     await nav.getByRole('button', { name: 'Rotation q p q⁻¹' }).click();
     await expect(page.getByRole('alert').filter({ hasText: 'could not be loaded' })).toBeVisible();
     await expect(page.getByRole('heading', { level: 1 })).toBeVisible();
-    await expect(nav.getByRole('button')).toHaveCount(11);
+    await expect(nav.getByRole('button')).toHaveCount(registry.ids.length);
     // Another chapter opens and answers the keyboard as usual.
     await nav.getByRole('button', { name: 'Left multiplication' }).click();
     await expect(page.getByRole('alert').filter({ hasText: 'could not be loaded' })).toBeHidden();

@@ -354,7 +354,7 @@ test('on a phone the current chapter’s tab is scrolled into view', async ({ pa
   if (!last) throw new Error('no chapters');
   await gotoApp(page, `?v=1&ch=${last}&lang=ru`);
   const nav = page.getByRole('navigation', { name: dictionaries.ru['app.chapters'], exact: true });
-  const tab = nav.getByRole('button', { name: dictionaries.ru[registry.title(last)], exact: true });
+  const tab = nav.getByRole('button', { name: dictionaries.ru[registry.tab(last)], exact: true });
   await expect(tab).toHaveAttribute('aria-current', 'page');
   await expect(tab).toBeInViewport({ ratio: 1 });
   // The page itself did not scroll sideways to show it.

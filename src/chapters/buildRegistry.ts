@@ -16,6 +16,8 @@ export interface RegistryOptions<Id extends string> {
 export interface ChapterEntry {
   readonly id: ChapterId;
   readonly title: MessageKey;
+  /** The label of its tab: the title, or a shorter one. */
+  readonly tab: MessageKey;
   readonly short: MessageKey;
 }
 
@@ -26,6 +28,8 @@ export interface Registry {
   manifest(id: ChapterId): ChapterManifest;
   /** The message keys of a chapter's title and of its place in the article. */
   title(id: ChapterId): MessageKey;
+  /** The message key of the label on a chapter's tab (its title, unless it has a shorter one). */
+  tab(id: ChapterId): MessageKey;
   cite(id: ChapterId): MessageKey;
   /** The chapters before and after `id` in reading order. */
   neighbours(id: ChapterId): { readonly previous?: ChapterEntry; readonly next?: ChapterEntry };
@@ -41,7 +45,7 @@ export interface Registry {
   flat(id: ChapterId): FlatSceneSpec | undefined;
 }
 
-const metaKey = (id: string, part: 'title' | 'short' | 'cite') =>
+const metaKey = (id: string, part: 'title' | 'tab' | 'short' | 'cite') =>
   `chapter.${id}.${part}` as MessageKey;
 
 /**
@@ -60,9 +64,10 @@ export function buildRegistry<const M extends readonly ChapterManifest[]>(
     if (byId.has(manifest.id)) throw new Error(`Two chapters have the id "${manifest.id}".`);
     byId.set(manifest.id, manifest);
     for (const lang of LANGS) {
-      const { title, short, cite } = manifest.meta[lang];
+      const { title, tab, short, cite } = manifest.meta[lang];
       addMessages(lang, {
         [metaKey(manifest.id, 'title')]: title,
+        [metaKey(manifest.id, 'tab')]: tab ?? title,
         [metaKey(manifest.id, 'short')]: short,
         [metaKey(manifest.id, 'cite')]: cite,
       });
@@ -92,6 +97,7 @@ export function buildRegistry<const M extends readonly ChapterManifest[]>(
   const list: ChapterEntry[] = ids.map((id) => ({
     id,
     title: metaKey(id, 'title'),
+    tab: metaKey(id, 'tab'),
     short: metaKey(id, 'short'),
   }));
   const manifest = (id: ChapterId): ChapterManifest => {
@@ -123,6 +129,7 @@ export function buildRegistry<const M extends readonly ChapterManifest[]>(
     ids,
     manifest,
     title: (id) => metaKey(id, 'title'),
+    tab: (id) => metaKey(id, 'tab'),
     cite: (id) => metaKey(id, 'cite'),
     neighbours(id) {
       const i = ids.indexOf(id);

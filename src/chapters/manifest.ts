@@ -33,6 +33,8 @@ export interface ChapterParts {
 /** The words known before a chapter's code has loaded: the navigation shows them. */
 export interface ChapterMeta {
   readonly title: string;
+  /** The label of the chapter's tab, where the title is too long for the row of tabs. */
+  readonly tab?: string;
   /** A few words for the navigation's tooltip. */
   readonly short: string;
   /** Where in the article this chapter comes from, e.g. "§6, (6.16)–(6.18)". */

@@ -9,6 +9,8 @@ import './ChapterNav.css';
 export interface ChapterLink {
   readonly id: ChapterId;
   readonly title: MessageKey;
+  /** The label of its tab, where it is not the title. */
+  readonly tab?: MessageKey;
 }
 
 interface ChapterNavProps {
@@ -81,8 +83,9 @@ export function ChapterNav({ chapters, preload }: ChapterNavProps) {
               aria-current={c.id === current ? 'page' : undefined}
               onClick={() => setChapter(c.id)}
               onPointerEnter={() => preload(c.id)}
+              title={c.tab && t(c.tab) !== t(c.title) ? t(c.title) : undefined}
             >
-              {t(c.title)}
+              {t(c.tab ?? c.title)}
             </button>
           </li>
         ))}

@@ -14,7 +14,8 @@ import { type CommonKey, commonEn } from './en';
 export interface ChapterMessages {}
 
 /** A chapter's title, short title and place in the article: the registry adds them from its manifest. */
-export type ChapterMetaKeys<Id extends string> = `chapter.${Id}.${'title' | 'short' | 'cite'}`;
+export type ChapterMetaKeys<Id extends string> =
+  `chapter.${Id}.${'title' | 'tab' | 'short' | 'cite'}`;
 
 export type MessageKey = CommonKey | (keyof ChapterMessages & string);
 export type Messages = { readonly [K in MessageKey]: string };

@@ -27,6 +27,22 @@ describe('the registry', () => {
     }
   });
 
+  it('labels each tab with its title, or with the shorter label its manifest names', () => {
+    for (const { id, tab } of registry.list) {
+      const meta = CHAPTERS.find((c) => c.id === id)?.meta;
+      for (const lang of ['en', 'ru'] as const)
+        expect(translate(lang, tab)).toBe(meta?.[lang].tab ?? meta?.[lang].title);
+    }
+    expect(translate('ru', registry.tab('cover'))).toBe('q и −q');
+    expect(translate('en', registry.tab('left'))).toBe('Left multiplication');
+    const nav = renderToString(
+      createElement(ChapterNav, { chapters: registry.list, preload: () => {} }),
+    );
+    // The shorter label shows on the tab; the whole title is its tooltip.
+    expect(nav).toContain('title="q and −q: the double cover"');
+    expect(nav).toContain('>q and −q</button>');
+  });
+
   it('puts the recap after the chapter that ends the reading path', () => {
     expect(registry.pathEnd).toBe('example');
     expect(registry.neighbours('complex').previous).toBeUndefined();

@@ -10,11 +10,13 @@ export default defineChapter({
   meta: {
     en: {
       title: 'q and −q: the double cover',
+      tab: 'q and −q',
       short: 'a die turns 720° while q goes once round',
       cite: 'beyond the article',
     },
     ru: {
       title: 'q и −q: двойное накрытие',
+      tab: 'q и −q',
       short: 'кубик поворачивается на 720°, а q проходит круг один раз',
       cite: 'за пределами статьи',
     },

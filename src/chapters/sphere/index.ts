@@ -15,6 +15,7 @@ export default defineChapter({
     },
     ru: {
       title: 'Трёхмерная сфера',
+      tab: 'Сфера S³',
       short: 'S³ из −1: окружности Хопфа',
       cite: 'за пределами статьи',
     },
