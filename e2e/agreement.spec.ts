@@ -44,6 +44,8 @@ const FRAME: Partial<Record<(typeof CHAPTER_IDS)[number], Quat>> = {
 test('one state, every chapter: each quaternion on screen is the core’s, in its digits and its data', async ({
   page,
 }) => {
+  // One page load per chapter, each given the time a load may take on a busy machine.
+  test.setTimeout(CHAPTER_IDS.length * 15_000);
   let checked = 0;
   for (const chapter of CHAPTER_IDS) {
     await gotoApp(page, `?${STATE}&ch=${chapter}`);
