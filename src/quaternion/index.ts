@@ -13,6 +13,7 @@ export * from './doubleCover';
 export * from './frameSteps';
 export * from './frames';
 export * from './inFrame';
+export * from './interpolation';
 export * from './matrices';
 export * from './matrixCompare';
 export * from './planes';
