@@ -210,6 +210,11 @@ const PHONE_LAYOUT: Record<
     slider: en['control.phi'],
     figures: (page) => [page.getByRole('img', { name: startOf(en['cover.figure.alt']) })],
   },
+  slerp: {
+    scene: true,
+    slider: en['slerp.t.label'],
+    figures: (page) => [page.getByRole('img', { name: startOf(en['slerp.plot.alt']) })],
+  },
 };
 
 test('the phone layout table names every chapter', () => {

@@ -16,6 +16,7 @@ import planes from './planes';
 import reciprocity from './reciprocity';
 import right from './right';
 import rotation from './rotation';
+import slerp from './slerp';
 import sphere from './sphere';
 import unit from './unit';
 
@@ -34,6 +35,7 @@ export const CHAPTERS = [
   example,
   sphere,
   cover,
+  slerp,
 ] as const;
 
 type RegisteredId = (typeof CHAPTERS)[number]['id'];

@@ -51,6 +51,7 @@ const SYMBOLS: Readonly<Record<string, string>> = {
   ψ: '\\psi',
   ω: '\\omega',
   Δ: '\\Delta',
+  Ω: '\\Omega',
   '−': '-',
   '×': '\\times',
   '·': '\\cdot',
