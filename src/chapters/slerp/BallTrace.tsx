@@ -53,7 +53,7 @@ export function BallTrace(props: BallTraceProps) {
           <sphereGeometry args={[0.045, 12, 8]} />
           <meshBasicMaterial color={shade} />
         </mesh>
-        <SceneLabel text={label} color={color} priority={2} />
+        <SceneLabel text={label} color={color} priority={2} offset={[0, 0, 0.07]} />
       </group>
     </group>
   );

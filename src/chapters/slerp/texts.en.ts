@@ -36,7 +36,7 @@ export const texts = {
   'slerp.plot.short': 'slerp: {value}° now, the same for every t',
   'slerp.plot.nlerp': 'nlerp: {value}° now, from {min}° to {max}°',
   'slerp.plot.euler': 'Euler XYZ: {value}° now, from {min}° to {max}°',
-  'slerp.plot.long': 'slerp the long way (not plotted): {value}°, the same for every t',
+  'slerp.plot.long': 'slerp the long way (not plotted): {value}°, constant',
   'slerp.degenerate.same':
     'q₀ = q₁: there is nothing to interpolate. The short path is a single point and every way stands still; the long way is a full turn of 360° that ends where it began.',
   'slerp.degenerate.opposite':

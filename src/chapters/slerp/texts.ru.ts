@@ -37,7 +37,7 @@ export const texts: Translation<typeof en> = {
   'slerp.plot.short': 'slerp: сейчас {value}°, при любом t одно и то же',
   'slerp.plot.nlerp': 'nlerp: сейчас {value}°, от {min}° до {max}°',
   'slerp.plot.euler': 'Эйлер XYZ: сейчас {value}°, от {min}° до {max}°',
-  'slerp.plot.long': 'slerp длинным путём (на графике нет): {value}°, при любом t одно и то же',
+  'slerp.plot.long': 'slerp длинным путём (не на графике): {value}°, постоянно',
   'slerp.degenerate.same':
     'q₀ = q₁: интерполировать нечего. Короткий путь — одна точка, и ни один способ никуда не движется; длинный путь — полный оборот на 360°, который кончается там же, где начался.',
   'slerp.degenerate.opposite':
