@@ -10,13 +10,13 @@ export default defineChapter({
   id: 'slerp',
   meta: {
     en: {
-      title: 'Slerp: from one orientation to another',
-      short: 'the short and the long way round, beside nlerp and Euler angles',
+      title: 'Slerp: from q₀ to q₁',
+      short: 'two ways, nlerp, Euler',
       cite: 'beyond the article',
     },
     ru: {
-      title: 'Slerp: от одной ориентации к другой',
-      short: 'короткий и длинный путь, рядом nlerp и углы Эйлера',
+      title: 'Slerp: от q₀ к q₁',
+      short: 'два пути, nlerp, Эйлер',
       cite: 'за пределами статьи',
     },
   },
