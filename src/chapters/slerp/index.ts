@@ -10,13 +10,13 @@ export default defineChapter({
   id: 'slerp',
   meta: {
     en: {
-      title: 'Slerp: from q₀ to q₁',
-      short: 'two ways, nlerp, Euler',
+      title: 'Slerp: two ways round',
+      short: 'beside nlerp and Euler angles',
       cite: 'beyond the article',
     },
     ru: {
-      title: 'Slerp: от q₀ к q₁',
-      short: 'два пути, nlerp, Эйлер',
+      title: 'Slerp: два пути',
+      short: 'рядом nlerp и углы Эйлера',
       cite: 'за пределами статьи',
     },
   },
