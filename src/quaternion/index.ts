@@ -8,6 +8,7 @@ export * from './arcs';
 export * from './basis';
 export * from './complex';
 export * from './conjugation';
+export * from './conventions';
 export * from './derive';
 export * from './doubleCover';
 export * from './frameSteps';
