@@ -11,6 +11,7 @@ export * from './conjugation';
 export * from './conventions';
 export * from './derive';
 export * from './doubleCover';
+export * from './euler';
 export * from './frameSteps';
 export * from './frames';
 export * from './inFrame';

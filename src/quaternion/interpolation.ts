@@ -4,11 +4,12 @@
  * the blend of Euler angles in three.js's default order XYZ; with the angular speed of each
  * path and the numbers of slerp(q₀, q₁, t) = q₀ (q₀⁻¹ q₁)^t.
  */
+import { fromEuler } from './euler';
 import { fromPolar } from './polar';
 import { conj, dotQuat, mul, neg, type Quat, quat } from './quat';
 import { toMatrix3 } from './rotation';
 import { nlerp, shortEnd, slerpArc } from './slerp';
-import { type Vec3, vec3, X_AXIS, Y_AXIS, Z_AXIS } from './vec3';
+import { type Vec3, vec3, Z_AXIS } from './vec3';
 
 /** Below this, two unit quaternions count as one point (|q₀ − q₁| or |q₀ + q₁|). */
 export const SAME_ORIENTATION = 1e-9;
@@ -20,18 +21,18 @@ export interface EulerXYZ {
   readonly z: number;
 }
 
-/** qx(x) qy(y) qz(z): the quaternion of three.js's Euler(x, y, z, 'XYZ'). */
+/** qx(x) qy(y) qz(z): the quaternion of three.js's Euler(x, y, z, 'XYZ') (intrinsic XYZ). */
 export function fromEulerXYZ(e: EulerXYZ): Quat {
-  return mul(
-    mul(fromPolar(X_AXIS, e.x / 2), fromPolar(Y_AXIS, e.y / 2)),
-    fromPolar(Z_AXIS, e.z / 2),
-  );
+  return fromEuler({ order: 'XYZ', frame: 'intrinsic', angles: [e.x, e.y, e.z] });
 }
 
 /**
- * The Euler angles XYZ of a unit quaternion, read from its matrix as three.js's
- * Euler.setFromRotationMatrix reads them: y = asin m₁₃ in [−90°, 90°], x and z in (−180°, 180°];
- * at gimbal lock (|m₁₃| ≈ 1) z = 0.
+ * The Euler angles XYZ of a unit quaternion, read from its matrix exactly as three.js's
+ * Euler.setFromRotationMatrix reads them, so that the chapter's Euler blend is the one a
+ * three.js tween makes: y = asin m₁₃ in [−90°, 90°], x and z from atan2 in [−180°, 180°] (where
+ * three.js gives −180°, so does this); at gimbal lock (|m₁₃| ≥ 0.9999999, three.js's own
+ * threshold) z = 0. `toEuler(q, 'XYZ', 'intrinsic')` is the same rotation read to the last
+ * digit next to the lock, with its range (−180°, 180°] and the lock flagged.
  */
 export function toEulerXYZ(q: Quat): EulerXYZ {
   const m = toMatrix3(q);

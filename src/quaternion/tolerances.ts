@@ -19,3 +19,14 @@ export const ZERO_RADIUS = 1e-4;
  * decimal of an axis turns by 180°.
  */
 export const ZERO_PART = 5e-5;
+
+/**
+ * Gimbal lock: an Euler middle angle within this many radians of its lock (±90° for
+ * Tait–Bryan orders, 0° or 180° for proper ones) counts as locked, and the first and third
+ * angles are no longer told apart (one of them is set to 0 by convention). The middle angle
+ * itself is computed to about 1e−16 everywhere. Off the lock by δ, the first and third angles
+ * carry rounding of about 1e−16/δ, so at this size at most 1e−9 rad; inside it, setting one to 0
+ * changes the rebuilt rotation by at most about δ. A slider step of 0.1° (1.7e−3 rad) never
+ * lands inside it except on the lock itself.
+ */
+export const GIMBAL_LOCK = 1e-7;
