@@ -22,8 +22,11 @@ function csFloat(x: number): string {
   return `${formatNumber(x)}f`;
 }
 
-/** A GLSL float literal: GLSL has no implicit int → float in `float t = 1;`, so add ".0". */
-function glslFloat(x: number): string {
+/**
+ * A literal that reads as floating point in C-like languages: GLSL has no implicit int → float
+ * (`float t = 1;` is an error), and in C++ a double literal keeps Eigen's constructors unambiguous.
+ */
+function decimal(x: number): string {
   const s = formatNumber(x);
   return /[.e]/.test(s) ? s : `${s}.0`;
 }
@@ -76,15 +79,15 @@ function unity(op: SnippetOperation): string {
 }
 
 function eigen(op: SnippetOperation): string {
-  const wxyz = (q: Quat) => [q.w, q.x, q.y, q.z].map(formatNumber).join(', ');
-  const vec = (v: Vec3) => `Eigen::Vector3d(${xyz(v)})`;
+  const wxyz = (q: Quat) => [q.w, q.x, q.y, q.z].map(decimal).join(', ');
+  const vec = (v: Vec3) => `Eigen::Vector3d(${[v.x, v.y, v.z].map(decimal).join(', ')})`;
   const lines = [
     '#include <Eigen/Geometry>',
     '// Eigen: Quaterniond(w, x, y, z) takes w FIRST, but coeffs() and the memory layout are (x, y, z, w).',
   ];
   if (op.kind === 'axisAngle') {
     lines.push(
-      `Eigen::Quaterniond q(Eigen::AngleAxisd(${formatNumber(op.angle)}, ${vec(op.axis)})); // unit axis, radians`,
+      `Eigen::Quaterniond q(Eigen::AngleAxisd(${decimal(op.angle)}, ${vec(op.axis)})); // unit axis, radians`,
     );
     return lines.join('\n');
   }
@@ -106,7 +109,7 @@ function eigen(op: SnippetOperation): string {
     );
   } else {
     lines.push(
-      `Eigen::Quaterniond mid = q.slerp(${formatNumber(op.t)}, p); // slerp(t, other): t comes first`,
+      `Eigen::Quaterniond mid = q.slerp(${decimal(op.t)}, p); // slerp(t, other): t comes first`,
     );
   }
   return lines.join('\n');
@@ -117,7 +120,7 @@ function scipy(op: SnippetOperation): string {
     op.kind === 'slerp'
       ? 'from scipy.spatial.transform import Rotation, Slerp'
       : 'from scipy.spatial.transform import Rotation',
-    '# SciPy: from_quat and as_quat are [x, y, z, w] unless scalar_first=True (SciPy >= 1.14), and r1 * r2 applies r2 FIRST.',
+    '# SciPy: from_quat and as_quat are [x, y, z, w], w LAST, unless scalar_first=True (SciPy >= 1.14), and r1 * r2 applies r2 FIRST.',
   ];
   if (op.kind === 'axisAngle') {
     lines.unshift('import numpy as np');
@@ -150,6 +153,9 @@ function scipy(op: SnippetOperation): string {
   return lines.join('\n');
 }
 
+/** The helpers go at file scope; the lines after this one, inside a function such as main. */
+const INSIDE_A_FUNCTION = '// In a function:';
+
 const GLSL_MUL = [
   'vec4 quatMul(vec4 a, vec4 b) { // a b (Hamilton): b acts first',
   '  return vec4(a.w * b.xyz + b.w * a.xyz + cross(a.xyz, b.xyz), a.w * b.w - dot(a.xyz, b.xyz));',
@@ -177,18 +183,18 @@ const GLSL_SLERP = [
 ];
 
 function glsl(op: SnippetOperation): string {
-  const vec4 = (q: Quat) => `vec4(${[q.x, q.y, q.z, q.w].map(glslFloat).join(', ')})`;
-  const vec3 = (v: Vec3) => `vec3(${[v.x, v.y, v.z].map(glslFloat).join(', ')})`;
+  const vec4 = (q: Quat) => `vec4(${[q.x, q.y, q.z, q.w].map(decimal).join(', ')})`;
+  const vec3 = (v: Vec3) => `vec3(${[v.x, v.y, v.z].map(decimal).join(', ')})`;
   const lines = [
     '// GLSL has no quaternion type: here a vec4 holds (x, y, z, w), w LAST, in 32-bit floats.',
   ];
   if (op.kind === 'axisAngle') {
-    lines.push(...GLSL_AXIS_ANGLE);
-    lines.push(`vec4 q = quatAxisAngle(${vec3(op.axis)}, ${glslFloat(op.angle)});`);
+    lines.push(...GLSL_AXIS_ANGLE, INSIDE_A_FUNCTION);
+    lines.push(`vec4 q = quatAxisAngle(${vec3(op.axis)}, ${decimal(op.angle)});`);
     return lines.join('\n');
   }
   if (op.kind === 'rotate') {
-    lines.push(...GLSL_ROTATE, `const vec4 q = ${vec4(op.q)};`);
+    lines.push(...GLSL_ROTATE, INSIDE_A_FUNCTION, `const vec4 q = ${vec4(op.q)};`);
     lines.push(
       op.sense === 'passive'
         ? `vec3 rotated = quatRotate(vec4(-q.xyz, q.w), ${vec3(op.v)}); // q⁻¹ v q: the conjugate turns back`
@@ -196,7 +202,7 @@ function glsl(op: SnippetOperation): string {
     );
     return lines.join('\n');
   }
-  lines.push(...(op.kind === 'product' ? GLSL_MUL : GLSL_SLERP));
+  lines.push(...(op.kind === 'product' ? GLSL_MUL : GLSL_SLERP), INSIDE_A_FUNCTION);
   lines.push(`const vec4 q = ${vec4(op.q)};`, `const vec4 p = ${vec4(op.p)};`);
   if (op.kind === 'product') {
     lines.push(
@@ -205,7 +211,7 @@ function glsl(op: SnippetOperation): string {
         : 'vec4 qp = quatMul(q, p);',
     );
   } else {
-    lines.push(`vec4 mid = quatSlerp(q, p, ${glslFloat(op.t)});`);
+    lines.push(`vec4 mid = quatSlerp(q, p, ${decimal(op.t)});`);
   }
   return lines.join('\n');
 }
