@@ -73,6 +73,12 @@ export interface EulerReading extends EulerAngles {
    * world axis), which is the same turn read the other way; null away from the lock.
    */
   readonly lockedAngle: 0 | 2 | null;
+  /**
+   * At gimbal lock, what the rotation still determines: a₀ + sign·a₂ = value (mod 2π), the
+   * sum or the difference of the first and third angles (for ZYX at pitch +90°, yaw − roll).
+   * Any a₀, a₂ with that sum or difference give the same rotation. Null away from the lock.
+   */
+  readonly lockedCombination: { readonly sign: 1 | -1; readonly value: number } | null;
   /** How far the middle angle is from its lock, in radians (0 at the lock). */
   readonly distanceToLock: number;
 }
@@ -125,7 +131,9 @@ function along(q: Quat, axis: 0 | 1 | 2): number {
  * The intrinsic angles of a (not necessarily unit) quaternion in an order. For proper i-j-i:
  * with ε = ±1 the parity of (i, j, k), k the third axis, q = q_i(α) q_j(β) q_i(γ) has
  * w = cos(β/2) cos((α+γ)/2), q_i = cos(β/2) sin((α+γ)/2), q_j = sin(β/2) cos((α−γ)/2),
- * ε q_k = sin(β/2) sin((α−γ)/2). Tait–Bryan i-j-k is that of q·q_j(−ε·90°), less ε·90°.
+ * ε q_k = sin(β/2) sin((α−γ)/2). Tait–Bryan i-j-k: q·q_j(−ε·90°) = q_i(α) q_j(β − ε·90°) q_i(γ),
+ * so its angles are the proper ones of q·q_j(−ε·90°), with ε·90° added to the middle one.
+ * Precondition: q is a unit quaternion.
  */
 function intrinsicAngles(q: Quat, order: EulerOrder): EulerReading {
   const i = axisIndex(order, 0);
@@ -153,22 +161,27 @@ function intrinsicAngles(q: Quat, order: EulerOrder): EulerReading {
   if (distanceToLock < GIMBAL_LOCK) {
     // Only α + γ (at β′ = 0) or α − γ (at β′ = π) is defined, on either branch: γ = 0 puts
     // it all in α.
-    const first = 2 * (middle < Math.PI / 2 ? halfSum : halfDifference);
-    return reading(order, [wrapAngle(first), beta, 0], 2, distanceToLock);
+    const atZero = middle < Math.PI / 2;
+    const first = wrapAngle(2 * (atZero ? halfSum : halfDifference));
+    return reading(order, [first, beta, 0], distanceToLock, {
+      sign: atZero ? 1 : -1,
+      value: first,
+    });
   }
   const shift = flip ? Math.PI : 0;
   const first = wrapAngle(halfSum + halfDifference + shift);
   const third = wrapAngle(halfSum - halfDifference + shift);
-  return reading(order, [first, beta, third], null, distanceToLock);
+  return reading(order, [first, beta, third], distanceToLock, null);
 }
 
 function reading(
   order: EulerOrder,
   angles: readonly [number, number, number],
-  lockedAngle: 0 | 2 | null,
   distanceToLock: number,
+  lockedCombination: EulerReading['lockedCombination'],
 ): EulerReading {
-  return { order, frame: 'intrinsic', angles, lockedAngle, distanceToLock };
+  const lockedAngle = lockedCombination ? 2 : null;
+  return { order, frame: 'intrinsic', angles, lockedAngle, lockedCombination, distanceToLock };
 }
 
 /**
@@ -185,14 +198,22 @@ export function toEuler(q: Quat, order: EulerOrder, frame: EulerFrame): EulerRea
       `Cannot read Euler angles from (${q.w}, ${q.x}, ${q.y}, ${q.z}): it must be a finite non-zero quaternion.`,
     );
   }
-  if (frame === 'intrinsic') return intrinsicAngles(q, order);
-  const read = intrinsicAngles(q, reversed(order));
+  // Divide by the norm first, so that no sum of two components can overflow.
+  const unit = quat(q.w / n, q.x / n, q.y / n, q.z / n);
+  if (frame === 'intrinsic') return intrinsicAngles(unit, order);
+  // Extrinsic abc is intrinsic cba read backwards: A₀ + s·A₂ = v becomes a₂ + s·a₀ = v.
+  const read = intrinsicAngles(unit, reversed(order));
   const [a0, a1, a2] = read.angles;
+  const locked = read.lockedCombination;
   return {
     order,
     frame,
     angles: [a2, a1, a0],
-    lockedAngle: read.lockedAngle === null ? null : 0,
+    lockedAngle: locked ? 0 : null,
+    lockedCombination: locked && {
+      sign: locked.sign,
+      value: wrapAngle(locked.sign * locked.value),
+    },
     distanceToLock: read.distanceToLock,
   };
 }

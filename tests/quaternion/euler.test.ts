@@ -153,6 +153,14 @@ describe('quaternion → Euler, away from the lock', () => {
     }
   });
 
+  it('a huge or a tiny q reads as its direction, without overflow', () => {
+    const huge = toEuler(quat(1e308, 1e308, 0, 0), 'XYZ', 'intrinsic');
+    expect(huge.angles[0]).toBeCloseTo(Math.PI / 2, 15);
+    const tiny = toEuler(quat(0, 0, 5e-324, 0), 'ZYZ', 'intrinsic');
+    expect(tiny.angles.every(Number.isFinite)).toBe(true);
+    expect(fromEuler(tiny)).toBeQuatCloseTo(quat(0, 0, 1, 0), 1e-15);
+  });
+
   it('the zero quaternion has no orientation and is refused', () => {
     expect(() => toEuler(quat(0, 0, 0, 0), 'ZYX', 'intrinsic')).toThrow(/non-zero/);
   });
@@ -237,9 +245,23 @@ describe('gimbal lock', () => {
         expect(circleGap(read.angles[1], middle)).toBeLessThan(1e-12);
         expect(read.distanceToLock).toBeLessThan(1e-12);
         expect(fromEuler(read)).toBeQuatCloseTo(q, 1e-12);
+        // What is still determined is the input's own sum or difference.
+        const combination = read.lockedCombination;
+        expect(combination).not.toBeNull();
+        if (combination) {
+          expect(circleGap(a + combination.sign * c, combination.value)).toBeLessThan(1e-12);
+        }
       }),
       PROPERTY_RUNS,
     );
+  });
+
+  it('away from the lock nothing is flagged', () => {
+    const q = fromEuler({ order: 'ZXZ', frame: 'extrinsic', angles: [0.3, 1, -2] });
+    const read = toEuler(q, 'ZXZ', 'extrinsic');
+    expect(read.lockedAngle).toBeNull();
+    expect(read.lockedCombination).toBeNull();
+    expect(read.distanceToLock).toBeCloseTo(1, 12);
   });
 
   it('pitch 90° in ZYX: only yaw − roll is defined, and it all goes into yaw', () => {
@@ -247,6 +269,7 @@ describe('gimbal lock', () => {
     const read = toEuler(q, 'ZYX', 'intrinsic');
     expect(read.angles[0]).toBeCloseTo(0.3, 12);
     expect(read.angles[2]).toBe(0);
+    expect(read.lockedCombination?.sign).toBe(-1);
   });
 
   it('just inside the tolerance it is flagged and close; just outside it is exact and not', () => {
