@@ -5,7 +5,7 @@
  *
  * - **Component order**: w-first `(w, x, y, z)` (Eigen's constructor, SciPy with
  *   `scalar_first=True`, most maths texts) or w-last `(x, y, z, w)` (three.js, Unity,
- *   gl-matrix, SciPy's default, GLSL's vec4). Only how four numbers are read or written
+ *   gl-matrix, SciPy's default, our GLSL snippets' vec4). Only how four numbers are read or written
  *   changes, never the quaternion.
  * - **Product**: Hamilton's `ij = k`, or JPL's `i ⊗ j = −k` (some aerospace and robotics
  *   texts). JPL's product is Hamilton's with the factors swapped: `a ⊗ b = b a`. So the same
@@ -45,7 +45,7 @@ export function fromComponents(values: readonly number[], order: ComponentOrder)
       `A quaternion needs exactly four finite numbers, got [${values.join(', ')}].`,
     );
   }
-  const [a, b, c, d] = values as unknown as Components;
+  const [a = 0, b = 0, c = 0, d = 0] = values;
   return order === 'wxyz' ? quat(a, b, c, d) : quat(d, a, b, c);
 }
 
