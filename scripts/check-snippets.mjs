@@ -2,6 +2,7 @@
 // `node scripts/check-snippets.mjs [--cases N]`: runs the SciPy and Eigen "copy as code"
 // snippets (src/quaternion/codeSnippets.ts) for real, when Debian's python3-scipy or
 // libeigen3-dev (with g++) is installed, and compares each answer with the core to 1e−12.
+// With glslang-tools it also compiles the GLSL snippets (type-checked, not run).
 // Optional: neither CI nor `npm test` needs it (the unit tests run the three.js and gl-matrix
 // snippets, and check the others' mapping). Prints what it could not run, and why.
 import { spawnSync } from 'node:child_process';
@@ -137,5 +138,31 @@ const eigenOk = check('Eigen', (all) => {
     .map((line) => JSON.parse(line));
 });
 
+/** GLSL cannot run here: with glslang-tools each snippet is compiled as a fragment shader. */
+function compileGlsl() {
+  if (spawnSync('glslangValidator', ['--version']).status !== 0) {
+    console.log('GLSL: not compiled (glslang-tools is not installed)');
+    return true;
+  }
+  const all = makeCases();
+  const failures = [];
+  all.forEach((c, k) => {
+    const s = core.codeSnippet('glsl', c.op);
+    const [helpers, statements] = s.code.split('// In a function:\n');
+    const shown = c.quat ? s.result : `vec4(${s.result}, 1.0)`;
+    const file = join(dir, `snippet${k}.frag`);
+    writeFileSync(
+      file,
+      `#version 300 es\nprecision highp float;\nout vec4 color;\n${helpers}\nvoid main() {\n${statements}\ncolor = ${shown};\n}\n`,
+    );
+    const run = spawnSync('glslangValidator', [file], { encoding: 'utf8' });
+    if (run.status !== 0) failures.push(`${s.code}\n${run.stdout}`);
+  });
+  console.log(`GLSL: ${all.length} snippets compiled (not run), ${failures.length} failed`);
+  if (failures.length > 0) console.log(failures[0]);
+  return failures.length === 0;
+}
+const glslOk = compileGlsl();
+
 rmSync(dir, { recursive: true, force: true });
-process.exit(scipyOk && eigenOk ? 0 : 1);
+process.exit(scipyOk && eigenOk && glslOk ? 0 : 1);
