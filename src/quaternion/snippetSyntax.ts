@@ -22,7 +22,8 @@ export const SNIPPET_LIBRARIES: readonly SnippetLibrary[] = Object.freeze([
  * `rotate`: the vector v turned by q (active q v q⁻¹) or seen from the frame q turns (passive
  * q⁻¹ v q); q must be a unit quaternion, as every library assumes. `axisAngle`: the quaternion
  * of the turn by `angle` radians about `axis` (any non-zero length). `slerp`: from q (t = 0) to
- * p (t = 1) by the short way, as all these libraries take it. Give unit quaternions: SciPy's
+ * p (t = 1) by the short way, as three.js, gl-matrix, Eigen, SciPy and our GLSL helper take it
+ * (Unity's documentation does not say which way its Slerp goes). Give unit quaternions: SciPy's
  * `from_quat` normalises what it is given, and the others assume a unit q when they rotate.
  */
 export type SnippetOperation =
