@@ -112,6 +112,11 @@ describe('slerp as q₀ (q₀⁻¹ q₁)^t', () => {
   });
 });
 
+/** The distance of an angle difference from a whole turn, in radians. */
+function onCircle(d: number): number {
+  return Math.abs(Math.atan2(Math.sin(d), Math.cos(d)));
+}
+
 describe('Euler angles XYZ, as three.js reads and writes them', () => {
   it('fromEulerXYZ equals three.js Quaternion.setFromEuler (order XYZ)', () => {
     fc.assert(
@@ -129,9 +134,10 @@ describe('Euler angles XYZ, as three.js reads and writes them', () => {
       fc.property(unitQuat.filter(awayFromLock), (q) => {
         const three = new Euler().setFromQuaternion(new Quaternion(q.x, q.y, q.z, q.w), 'XYZ');
         const ours = toEulerXYZ(q);
-        expect(ours.x).toBeCloseTo(three.x, 9);
-        expect(ours.y).toBeCloseTo(three.y, 9);
-        expect(ours.z).toBeCloseTo(three.z, 9);
+        // Angles are compared on the circle: at ±π both libraries may pick either end.
+        expect(onCircle(ours.x - three.x)).toBeLessThan(1e-9);
+        expect(onCircle(ours.y - three.y)).toBeLessThan(1e-9);
+        expect(onCircle(ours.z - three.z)).toBeLessThan(1e-9);
         expect(sameRotation(fromEulerXYZ(ours), q, 1e-9)).toBe(true);
       }),
       PROPERTY_RUNS,
