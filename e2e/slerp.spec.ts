@@ -1,14 +1,7 @@
 import AxeBuilder from '@axe-core/playwright';
 import { Quaternion } from 'three';
 import { formatNumber, formatQuat } from '../src/components/format';
-import {
-  degToRad,
-  fromPolar,
-  interpolation,
-  type Quat,
-  vec3,
-  Z_AXIS,
-} from '../src/quaternion';
+import { degToRad, fromPolar, interpolation, type Quat, vec3, Z_AXIS } from '../src/quaternion';
 import { allMessages } from '../tests/messages';
 import { expect, expectFormulasTypeset, gotoApp, settle, test } from './fixtures';
 import { readQuat } from './readouts';
