@@ -145,7 +145,7 @@ test('in Russian: the same numbers with a decimal comma, and the plain sentence'
 });
 
 for (const lang of ['en', 'ru'] as const) {
-  for (const view of ['ball', 'die'] as const) {
+  for (const view of ['ball', 'sphere', 'die'] as const) {
     test(`the chapter passes axe: ${view} (${lang})`, async ({ page }) => {
       test.slow(); // axe over the whole panel, on a shared machine
       await gotoApp(page, `${STATE.replace('lang=en', `lang=${lang}`)}&sview=${view}`);
@@ -159,6 +159,32 @@ test('the ball looks as it did (t = 0.5, paused)', async ({ page }) => {
   await gotoApp(page, STATE);
   await settle(page);
   await expect(page).toHaveScreenshot('slerp-ball.png');
+});
+
+test('the 3-sphere shows ±q₁ as two points, keeps its picture in the link, and looks as it did', async ({
+  page,
+}) => {
+  await gotoApp(page, STATE);
+  await page.getByRole('button', { name: en['slerp.view.sphere'] }).click();
+  await expect(page).toHaveURL(/[?&]sview=sphere(&|$)/);
+  const sphereToggle = page.getByRole('checkbox', { name: en['slerp.toggle.sphere'] });
+  await expect(sphereToggle).toBeChecked();
+  await expect(page.getByRole('complementary', { name: en['app.panel'] })).toContainText(
+    en['slerp.sphereView'].slice(0, 40),
+  );
+  await settle(page);
+  await expect(page).toHaveScreenshot('slerp-sphere.png');
+  await sphereToggle.uncheck();
+  await expect(sphereToggle).not.toBeChecked();
+  const link = page.url();
+  await page.goto('about:blank');
+  await gotoApp(page, `./${link.slice(link.indexOf('?'))}`);
+  await expect(page.getByRole('button', { name: en['slerp.view.sphere'] })).toHaveAttribute(
+    'aria-pressed',
+    'true',
+  );
+  await expect(page.getByRole('checkbox', { name: en['slerp.toggle.sphere'] })).not.toBeChecked();
+  await expect(page.locator('body')).not.toContainText('NaN');
 });
 
 test('the die in Russian looks as it did (Euler angles, t = 0.5)', async ({ page }) => {

@@ -6,9 +6,6 @@ import {
   projectionFormulas,
 } from '../../src/chapters/sphere/formulas';
 import {
-  CLIP_RADIUS,
-  clippedRun,
-  FADE_RADIUS,
   fieldLinking,
   fieldStarts,
   fieldView,
@@ -31,6 +28,7 @@ import {
   vec3,
   wrapAngle,
 } from '../../src/quaternion';
+import { CLIP_RADIUS, FADE_RADIUS } from '../../src/scene/stereographicView';
 import { angle, nonZeroVec3, PROPERTY_RUNS, PROPERTY_TIMEOUT_MS } from '../arbitraries';
 
 const params: fc.Arbitrary<GeometryParams> = fc.record({
@@ -108,7 +106,7 @@ describe('sphereView: q, p and qp projected from −1', () => {
   });
 });
 
-describe('clippedRun: points near −1 are cut off', () => {
+describe("p's fibre as drawn: points near −1 are cut off", () => {
   it(
     'keeps only points within the radius, finite, as one contiguous run',
     () => {
@@ -130,26 +128,6 @@ describe('clippedRun: points near −1 are cut off', () => {
     },
     PROPERTY_TIMEOUT_MS,
   );
-
-  it('closes a circle that is wholly inside, and skips the gap of one that is not', () => {
-    const circle = Array.from({ length: 8 }, (_, i) =>
-      vec3(Math.cos((Math.PI * i) / 4), Math.sin((Math.PI * i) / 4), 0),
-    );
-    const closed = runPoints(clippedRun(circle, 2));
-    expect(closed).toHaveLength(9);
-    expect(closed[8]).toEqual(closed[0]);
-    // Points 2 and 3 beyond the radius, and a missing one at 6: the longest run is 7, 0, 1.
-    const cut: (Vec3 | null)[] = [...circle];
-    cut[2] = vec3(5, 0, 0);
-    cut[3] = vec3(6, 0, 0);
-    cut[6] = null;
-    const run = runPoints(clippedRun(cut, 2));
-    const expected = [circle[7], circle[0], circle[1]] as Vec3[];
-    expect(run).toHaveLength(3);
-    run.forEach((p, i) => {
-      expect(length(sub(p, expected[i] as Vec3))).toBeLessThan(1e-6);
-    });
-  });
 });
 
 describe('fieldView: a field of Hopf fibres', () => {

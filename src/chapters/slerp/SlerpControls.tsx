@@ -31,7 +31,11 @@ import {
   useSlerp,
 } from './state';
 
-const VIEW_LABELS = { ball: 'slerp.view.ball', die: 'slerp.view.die' } as const;
+const VIEW_LABELS = {
+  ball: 'slerp.view.ball',
+  sphere: 'slerp.view.sphere',
+  die: 'slerp.view.die',
+} as const;
 export const METHOD_LABELS = {
   short: 'slerp.method.short',
   long: 'slerp.method.long',
@@ -216,6 +220,7 @@ export function SlerpControls() {
       </div>
       <ToggleList
         items={[
+          ...(view === 'sphere' ? [{ id: 'sphere', label: 'slerp.toggle.sphere' } as const] : []),
           { id: 'axes', label: 'object.axes' },
           { id: 'labels', label: 'object.labels' },
         ]}

@@ -1,21 +1,94 @@
 import { useT } from '../../components/useT';
 import { CoordinateAxes } from '../../scene/CoordinateAxes';
+import { ProjectedPoint } from '../../scene/ProjectedPoint';
+import { PALETTE } from '../../scene/palette';
 import { RotationBall } from '../../scene/RotationBall';
+import { TraceLine } from '../../scene/TraceLine';
 import { TurnedSolid } from '../../scene/TurnedSolid';
+import { UnitSphere } from '../../scene/UnitSphere';
 import type { AppState } from '../../state/store';
 import { useStore } from '../../state/store';
 import { BallMark, BallTrace } from './BallTrace';
 import { SLERP_COLORS } from './colors';
-import { DIE, slerpModel, slerpNow, timeOf } from './model';
-import { slerpState, useSlerp } from './state';
+import { DIE, PATH_SAMPLES, SPHERE_DRAWN, slerpModel, slerpNow, timeOf } from './model';
+import { type SlerpMethod, slerpState, useSlerp } from './state';
 
 const ORIGIN = { x: 0, y: 0, z: 0 };
 
 const modelOf = (s: AppState) => slerpModel(slerpState.of(s));
 const nowOf = (s: AppState) => slerpNow(modelOf(s), timeOf(s.phi));
 
+/** Line slots per way on the 3-sphere: an arc cut off near −1 is at most two runs. */
+const RUN_SLOTS = [0, 1] as const;
+const SPHERE_LINE = {
+  short: { opacity: 1, width: 2.5 },
+  long: { opacity: 0.45, width: 2 },
+  euler: { opacity: 1, width: 2 },
+} as const;
+const SPHERE_DOTS: readonly {
+  m: SlerpMethod;
+  label: 'slerp.label.short' | 'slerp.label.long' | 'slerp.label.nlerp' | 'slerp.label.euler';
+}[] = [
+  { m: 'long', label: 'slerp.label.long' },
+  { m: 'euler', label: 'slerp.label.euler' },
+  { m: 'nlerp', label: 'slerp.label.nlerp' },
+  { m: 'short', label: 'slerp.label.short' },
+];
+
+function copyRun(out: Float32Array, run: Float32Array | undefined): number {
+  if (!run) return 0;
+  const count = Math.min(run.length, out.length) / 3;
+  out.set(run.subarray(0, 3 * count));
+  return count;
+}
+
 /**
- * The ball of rotations with the four ways from q₀ to q₁ (slerp short and solid, slerp long and
+ * The ways on S³ projected from −1, as in the chapter “The 3-sphere”: 1 at the origin, the pure
+ * unit quaternions on the faint unit sphere, q₀, q₁ and −q₁ as points, slerp's two arcs of one
+ * great circle (to the nearer and to the farther of ±q₁) and the Euler blend's curve, each
+ * with its moving point.
+ */
+function SphereView() {
+  const t = useT();
+  const show = useStore((s) => s.show);
+  return (
+    <>
+      <UnitSphere visible={show.sphere} />
+      {SPHERE_DRAWN.flatMap((m) =>
+        RUN_SLOTS.map((k) => (
+          <TraceLine
+            key={`${m}-${k}`}
+            capacity={PATH_SAMPLES + 1}
+            color={SLERP_COLORS[m]}
+            width={SPHERE_LINE[m].width}
+            opacity={SPHERE_LINE[m].opacity}
+            fill={(out, _d, s) => copyRun(out, modelOf(s).sphere.runs[m][k])}
+          />
+        )),
+      )}
+      <ProjectedPoint color={PALETTE.axis} label="1" radius={0.035} pick={() => ORIGIN} />
+      <ProjectedPoint color={SLERP_COLORS.q0} label="q₀" pick={(_d, s) => modelOf(s).sphere.q0} />
+      <ProjectedPoint color={SLERP_COLORS.q1} label="q₁" pick={(_d, s) => modelOf(s).sphere.q1} />
+      <ProjectedPoint
+        color={SLERP_COLORS.q1}
+        label="−q₁"
+        pick={(_d, s) => modelOf(s).sphere.minusQ1}
+      />
+      {SPHERE_DOTS.map(({ m, label }) => (
+        <ProjectedPoint
+          key={m}
+          color={SLERP_COLORS[m]}
+          label={t(label)}
+          radius={0.045}
+          pick={(_d, s) => nowOf(s).sphereAt[m]}
+        />
+      ))}
+    </>
+  );
+}
+
+/**
+ * The 3-sphere view; the ball of rotations with the four ways from q₀ to q₁ (slerp short and solid, slerp long and
  * faint, the Euler blend; nlerp runs on slerp's own arc, so only its point is drawn), each point
  * moving with t; or the die turned by the way it follows.
  */
@@ -33,6 +106,7 @@ export function SlerpScene() {
           pick={(_d, s) => ({ rotation: nowOf(s).at[slerpState.of(s).follow], at: ORIGIN })}
         />
       )}
+      {view === 'sphere' && <SphereView />}
       {view === 'ball' && (
         <>
           <BallTrace

@@ -46,6 +46,9 @@ export function SlerpText() {
         <Prose text={t('slerp.sign')} />
       </p>
       <p>
+        <Prose text={t('slerp.sphereView')} />
+      </p>
+      <p>
         <Prose text={t('slerp.libraries')} />
       </p>
       <p>

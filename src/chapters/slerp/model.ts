@@ -6,18 +6,22 @@
  */
 import {
   angularSpeed,
+  dotQuat,
   fromPolar,
   type Interpolation,
   interpolation,
+  neg,
   type Quat,
   rotationBallPoint,
   type SlerpSteps,
   slerpSteps,
+  stereographic,
   toBallPoint,
   type Vec3,
 } from '../../quaternion';
 import { type BallPath, ballPath } from '../../scene/ballPath';
 import { dieModel, type SolidModel } from '../../scene/solidModel';
+import { CLIP_RADIUS, clippedRuns, FADE_RADIUS } from '../../scene/stereographicView';
 import { SLERP_METHODS, type SlerpMethod, type SlerpSlice } from './state';
 
 /** The time t ∈ [0, 1] of the interpolation for the page's φ: t = |φ|/180°. */
@@ -31,7 +35,7 @@ export function phiOf(t: number): number {
 }
 
 /** Samples of each path in the ball, and of each speed curve. */
-const PATH_SAMPLES = 200;
+export const PATH_SAMPLES = 200;
 export const SPEED_SAMPLES = 100;
 
 export interface SlerpModel {
@@ -47,6 +51,59 @@ export interface SlerpModel {
   readonly ball1: Vec3;
   /** The Euler path meets gimbal lock (|y| within 1° of 90° at an end). */
   readonly nearLock: boolean;
+  /** The same ways on the 3-sphere, projected from −1. */
+  readonly sphere: SlerpSphere;
+}
+
+/** The ways drawn on the 3-sphere: all but nlerp, which runs on slerp's own arc. */
+export const SPHERE_DRAWN = ['short', 'long', 'euler'] as const;
+
+/**
+ * The ways from q₀ as quaternions, not only rotations: slerp ends at the short end (±q₁) or the
+ * long one (∓q₁); the Euler blend is taken with the sign that starts it at q₀ itself, so it is
+ * continuous from q₀ and ends at q₁ or −q₁, whichever its angles reach.
+ */
+export interface SlerpSphere {
+  /** Each way's path σ(path(t)), cut to CLIP_RADIUS: the runs to draw (an arc may be cut in two). */
+  readonly runs: { readonly [M in (typeof SPHERE_DRAWN)[number]]: readonly Float32Array[] };
+  /** The same cut to FADE_RADIUS: what the view is framed to. */
+  readonly framed: readonly Float32Array[];
+  /** σ of q₀, q₁ and −q₁ (null at −1, at infinity). */
+  readonly q0: Vec3 | null;
+  readonly q1: Vec3 | null;
+  readonly minusQ1: Vec3 | null;
+  /** The sign that puts the Euler blend's start at q₀ (not −q₀). */
+  readonly eulerSign: 1 | -1;
+}
+
+function sphereOf(way: Interpolation): SlerpSphere {
+  const e0 = way.paths.euler(0);
+  const eulerSign = dotQuat(e0, way.q0) < 0 ? -1 : 1;
+  const runs = {} as Record<(typeof SPHERE_DRAWN)[number], Float32Array[]>;
+  const framed: Float32Array[] = [];
+  for (const m of SPHERE_DRAWN) {
+    // A way that stands still (q₀ = ±q₁ for slerp the short way) draws no line, only its point.
+    const still = m === 'short' && way.kind !== 'general';
+    const samples = Array.from({ length: PATH_SAMPLES + 1 }, (_, k) =>
+      stereographic(sphereAt(way, eulerSign, m, k / PATH_SAMPLES)),
+    );
+    runs[m] = still ? [] : clippedRuns(samples, CLIP_RADIUS);
+    if (!still && m !== 'euler') framed.push(...clippedRuns(samples, FADE_RADIUS));
+  }
+  return {
+    runs,
+    framed,
+    q0: stereographic(way.q0),
+    q1: stereographic(way.q1),
+    minusQ1: stereographic(neg(way.q1)),
+    eulerSign,
+  };
+}
+
+/** Way m's quaternion at t as the 3-sphere view draws it (the Euler blend's sign fixed). */
+function sphereAt(way: Interpolation, eulerSign: 1 | -1, m: SlerpMethod, t: number): Quat {
+  const q = way.paths[m](t);
+  return m === 'euler' && eulerSign < 0 ? neg(q) : q;
 }
 
 let cache: { key: string; model: SlerpModel } | null = null;
@@ -78,6 +135,7 @@ export function slerpModel(slice: SlerpSlice): SlerpModel {
     ball0: rotationBallPoint(way.q0),
     ball1: rotationBallPoint(way.q1),
     nearLock: lock(way.euler0.y) || lock(way.euler1.y),
+    sphere: sphereOf(way),
   };
   cache = { key, model };
   return model;
@@ -89,6 +147,8 @@ export interface SlerpNow {
   readonly at: { readonly [M in SlerpMethod]: Quat };
   readonly ballAt: { readonly [M in SlerpMethod]: Vec3 };
   readonly speedAt: { readonly [M in SlerpMethod]: number };
+  /** Each way's point on the 3-sphere view, σ of its quaternion (null at −1). */
+  readonly sphereAt: { readonly [M in SlerpMethod]: Vec3 | null };
   /** q₀ (q₀⁻¹ q₁′)^t to the short end q₁′ and to the long end −q₁′. */
   readonly steps: SlerpSteps;
   readonly longSteps: SlerpSteps;
@@ -102,16 +162,19 @@ export function slerpNow(model: SlerpModel, t: number): SlerpNow {
   const at = {} as Record<SlerpMethod, Quat>;
   const ballAt = {} as Record<SlerpMethod, Vec3>;
   const speedAt = {} as Record<SlerpMethod, number>;
+  const sphereAtT = {} as Record<SlerpMethod, Vec3 | null>;
   for (const m of SLERP_METHODS) {
     at[m] = way.paths[m](t);
     ballAt[m] = rotationBallPoint(at[m]);
     speedAt[m] = angularSpeed(way.paths[m], t);
+    sphereAtT[m] = stereographic(sphereAt(way, model.sphere.eulerSign, m, t));
   }
   return {
     t,
     at,
     ballAt,
     speedAt,
+    sphereAt: sphereAtT,
     steps: slerpSteps(way.q0, way.shortEnd, t),
     longSteps: slerpSteps(way.q0, way.longEnd, t),
     turned: way.shortTurn * t,

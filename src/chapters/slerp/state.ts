@@ -1,6 +1,6 @@
 /**
  * The slerp chapter's own choices: the two orientations q₀ = cos φ₀ + n₀ sin φ₀ and
- * q₁ = cos φ₁ + n₁ sin φ₁, the picture (the ball of rotations or the die), and which way of
+ * q₁ = cos φ₁ + n₁ sin φ₁, the picture (the ball of rotations, the 3-sphere or the die), and which way of
  * interpolating the die follows. The time t of the interpolation is the page's φ, played:
  * t = |φ|/180°, so that playing φ runs t from 0 to 1 and back at a constant pace.
  */
@@ -15,7 +15,7 @@ import {
 } from '../../state/params';
 import { defineSlice } from '../../state/slices';
 
-export const SLERP_VIEWS = ['ball', 'die'] as const;
+export const SLERP_VIEWS = ['ball', 'sphere', 'die'] as const;
 export type SlerpViewId = (typeof SLERP_VIEWS)[number];
 export const SLERP_METHODS = ['short', 'long', 'nlerp', 'euler'] as const;
 export type SlerpMethod = (typeof SLERP_METHODS)[number];

@@ -3,7 +3,7 @@ import type { ChapterMetaKeys } from '../../i18n';
 /** The slerp chapter's English texts. Their keys are the chapter's message keys. */
 export const texts = {
   'chapter.slerp.alt':
-    'One of two pictures. The ball of rotations: a wire ball whose centre is “no rotation”, with the ends q₀ (green) and q₁ (blue) marked; the short slerp path from q₀ to q₁ as a solid red line with a red dot at t, the long way round as a faint red line with its own dot, the Euler-angle path as a violet line with a violet dot, and a yellow dot for nlerp, which runs on the short path. The die: a die with dotted faces turned by the chosen way at t.',
+    'One of three pictures. The ball of rotations: a wire ball whose centre is “no rotation”, with the ends q₀ (green) and q₁ (blue) marked; the short slerp path from q₀ to q₁ as a solid red line with a red dot at t, the long way round as a faint red line with its own dot, the Euler-angle path as a violet line with a violet dot, and a yellow dot for nlerp, which runs on the short path. The 3-sphere, projected from −1: 1 at the origin inside a faint unit sphere, the points q₀, q₁ and −q₁, the short slerp arc (solid red) to whichever of q₁ and −q₁ is nearer q₀, the long arc (faint red) to the other, and the Euler-angle path in violet, each with its dot at t. The die: a die with dotted faces turned by the chosen way at t.',
   'slerp.label.short': 'slerp',
   'slerp.label.long': 'long way',
   'slerp.label.nlerp': 'nlerp',
@@ -11,7 +11,9 @@ export const texts = {
   'slerp.label.same': 'same rotation',
   'slerp.view.legend': 'Picture',
   'slerp.view.ball': 'Ball of rotations',
+  'slerp.view.sphere': 'The 3-sphere',
   'slerp.view.die': 'The die',
+  'slerp.toggle.sphere': 'pure unit quaternions (the unit sphere)',
   'slerp.method.short': 'slerp, short way',
   'slerp.method.long': 'slerp, long way',
   'slerp.method.nlerp': 'nlerp',
@@ -65,6 +67,8 @@ export const texts = {
     'slerp(q₀, q₁, t) = q₀ (q₀⁻¹ q₁)^t runs along the great circle of the 3-sphere through q₀ and q₁ at a constant pace: the die turns about one fixed axis at a constant angular speed, the flat red line of the plot. In the ball its path is straight only when q₀ and q₁ turn about one axis (q₀ = 1, say); in general it is a curve, yet it is the shortest way between the two orientations.',
   'slerp.sign':
     'Every rotation has two quaternions, q₁ and −q₁, opposite points of the 3-sphere. From q₀ one of them is less than 90° away along the great circle and the other more: slerp towards the first is the short way round (solid), towards the second the long way (faint), and both end at the same rotation. The long way turns the die 360° − 2Ω instead of 2Ω, the other way about the same axis.',
+  'slerp.sphereView':
+    'On the 3-sphere, projected from −1 as in the chapter “The 3-sphere”, q₁ and −q₁ are two different points, and slerp runs along the one great circle through q₀ and both of them: the short way to the nearer (solid), the long way the other way round to the farther (faint). The two arcs make half of that circle, and their ends are one rotation. nlerp keeps to the short arc. The Euler blend, taken with the sign that starts it at q₀, leaves the circle and ends at q₁ or −q₁, whichever its angles lead to.',
   'slerp.libraries':
     'three.js’s Quaternion.slerpQuaternions (and slerp) and gl-matrix’s quat.slerp take the short way: when q₀ · q₁ < 0 they flip q₁ to −q₁ first. Passing −q₁ yourself does not give the long way, as they flip it back; for the long way you have to write slerp without the flip. Mind the order of the components too: both store a quaternion as (x, y, z, w), with w last.',
   'slerp.nlerp':

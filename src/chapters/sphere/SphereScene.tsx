@@ -2,13 +2,14 @@ import { useT } from '../../components/useT';
 import { vec3 } from '../../quaternion';
 import { AxisLine } from '../../scene/AxisLine';
 import { CoordinateAxes } from '../../scene/CoordinateAxes';
+import { ProjectedPoint } from '../../scene/ProjectedPoint';
 import { PALETTE } from '../../scene/palette';
+import { FADE_RADIUS } from '../../scene/stereographicView';
 import { UnitSphere } from '../../scene/UnitSphere';
 import { useStore } from '../../state/store';
 import { FIELD_COLORS } from './colors';
 import { FibreLine } from './FibreLine';
-import { FADE_RADIUS, fieldView, MAX_FIELD, sphereView } from './model';
-import { SpherePoint } from './SpherePoint';
+import { fieldView, MAX_FIELD, sphereView } from './model';
 import { fieldOf } from './state';
 
 const ORIGIN = vec3(0, 0, 0);
@@ -65,10 +66,14 @@ export function SphereScene() {
         pick={(d) => sphereView(d).orbit.faint}
       />
       <FibreLine color={PALETTE.trace} width={2.5} pick={(d) => sphereView(d).orbit.bright} />
-      <SpherePoint color={PALETTE.axis} label="1" radius={0.045} pick={() => ORIGIN} />
-      <SpherePoint color={PALETTE.q} label={t('object.q')} pick={(d) => sphereView(d).q} />
-      <SpherePoint color={PALETTE.p} label={t('object.p')} pick={(d) => sphereView(d).p} />
-      <SpherePoint color={PALETTE.product} label={t('object.qp')} pick={(d) => sphereView(d).qp} />
+      <ProjectedPoint color={PALETTE.axis} label="1" radius={0.045} pick={() => ORIGIN} />
+      <ProjectedPoint color={PALETTE.q} label={t('object.q')} pick={(d) => sphereView(d).q} />
+      <ProjectedPoint color={PALETTE.p} label={t('object.p')} pick={(d) => sphereView(d).p} />
+      <ProjectedPoint
+        color={PALETTE.product}
+        label={t('object.qp')}
+        pick={(d) => sphereView(d).qp}
+      />
     </group>
   );
 }

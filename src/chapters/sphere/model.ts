@@ -21,11 +21,8 @@ import {
   type Vec3,
   vec3,
 } from '../../quaternion';
+import { CLIP_RADIUS, clippedRun, FADE_RADIUS } from '../../scene/stereographicView';
 
-/** Within this radius a curve is drawn in full strength; beyond it, faint. */
-export const FADE_RADIUS = 2.4;
-/** Beyond this radius nothing is drawn: the points there are close to −1, at infinity. */
-export const CLIP_RADIUS = 6;
 /** Samples of one whole fibre. */
 export const FIBRE_SAMPLES = 180;
 /** Samples of each fibre in the Gauss integral (enough for an integer to within ~0.02). */
@@ -61,41 +58,6 @@ export interface SphereView {
   readonly qAlongN: number | null;
   /** p's left fibre about n: qp runs on it as φ plays. */
   readonly orbit: DrawnFibre;
-}
-
-/**
- * The longest contiguous run of samples within `radius` (the fibre is closed, so a run may wrap),
- * as xyz triplets. A circle meets a ball in one arc, so this is all of it that is in view.
- */
-export function clippedRun(samples: readonly (Vec3 | null)[], radius: number): Float32Array {
-  const count = samples.length;
-  const inside = samples.map((v) => v !== null && length(v) <= radius);
-  const firstOut = inside.indexOf(false);
-  if (firstOut < 0) {
-    // A closed circle: repeat the first point to close it.
-    const out = new Float32Array(3 * (count + 1));
-    for (let i = 0; i <= count; i++) {
-      const v = samples[i % count] as Vec3;
-      out.set([v.x, v.y, v.z], 3 * i);
-    }
-    return out;
-  }
-  let best: number[] = [];
-  let run: number[] = [];
-  for (let k = 1; k <= count; k++) {
-    const i = (firstOut + k) % count;
-    if (inside[i]) run.push(i);
-    else {
-      if (run.length > best.length) best = run;
-      run = [];
-    }
-  }
-  const out = new Float32Array(3 * best.length);
-  best.forEach((i, k) => {
-    const v = samples[i] as Vec3;
-    out.set([v.x, v.y, v.z], 3 * k);
-  });
-  return out;
 }
 
 /** p's fibre of `side` about n, with its shape and its clipped samples. */

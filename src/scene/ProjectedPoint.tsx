@@ -1,25 +1,26 @@
 import { useRef } from 'react';
 import type { Group } from 'three';
-import type { Derived, Vec3 } from '../../quaternion';
-import { SceneLabel } from '../../scene/SceneLabel';
-import { useSceneColor } from '../../scene/useSceneColor';
-import { useSceneUpdate } from '../../scene/useSceneUpdate';
-import { CLIP_RADIUS } from './model';
+import type { Derived, Vec3 } from '../quaternion';
+import type { AppState } from '../state/store';
+import { SceneLabel } from './SceneLabel';
+import { CLIP_RADIUS } from './stereographicView';
+import { useSceneColor } from './useSceneColor';
+import { useSceneUpdate } from './useSceneUpdate';
 
-interface SpherePointProps {
+interface ProjectedPointProps {
   /** The point's projection, or null where it is at −1 (at infinity). */
-  readonly pick: (derived: Derived) => Vec3 | null;
+  readonly pick: (derived: Derived, state: AppState) => Vec3 | null;
   readonly color: string;
   readonly label: string;
   readonly radius?: number;
 }
 
 /** A point of S³ as σ shows it: a small ball with its label, hidden at and near infinity. */
-export function SpherePoint({ pick, color, label, radius = 0.06 }: SpherePointProps) {
+export function ProjectedPoint({ pick, color, label, radius = 0.06 }: ProjectedPointProps) {
   const shade = useSceneColor(color);
   const at = useRef<Group>(null);
-  useSceneUpdate((derived) => {
-    const v = pick(derived);
+  useSceneUpdate((derived, state) => {
+    const v = pick(derived, state);
     const group = at.current;
     if (!group) return;
     const shown = v !== null && Math.hypot(v.x, v.y, v.z) <= CLIP_RADIUS;
