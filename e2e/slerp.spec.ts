@@ -1,4 +1,5 @@
 import AxeBuilder from '@axe-core/playwright';
+import type { Page } from '@playwright/test';
 import { Quaternion } from 'three';
 import { formatNumber, formatQuat } from '../src/components/format';
 import { degToRad, fromPolar, interpolation, type Quat, vec3, Z_AXIS } from '../src/quaternion';
@@ -184,6 +185,60 @@ test('the 3-sphere shows ±q₁ as two points, keeps its picture in the link, an
     'true',
   );
   await expect(page.getByRole('checkbox', { name: en['slerp.toggle.sphere'] })).not.toBeChecked();
+  await expect(page.locator('body')).not.toContainText('NaN');
+});
+
+/** Drags on the 3D view from its centre by (dx, dy) px, and back to (bx, by) from there if given. */
+async function dragFromCentre(
+  page: Page,
+  dx: number,
+  dy: number,
+  back?: { readonly dx: number; readonly dy: number },
+): Promise<void> {
+  const box = await page.getByRole('img', { name: en['chapter.slerp.alt'] }).boundingBox();
+  if (!box) throw new Error('the 3D view has no box');
+  const x = box.x + box.width / 2;
+  const y = box.y + box.height / 2;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + dx, y + dy, { steps: 8 });
+  if (back) await page.mouse.move(x + back.dx, y + back.dy, { steps: 8 });
+  await page.mouse.up();
+}
+
+test('dragging the die turns q₁ at t = 1, or q₀ at t = 0, and the camera stays', async ({
+  page,
+}) => {
+  await gotoApp(page, `${STATE}&sview=die`);
+  await settle(page);
+  const q0 = await page.getByTestId('readout-q0').getAttribute('data-quat');
+  const q1 = await page.getByTestId('readout-q1').getAttribute('data-quat');
+  await dragFromCentre(page, 90, 0);
+  await expect(page.getByTestId('readout-t').locator('dd')).toHaveText('1.00');
+  await expect(page.getByTestId('readout-q1')).not.toHaveAttribute('data-quat', q1 ?? '');
+  await expect(page.getByTestId('readout-q0')).toHaveAttribute('data-quat', q0 ?? '');
+  await expect(page).toHaveURL(/[?&]phi=180(&|$)/);
+  expect(new URL(page.url()).searchParams.get('cam')).toBeNull();
+  const turned = await readQuat(page.getByTestId('readout-q1'));
+  const before = await readQuat(page.getByTestId('readout-q0'));
+  // A drag turns from where it began: out and back to the start gives that orientation again.
+  const dragged = await page.getByTestId('readout-q1').getAttribute('data-quat');
+  await dragFromCentre(page, 0, 70, { dx: 0, dy: 0 });
+  await expect(page.getByTestId('readout-q1')).toHaveAttribute('data-quat', dragged ?? '');
+  // Now q₀: t goes to 0, q₁ stays as it was dragged.
+  await page.getByRole('button', { name: 'q₀', exact: true }).click();
+  await expect(page).toHaveURL(/[?&]drag=q0(&|$)/);
+  await dragFromCentre(page, -60, 40);
+  await expect(page.getByTestId('readout-t').locator('dd')).toHaveText('0.00');
+  await expect(page.getByTestId('readout-q0')).not.toHaveAttribute('data-quat', q0 ?? '');
+  const q1After = await readQuat(page.getByTestId('readout-q1'));
+  for (const key of ['w', 'x', 'y', 'z'] as const)
+    expect(q1After[key]).toBeCloseTo(turned[key], 12);
+  // The ends are unit quaternions still, and the die shows q₀.
+  const q0After = await readQuat(page.getByTestId('readout-q0'));
+  expect(Math.hypot(q0After.w, q0After.x, q0After.y, q0After.z)).toBeCloseTo(1, 9);
+  expect(Math.abs(q0After.w - before.w) + Math.abs(q0After.x - before.x)).toBeGreaterThan(1e-3);
+  expect(new URL(page.url()).searchParams.get('cam')).toBeNull();
   await expect(page.locator('body')).not.toContainText('NaN');
 });
 

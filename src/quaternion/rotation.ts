@@ -73,3 +73,34 @@ export function applyMatrix3(m: Matrix3, v: Vec3): Vec3 {
     r2[0] * v.x + r2[1] * v.y + r2[2] * v.z,
   );
 }
+
+/**
+ * The unit quaternion of the shortest turn that takes the direction of a to that of b:
+ * rotate(q, â) = b̂, about â × b̂ by the angle α = atan2(|â × b̂|, â·b̂) between them (w ≥ 0).
+ * The angle is read from both the sine and the cosine, so it stays accurate near 0 and near
+ * 180°. When b̂ = −â to within 1e−12, every axis ⊥ â gives a half turn; the one ⊥ â in the plane
+ * of â and the coordinate axis least along â is chosen. Precondition: a and b are non-zero.
+ */
+export function rotationBetween(a: Vec3, b: Vec3): Quat {
+  const la = Math.hypot(a.x, a.y, a.z);
+  const lb = Math.hypot(b.x, b.y, b.z);
+  const u = vec3(a.x / la, a.y / la, a.z / la);
+  const v = vec3(b.x / lb, b.y / lb, b.z / lb);
+  const c = vec3(u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x);
+  const sine = Math.hypot(c.x, c.y, c.z);
+  const cosine = u.x * v.x + u.y * v.y + u.z * v.z;
+  if (cosine < 0 && sine < 1e-12) {
+    // Opposite directions: a half turn about an axis ⊥ u.
+    const ax = Math.abs(u.x);
+    const ay = Math.abs(u.y);
+    const az = Math.abs(u.z);
+    const e = ax <= ay && ax <= az ? vec3(1, 0, 0) : ay <= az ? vec3(0, 1, 0) : vec3(0, 0, 1);
+    const p = vec3(u.y * e.z - u.z * e.y, u.z * e.x - u.x * e.z, u.x * e.y - u.y * e.x);
+    const r = Math.hypot(p.x, p.y, p.z);
+    return { w: 0, x: p.x / r, y: p.y / r, z: p.z / r };
+  }
+  if (sine === 0) return { w: 1, x: 0, y: 0, z: 0 };
+  const half = Math.atan2(sine, cosine) / 2;
+  const k = Math.sin(half) / sine;
+  return { w: Math.cos(half), x: c.x * k, y: c.y * k, z: c.z * k };
+}

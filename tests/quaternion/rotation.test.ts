@@ -1,4 +1,5 @@
 import fc from 'fast-check';
+import { Quaternion, Vector3 } from 'three';
 import { describe, expect, it, vi } from 'vitest';
 import {
   applyMatrix3,
@@ -16,6 +17,7 @@ import {
   type Quat,
   quat,
   rotate,
+  rotationBetween,
   toMatrix3,
   vec3,
   vectorPart,
@@ -204,5 +206,55 @@ describe('conjugation q p q⁻¹ (DESIGN geometry 4)', () => {
     const q = fromPolar(Z_AXIS, Math.PI / 4);
     const result = mul(mul(q, quat(0, 1, 0, 0)), inv(q));
     expect(result).toEqualQuat(quat(0, 0, 1, 0), 1e-15);
+  });
+});
+
+describe('rotationBetween: the shortest turn from one direction to another', () => {
+  const unit = (v: { x: number; y: number; z: number }) => {
+    const r = Math.hypot(v.x, v.y, v.z);
+    return vec3(v.x / r, v.y / r, v.z / r);
+  };
+
+  it('takes â to b̂ with w ≥ 0, and equals three.js setFromUnitVectors', () => {
+    fc.assert(
+      fc.property(nonZeroVec3, nonZeroVec3, (a, b) => {
+        const q = rotationBetween(a, b);
+        expect(Math.hypot(q.w, q.x, q.y, q.z)).toBeCloseTo(1, 12);
+        expect(q.w).toBeGreaterThanOrEqual(0);
+        const turned = rotate(q, unit(a));
+        const target = unit(b);
+        expect(
+          length(vec3(turned.x - target.x, turned.y - target.y, turned.z - target.z)),
+        ).toBeLessThan(1e-9);
+        const u = unit(a);
+        const v = unit(b);
+        fc.pre(1 + u.x * v.x + u.y * v.y + u.z * v.z > 1e-6);
+        const three = new Quaternion().setFromUnitVectors(
+          new Vector3(u.x, u.y, u.z),
+          new Vector3(v.x, v.y, v.z),
+        );
+        expect(q).toEqualQuat(quat(three.w, three.x, three.y, three.z), 1e-9);
+      }),
+      PROPERTY_RUNS,
+    );
+  });
+
+  it('turns about â × b̂, so a vector along the axis stays put', () => {
+    const q = rotationBetween(X_AXIS, Y_AXIS);
+    expect(q).toEqualQuat(fromPolar(Z_AXIS, Math.PI / 4), 1e-15);
+    expect(rotationBetween(vec3(2, 0, 0), vec3(2, 0, 0))).toEqualQuat(IDENTITY, 0);
+  });
+
+  it('gives a half turn about an axis ⊥ â for opposite directions', () => {
+    fc.assert(
+      fc.property(unitVec3, (a) => {
+        const q = rotationBetween(a, vec3(-a.x, -a.y, -a.z));
+        expect(q.w).toBe(0);
+        expect(Math.abs(q.x * a.x + q.y * a.y + q.z * a.z)).toBeLessThan(1e-12);
+        const turned = rotate(q, a);
+        expect(length(vec3(turned.x + a.x, turned.y + a.y, turned.z + a.z))).toBeLessThan(1e-12);
+      }),
+      PROPERTY_RUNS,
+    );
   });
 });

@@ -20,9 +20,11 @@ import { patchChoices, resetChoices, setPhi, setPlaying, useStore } from '../../
 import { SLERP_COLORS } from './colors';
 import { phiOf, timeOf } from './model';
 import {
+  DRAG_ENDS,
   SLERP_METHODS,
   SLERP_VIEWS,
   type SlerpSlice,
+  setDragEnd,
   setEndAngle,
   setEndAxis,
   setFollow,
@@ -144,6 +146,7 @@ export function SlerpControls() {
   const t = useT();
   const view = useSlerp((s) => s.view);
   const follow = useSlerp((s) => s.follow);
+  const drag = useSlerp((s) => s.drag);
   return (
     <>
       <fieldset className="slerp-views">
@@ -175,6 +178,24 @@ export function SlerpControls() {
           {t('slerp.negate')}
         </button>
       </div>
+      {view === 'die' && (
+        <fieldset className="slerp-drag">
+          <legend className="control-label">{t('slerp.drag.legend')}</legend>
+          <div className="button-row wrap">
+            {DRAG_ENDS.map((id) => (
+              <button
+                key={id}
+                type="button"
+                aria-pressed={id === drag}
+                onClick={() => setDragEnd(id)}
+              >
+                {id === 'q0' ? 'q₀' : 'q₁'}
+              </button>
+            ))}
+          </div>
+          <p className="hint">{t('slerp.drag.note')}</p>
+        </fieldset>
+      )}
       {view === 'die' && (
         <fieldset className="slerp-follow">
           <legend className="control-label">{t('slerp.follow.legend')}</legend>

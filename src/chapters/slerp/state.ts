@@ -1,10 +1,19 @@
 /**
  * The slerp chapter's own choices: the two orientations q₀ = cos φ₀ + n₀ sin φ₀ and
- * q₁ = cos φ₁ + n₁ sin φ₁, the picture (the ball of rotations, the 3-sphere or the die), and which way of
- * interpolating the die follows. The time t of the interpolation is the page's φ, played:
- * t = |φ|/180°, so that playing φ runs t from 0 to 1 and back at a constant pace.
+ * q₁ = cos φ₁ + n₁ sin φ₁, the picture (the ball of rotations, the 3-sphere or the die), which
+ * way of interpolating the die follows, and which end dragging the die turns. The time t of the
+ * interpolation is the page's φ, played: t = |φ|/180°, so that playing φ runs t from 0 to 1 and
+ * back at a constant pace.
  */
-import { degToRad, normalizeVec3, type Vec3, vec3, wrapAngle } from '../../quaternion';
+import {
+  degToRad,
+  normalizeVec3,
+  type Quat,
+  toPolar,
+  type Vec3,
+  vec3,
+  wrapAngle,
+} from '../../quaternion';
 import {
   formatAngle,
   formatAxis,
@@ -19,11 +28,15 @@ export const SLERP_VIEWS = ['ball', 'sphere', 'die'] as const;
 export type SlerpViewId = (typeof SLERP_VIEWS)[number];
 export const SLERP_METHODS = ['short', 'long', 'nlerp', 'euler'] as const;
 export type SlerpMethod = (typeof SLERP_METHODS)[number];
+export const DRAG_ENDS = ['q0', 'q1'] as const;
+export type DragEnd = (typeof DRAG_ENDS)[number];
 
 export interface SlerpSlice {
   readonly view: SlerpViewId;
   /** The way the die follows from q₀ to q₁. */
   readonly follow: SlerpMethod;
+  /** The end that dragging the die turns. */
+  readonly drag: DragEnd;
   readonly n0: Vec3;
   readonly phi0: number;
   readonly n1: Vec3;
@@ -46,6 +59,7 @@ export const slerpState = defineSlice<SlerpSlice>('slerp', {
   defaults: {
     view: 'ball',
     follow: 'short',
+    drag: 'q1',
     n0: DEFAULT_N0,
     phi0: DEFAULT_PHI0,
     n1: DEFAULT_N1,
@@ -54,6 +68,7 @@ export const slerpState = defineSlice<SlerpSlice>('slerp', {
   clamp: (s) => ({
     view: (SLERP_VIEWS as readonly string[]).includes(s.view) ? s.view : 'ball',
     follow: (SLERP_METHODS as readonly string[]).includes(s.follow) ? s.follow : 'short',
+    drag: (DRAG_ENDS as readonly string[]).includes(s.drag) ? s.drag : 'q1',
     n0: unitOr(s.n0, DEFAULT_N0),
     phi0: angleOr(s.phi0, DEFAULT_PHI0),
     n1: unitOr(s.n1, DEFAULT_N1),
@@ -69,6 +84,11 @@ export const slerpState = defineSlice<SlerpSlice>('slerp', {
       name: 'follow',
       read: (raw) => mapReading(readChoice(SLERP_METHODS, raw), (follow) => ({ follow })),
       write: (s) => (s.follow === 'short' ? undefined : s.follow),
+    },
+    {
+      name: 'drag',
+      read: (raw) => mapReading(readChoice(DRAG_ENDS, raw), (drag) => ({ drag })),
+      write: (s) => (s.drag === 'q1' ? undefined : s.drag),
     },
     {
       name: 'n0',
@@ -103,6 +123,27 @@ export function setSlerpView(view: SlerpViewId): void {
 
 export function setFollow(follow: SlerpMethod): void {
   slerpState.patch({ follow });
+}
+
+export function setDragEnd(drag: DragEnd): void {
+  slerpState.patch({ drag });
+}
+
+/**
+ * Sets an end to the unit quaternion q, as its axis and quaternion angle. The axis keeps the side
+ * of the end's present one (n, φ and −n, −φ are the same q), so the sliders do not jump; where
+ * q = ±1 has no axis, the present one is kept.
+ */
+export function setEnd(end: 0 | 1, q: Quat): void {
+  const s = slerpState.get();
+  const present = end === 0 ? s.n0 : s.n1;
+  const { axis, phi } = toPolar(q);
+  if (!Number.isFinite(phi)) return;
+  const r = Math.hypot(q.x, q.y, q.z);
+  const flip = axis.x * present.x + axis.y * present.y + axis.z * present.z < 0;
+  const n = r < 1e-12 ? present : flip ? vec3(-axis.x, -axis.y, -axis.z) : axis;
+  const angle = wrapAngle(r >= 1e-12 && flip ? -phi : phi);
+  slerpState.patch(end === 0 ? { n0: n, phi0: angle } : { n1: n, phi1: angle });
 }
 
 /** Sets an end's axis (a unit vector; AxisControl refuses a zero one before it comes here). */
