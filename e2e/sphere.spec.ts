@@ -73,6 +73,9 @@ test('left fibres link with +1 and right fibres with −1, and the link keeps th
   await page.keyboard.press('Enter');
   await expect(right).toHaveAttribute('aria-pressed', 'true');
   await expectLinking(page, -1);
+  // The planes beside it now show pq, which turns (x, y) the other way.
+  await expect(page.getByTestId('sphere-plane-xy')).toContainText(/pq is p turned by −\d/);
+  await expect(page.getByTestId('sphere-plane-wz')).toContainText(/pq is p turned by \d/);
   const count = page.getByRole('slider', { name: 'Fibres in the field' });
   await expect(count).toHaveValue('6');
   await count.focus();

@@ -221,6 +221,7 @@ export const commonEn = {
   'object.q': 'q',
   'object.p': 'p',
   'object.qp': 'qp',
+  'object.pq': 'pq',
   'object.axisN': 'axis n of q',
   'object.axisM': 'axis m of p',
   'object.cylinder': 'cylinder about n',

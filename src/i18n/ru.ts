@@ -225,6 +225,7 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'object.q': 'q',
   'object.p': 'p',
   'object.qp': 'qp',
+  'object.pq': 'pq',
   'object.axisN': 'ось n кватерниона q',
   'object.axisM': 'ось m кватерниона p',
   'object.cylinder': 'цилиндр вокруг n',

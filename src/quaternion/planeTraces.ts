@@ -55,6 +55,36 @@ export function leftActionPlaneTraceInto<T extends Float32Array | Float64Array>(
   to: number,
   count: number,
 ): T {
+  return actionPlaneTraceInto(out, 1, n, p, frame, from, to, count);
+}
+
+/**
+ * As leftActionPlaneTraceInto, for R (p q) R⁻¹, the right action: the same but for the sign of
+ * the cross product, pq = (cos φ p₀ − sin φ n·vec p) + cos φ vec p + sin φ (vec p × n) + p₀ sin φ n.
+ */
+export function rightActionPlaneTraceInto<T extends Float32Array | Float64Array>(
+  out: T,
+  n: Vec3,
+  p: Quat,
+  frame: Quat,
+  from: number,
+  to: number,
+  count: number,
+): T {
+  return actionPlaneTraceInto(out, -1, n, p, frame, from, to, count);
+}
+
+/** The two traces: `side` is +1 for q p (n × vec p) and −1 for p q (vec p × n). */
+function actionPlaneTraceInto<T extends Float32Array | Float64Array>(
+  out: T,
+  side: 1 | -1,
+  n: Vec3,
+  p: Quat,
+  frame: Quat,
+  from: number,
+  to: number,
+  count: number,
+): T {
   if (!Number.isInteger(count) || count < 2 || out.length < count * PLANE_SAMPLE_STRIDE) {
     throw new RangeError(
       `A plane trace needs at least 2 samples and room for 4 numbers each (count ${count}, buffer ${out.length}).`,
@@ -62,9 +92,9 @@ export function leftActionPlaneTraceInto<T extends Float32Array | Float64Array>(
   }
   const { x: nx, y: ny, z: nz } = n;
   const { w: p0, x: px, y: py, z: pz } = p;
-  const cx = ny * pz - nz * py;
-  const cy = nz * px - nx * pz;
-  const cz = nx * py - ny * px;
+  const cx = side * (ny * pz - nz * py);
+  const cy = side * (nz * px - nx * pz);
+  const cz = side * (nx * py - ny * px);
   const along = nx * px + ny * py + nz * pz;
   // The rotation matrix of R, rows (m00 m01 m02), …: R v R⁻¹ = M v.
   const { w: rw, x: rx, y: ry, z: rz } = frame;

@@ -20,10 +20,12 @@ import {
   dot,
   type GeometryParams,
   length,
+  mul,
   projectedFibre,
   scale,
   stereographic,
   sub,
+  turnQuat,
   type Vec3,
   vec3,
   wrapAngle,
@@ -195,6 +197,28 @@ describe('the 2+2 planes beside the 3-sphere', () => {
             if (turn === null) continue;
             expect(Math.abs(wrapAngle(turn - s.phi))).toBeLessThan(1e-9);
           }
+        }),
+        PROPERTY_RUNS,
+      );
+    },
+    PROPERTY_TIMEOUT_MS,
+  );
+
+  it(
+    'show pq for the right fibres: φ in (w, z) and −φ in (x, y)',
+    () => {
+      fc.assert(
+        fc.property(params, (s) => {
+          const d = derive(s);
+          const planes = spherePlanes(d, 'right');
+          if (planes.turn.wz !== null)
+            expect(Math.abs(wrapAngle(planes.turn.wz - s.phi))).toBeLessThan(1e-9);
+          if (planes.turn.xy !== null)
+            expect(Math.abs(wrapAngle(planes.turn.xy + s.phi))).toBeLessThan(1e-9);
+          const pq = mul(d.p, d.q);
+          const shown = turnQuat(d.qFrame.rotation, pq);
+          expect(planes.parts.wz.qp.value.re).toBeCloseTo(shown.w, 12);
+          expect(planes.parts.xy.qp.value.im).toBeCloseTo(shown.y, 12);
         }),
         PROPERTY_RUNS,
       );

@@ -11,6 +11,7 @@ import {
   planeTurn,
   type Quat,
   quat,
+  rightActionPlaneTraceInto,
   specialFrame,
   turnQuat,
   vec3,
@@ -87,6 +88,43 @@ describe('planeTurn: how far each 2+2 plane turned', () => {
       }),
       PROPERTY_RUNS,
     );
+  });
+});
+
+describe('rightActionPlaneTraceInto: the planes of pq as φ runs', () => {
+  it('agrees sample by sample with R (p fromPolar(n, φ)) R⁻¹', () => {
+    fc.assert(
+      fc.property(
+        unitVec3,
+        anyQuat,
+        unitQuat,
+        angle,
+        angle,
+        sampleCount,
+        (n, p, frame, from, to, count) => {
+          const out = new Float64Array(PLANE_SAMPLE_STRIDE * count);
+          expect(rightActionPlaneTraceInto(out, n, p, frame, from, to, count)).toBe(out);
+          for (let i = 0; i < count; i++) {
+            const phi = from + ((to - from) * i) / (count - 1);
+            const expected = turnQuat(frame, mul(p, fromPolar(n, phi)));
+            expect(sampleAt(out, i)).toEqualQuat(expected, 1e-12);
+          }
+        },
+      ),
+      PROPERTY_RUNS,
+    );
+  });
+
+  it('turns the (w, z) plane by φ and the (x, y) plane by −φ in q’s special frame', () => {
+    const n = normalizeVec3(vec3(0.2, -0.5, 0.8));
+    const m = vec3(1, 0.3, 0.1);
+    const frame = specialFrame(fromVector(n), fromVector(m)).rotation;
+    const p = fromPolar(m, 1.1);
+    const phi = 0.7;
+    const out = rightActionPlaneTraceInto(new Float64Array(8), n, p, frame, 0, phi, 2);
+    const turn = planeTurn(sampleAt(out, 0), sampleAt(out, 1));
+    expect(turn.wz).toBeCloseTo(phi, 12);
+    expect(turn.xy).toBeCloseTo(-phi, 12);
   });
 });
 

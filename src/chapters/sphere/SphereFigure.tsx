@@ -14,6 +14,7 @@ import {
   planePathInto,
   spherePlanes,
 } from './planes';
+import { fieldOf } from './state';
 
 const SPEC = {
   wz: { title: 'sphere.plane.wzTitle', axes: ['w', 'z'] },
@@ -23,15 +24,18 @@ const SPEC = {
 /**
  * Beside the 3-sphere, the same turn in the (w, z) and (x, y) planes of q's frame: left
  * multiplication by q turns both by φ, one rigid turn of ℝ⁴ (the panels of the 2+2 chapter).
+ * With the right fibres shown, the panels show pq, which turns (x, y) by −φ.
  */
 export function SphereFigure() {
   const t = useT();
   const s = useLiveState();
   const d = selectDerived(s);
-  const planes = spherePlanes(d);
+  const { side } = fieldOf(s);
+  const planes = spherePlanes(d, side);
   const buffer = useRef<Float64Array | null>(null);
   buffer.current ??= new Float64Array(PLANE_PATH_LENGTH);
-  const path = planePathInto(buffer.current, d);
+  const path = planePathInto(buffer.current, d, side);
+  const product = side === 'left' ? t('object.qp') : t('object.pq');
   const at = (part: PlanePart) =>
     part.angle === null
       ? t('sphere.plane.atOrigin')
@@ -55,16 +59,17 @@ export function SphereFigure() {
           q: at(parts.q),
           p: at(parts.p),
           qp: at(parts.qp),
+          product,
         })}
         caption={
           by === null
             ? t('sphere.plane.turnNone')
-            : t('sphere.plane.turnCaption', { turn: turnText, phi: formatAngle(s.phi) })
+            : t('sphere.plane.turnCaption', { turn: turnText, phi: formatAngle(s.phi), product })
         }
         points={[
           { id: 'q', label: t('object.q'), color: PALETTE.q, value: parts.q.value },
           { id: 'p', label: t('object.p'), color: PALETTE.p, value: parts.p.value },
-          { id: 'qp', label: t('object.qp'), color: PALETTE.product, value: parts.qp.value },
+          { id: 'qp', label: product, color: PALETTE.product, value: parts.qp.value },
         ]}
         path={{ buffer: path, offset: plane === 'wz' ? 0 : 2, count: PLANE_PATH_SAMPLES }}
         turns={

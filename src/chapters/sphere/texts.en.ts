@@ -39,9 +39,10 @@ export const texts = {
   'sphere.plane.label': '{plane}, in q’s frame (n along z)',
   'sphere.plane.atOrigin': 'at the origin (no angle)',
   'sphere.plane.pointAt': 'angle {angle}, radius {radius}',
-  'sphere.plane.describe': 'q: {q}. p: {p}. qp: {qp}. qp’s whole circle as φ runs is drawn.',
+  'sphere.plane.describe':
+    'q: {q}. p: {p}. {product}: {qp}. {product}’s whole circle as φ runs is drawn.',
   'sphere.plane.turnNone': 'p has no part in this plane, so there is no angle to compare.',
-  'sphere.plane.turnCaption': 'qp is p turned by {turn}; φ = {phi}',
+  'sphere.plane.turnCaption': '{product} is p turned by {turn}; φ = {phi}',
   'sphere.plane.figure': 'The same turn in the 2+2 planes, in q’s frame',
   'sphere.try':
     'Press “Play φ”. q runs out along its line and comes back from the other side, while qp runs round the white circle through p. Then add fibres to the field and switch between left and right fibres.',
@@ -55,7 +56,7 @@ export const texts = {
   'sphere.why':
     'As φ runs, qp = (cos φ + n sin φ) p runs round a great circle of S³, and the projection takes a great circle to an exact circle, or to a line when it passes through −1. That circle is p’s Hopf fibre. Through every point of S³ there is exactly one such fibre, and no two of them meet. q itself is the fibre through 1: cos t + n sin t lands at tan(t/2) n, on the line along n.',
   'sphere.planes':
-    'Why the article’s 2+2 picture works: left multiplication by q is one rigid turn of ℝ⁴ that turns two orthogonal planes by the same φ. In q’s frame (n along z) these are the (w, z) and (x, y) planes, drawn below. Right multiplication turns (x, y) the other way, which is why its fibres link the other way.',
+    'Why the article’s 2+2 picture works: left multiplication by q is one rigid turn of ℝ⁴ that turns two orthogonal planes by the same φ. In q’s frame (n along z) these are the (w, z) and (x, y) planes, drawn below. Right multiplication turns (x, y) the other way, by −φ, which is why its fibres link the other way: switch the field to right fibres, and the planes show pq.',
   'sphere.formula.circle': 'circle,',
   'sphere.formula.line': 'line',
   'sphere.degenerate.pMinusOne':
