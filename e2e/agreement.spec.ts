@@ -1,9 +1,11 @@
 import { registry } from '../src/chapters/registry';
+import { slerpState } from '../src/chapters/slerp/state';
 import { formatQuat } from '../src/components/format';
 import {
   conj,
   degToRad,
   fromPolar,
+  interpolation,
   inv,
   mul,
   neg,
@@ -34,6 +36,26 @@ const EXPECTED: Readonly<Record<string, Quat>> = {
   'readout-conj': qpqInv,
   // The unit chapter's −q̄: over the same point of the ball as q, with the other sign of q₀.
   'readout-otherSign': neg(conj(q)),
+  // The double cover's other quaternion of the same rotation.
+  'readout-negQ': neg(q),
+};
+
+/**
+ * The slerp chapter reads its own two ends (their defaults here) and plays t = φ/180°: its ways
+ * at t, from the core's interpolation of the same ends.
+ */
+const ends = slerpState.defaults;
+const way = interpolation(fromPolar(ends.n0, ends.phi0), fromPolar(ends.n1, ends.phi1));
+const T = 40 / 180;
+const BY_CHAPTER: Partial<Record<(typeof CHAPTER_IDS)[number], Readonly<Record<string, Quat>>>> = {
+  slerp: {
+    'readout-q0': way.q0,
+    'readout-q1': way.q1,
+    'readout-short': way.paths.short(T),
+    'readout-long': way.paths.long(T),
+    'readout-nlerp': way.paths.nlerp(T),
+    'readout-euler': way.paths.euler(T),
+  },
 };
 
 /** The 2+2 planes are read in q's special frame, which the chapter opens in. */
@@ -52,7 +74,7 @@ test('one state, every chapter: each quaternion on screen is the core’s, in it
     const readouts = page.locator('[data-testid^="readout-"][data-quat]');
     for (const readout of await readouts.all()) {
       const id = (await readout.getAttribute('data-testid')) ?? '';
-      const world = EXPECTED[id];
+      const world = BY_CHAPTER[chapter]?.[id] ?? EXPECTED[id];
       expect(world, `${chapter}: a readout ${id} that this test does not know`).toBeDefined();
       if (!world) continue;
       const frame = FRAME[chapter];
