@@ -22,13 +22,14 @@ import {
   vec3,
 } from '../../quaternion';
 import { CLIP_RADIUS, clippedRun, FADE_RADIUS } from '../../scene/stereographicView';
+import { MAX_FIELD } from './state';
+
+export { MAX_FIELD };
 
 /** Samples of one whole fibre. */
 export const FIBRE_SAMPLES = 180;
 /** Samples of each fibre in the Gauss integral (enough for an integer to within ~0.02). */
 const LINK_SAMPLES = 96;
-/** The most fibres the field holds (the count control is one digit). */
-export const MAX_FIELD = 9;
 /** When |n × m| is below this, n ∥ m and the starting points all lie on one fibre. */
 const PARALLEL = 1e-6;
 

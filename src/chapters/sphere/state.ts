@@ -2,7 +2,9 @@
 import type { FibreSide } from '../../quaternion';
 import { mapReading, readDigit, readFlag } from '../../state/params';
 import { defineSlice } from '../../state/slices';
-import { MAX_FIELD } from './model';
+
+/** The most fibres the field holds (the count control is one digit). */
+export const MAX_FIELD = 9;
 
 /** Fibres in the field when the chapter opens. */
 export const DEFAULT_FIELD = 6;
