@@ -119,6 +119,48 @@ test('the belt and the ball: their choices go in the link and come back from it'
   await expect(page.getByTestId('cover-loop-open')).toContainText('does not close');
 });
 
+test('the shrink plays in the ball without touching the link, and the pause writes it', async ({
+  page,
+}) => {
+  await gotoApp(page, `${STATE}&cview=ball`);
+  const s = page.getByTestId('readout-s');
+  await expect(s).toHaveAttribute('data-value', '1');
+  await page.getByRole('button', { name: en['cover.shrink.play'] }).click();
+  const pause = page.getByRole('button', { name: en['cover.shrink.pause'] });
+  await expect(pause).toHaveAttribute('aria-pressed', 'true');
+  // The cross-section s = 1 − shrink moves while it plays, and the link is not written.
+  await expect.poll(async () => Number(await s.getAttribute('data-value'))).toBeLessThan(0.9);
+  expect(new URL(page.url()).searchParams.get('shrink')).toBeNull();
+  await pause.click();
+  await expect(page.getByRole('button', { name: en['cover.shrink.play'] })).toHaveAttribute(
+    'aria-pressed',
+    'false',
+  );
+  await expect.poll(() => new URL(page.url()).searchParams.get('shrink')).not.toBeNull();
+  const shrink = Number(new URL(page.url()).searchParams.get('shrink'));
+  expect(shrink).toBeGreaterThan(0);
+  expect(shrink).toBeLessThanOrEqual(1);
+  // Paused, it stands where it was: the readout and the link agree.
+  await expect(s.locator('dd')).toHaveText(formatNumber(1 - shrink, 2));
+  const link = page.url();
+  await page.goto('about:blank');
+  await gotoApp(page, `./${link.slice(link.indexOf('?'))}`);
+  await expect(page.getByTestId('readout-s').locator('dd')).toHaveText(formatNumber(1 - shrink, 2));
+  await expect(page.locator('body')).not.toContainText('NaN');
+});
+
+test('with reduced motion, playing the shrink jumps to the point and back', async ({ page }) => {
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  await gotoApp(page, `${STATE}&cview=ball`);
+  const play = page.getByRole('button', { name: en['cover.shrink.play'] });
+  await play.click();
+  await expect(page).toHaveURL(/[?&]shrink=1(&|$)/);
+  await expect(page.getByTestId('readout-s')).toHaveAttribute('data-value', '0');
+  await expect(play).toHaveAttribute('aria-pressed', 'false');
+  await play.click();
+  await expect(page.getByTestId('readout-s')).toHaveAttribute('data-value', '1');
+});
+
 test('a bad shrink in the link is refused with a message, and the rest still opens', async ({
   page,
 }) => {

@@ -1,9 +1,10 @@
 import type { ThreeEvent } from '@react-three/fiber';
 import { type ReactNode, useRef, useState } from 'react';
 import { type Group, Sphere, Vector3 } from 'three';
-import { mul, type Quat, rotationBetween, type Vec3, vec3 } from '../quaternion';
+import { type Quat, type Vec3, vec3 } from '../quaternion';
 import { useStore } from '../state/store';
 import { SceneLabel } from './SceneLabel';
+import { trackballTurn } from './trackball';
 import { setOrbitEnabled } from './view';
 
 interface DragToTurnProps {
@@ -74,7 +75,7 @@ export function DragToTurn({ radius, begin, turn, hint, color, children }: DragT
         if (!d) return;
         e.stopPropagation();
         const to = pointOf(e);
-        if (to) turn(mul(rotationBetween(d.from, to), d.start));
+        if (to) turn(trackballTurn(d.start, d.from, to));
       }}
       onPointerUp={end}
       onPointerCancel={end}

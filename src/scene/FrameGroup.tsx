@@ -1,6 +1,7 @@
 import { useFrame, useThree } from '@react-three/fiber';
 import { type ReactNode, useRef } from 'react';
 import { type Group, Quaternion } from 'three';
+import { prefersReducedMotion } from '../state/motion';
 import type { AppState } from '../state/store';
 import { CoordinateAxes } from './CoordinateAxes';
 import type { FramePick } from './framePick';
@@ -17,10 +18,6 @@ const MAX_STEP_SECONDS = 0.1;
  */
 export function easeTurn(t: number): number {
   return t < 0.5 ? 4 * t * t * t : 1 - (-2 * t + 2) ** 3 / 2;
-}
-
-function reducedMotion(): boolean {
-  return typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
 }
 
 const byFrame = (s: AppState): unknown => s.frame;
@@ -67,7 +64,7 @@ export function FrameGroup({ pick, choice = byFrame, axes, still, children }: Fr
     const r = pick(derived, state);
     goal.current.set(r.x, r.y, r.z, r.w);
     const value = choice(state);
-    if (chosen.current !== null && chosen.current.value !== value && !reducedMotion()) {
+    if (chosen.current !== null && chosen.current.value !== value && !prefersReducedMotion()) {
       from.current.copy(g.quaternion);
       progress.current = 0;
     }

@@ -4,6 +4,7 @@ import { type EventDispatcher, Vector3 } from 'three';
 import { type FramingLens, frameView, type Vec3 } from '../quaternion';
 import type { ChapterId } from '../state/chapters';
 import { selectDerived } from '../state/derived';
+import { prefersReducedMotion } from '../state/motion';
 import { withPlayhead } from '../state/playhead';
 import { type AppState, setCamera, useStore } from '../state/store';
 import { MAX_CAMERA_DISTANCE, MIN_CAMERA_DISTANCE } from '../state/url';
@@ -31,10 +32,6 @@ const axis = new Vector3();
 const Z = new Vector3(0, 0, 1);
 const X = new Vector3(1, 0, 0);
 
-function reducedMotion(): boolean {
-  return typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
-}
-
 interface FramedCameraProps {
   /** The chapter shown (loaded), and how it frames its view; none for a chapter without one. */
   readonly chapter: ChapterId | undefined;
@@ -61,7 +58,7 @@ export function FramedCamera({ chapter, framing }: FramedCameraProps) {
     if (!controls) return;
     const place = (at: Vec3, glide: boolean) => {
       goal.current = null;
-      if (glide && !reducedMotion()) {
+      if (glide && !prefersReducedMotion()) {
         goal.current = new Vector3(at.x, at.y, at.z);
       } else {
         camera.position.set(at.x, at.y, at.z);

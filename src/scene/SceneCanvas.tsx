@@ -3,7 +3,7 @@ import { Canvas } from '@react-three/fiber';
 import { type ReactNode, useSyncExternalStore } from 'react';
 import { Object3D } from 'three';
 import type { ChapterId } from '../state/chapters';
-import { playheadHeld, subscribePlayheadHeld } from '../state/playhead';
+import { playheadHeld, subscribePlayheadHeld, subscribeSweep, sweeping } from '../state/playhead';
 import { useStore } from '../state/store';
 import { CAMERA_NEAR, MAX_CAMERA_DISTANCE, MIN_CAMERA_DISTANCE } from '../state/url';
 import { AdaptiveResolution } from './AdaptiveResolution';
@@ -40,7 +40,10 @@ interface SceneCanvasProps {
  * frame while an angle plays and the figure is on screen. MSAA is off: in software WebGL it costs 3–5× the frame rate.
  */
 export function SceneCanvas({ children, label, fallback, chapter, framing }: SceneCanvasProps) {
-  const playing = useStore((s) => s.playing.phi || s.playing.theta);
+  const angles = useStore((s) => s.playing.phi || s.playing.theta);
+  // A chapter's sweep (the double cover's shrink) runs in the render loop too.
+  const swept = useSyncExternalStore(subscribeSweep, sweeping) !== null;
+  const playing = angles || swept;
   // Off screen (held), a playing angle stands still, and the canvas need not draw every frame.
   const held = useSyncExternalStore(subscribePlayheadHeld, playheadHeld);
   // Embedded in a slide, the wheel must scroll the host page, so the figure does not zoom.

@@ -25,8 +25,12 @@ let playing: AppState['playing'] = { phi: false, theta: false };
 let speed = 0;
 let values: PlayheadValues | null = null;
 /** The state `withPlayhead` made last, kept until the store or the playhead moves on. */
-let overlaid: { readonly base: AppState; readonly values: PlayheadValues; state: AppState } | null =
-  null;
+let overlaid: {
+  readonly base: AppState;
+  readonly values: PlayheadValues | null;
+  readonly sweep: Sweep | null;
+  state: AppState;
+} | null = null;
 const listeners = new Set<() => void>();
 /** While held, time stands still for the playing angles: the figure is not on screen. */
 let held = false;
@@ -35,12 +39,108 @@ const heldListeners = new Set<() => void>();
 const isPlaying = (p: AppState['playing']) => p.phi || p.theta;
 
 /**
+ * A chapter's own number in [0, 1] that time moves there and back at a steady rate, as an
+ * angle plays: the double cover's shrink of its loop. It lives here while it runs, laid over the
+ * chapter's slice by `withPlayhead`, and goes into the store (through `commit`) when it stops.
+ */
+export interface SweepSpec {
+  /** The slice (chapter id) and the key within it. */
+  readonly slice: string;
+  readonly key: string;
+  /** The slice's defaults, for a state that holds none of its own yet. */
+  readonly defaults: object;
+  /** Where it starts, and its rate in units per second at speed 1 (the page's speed scales it). */
+  readonly from: number;
+  readonly rate: number;
+  /** Writes the value it stopped at (the store, and so the link). */
+  readonly commit: (value: number) => void;
+}
+
+interface Sweep {
+  readonly spec: SweepSpec;
+  readonly value: number;
+  readonly direction: 1 | -1;
+}
+
+let sweep: Sweep | null = null;
+const sweepListeners = new Set<() => void>();
+
+function setSweep(next: Sweep | null): void {
+  const changed = (sweep === null) !== (next === null);
+  sweep = next;
+  if (changed) for (const listener of sweepListeners) listener();
+}
+
+/** Starts a sweep (stopping, and committing, one that runs). It runs towards the far end first. */
+export function startSweep(spec: SweepSpec): void {
+  stopSweep();
+  const from = Math.min(1, Math.max(0, Number.isFinite(spec.from) ? spec.from : 0));
+  setSweep({ spec, value: from, direction: from >= 1 ? -1 : 1 });
+}
+
+/** Stops the sweep, if one runs, and commits where it is. */
+export function stopSweep(): void {
+  const running = sweep;
+  if (!running) return;
+  setSweep(null);
+  running.spec.commit(running.value);
+}
+
+/** The slice and key that a sweep moves now, or null. */
+export function sweeping(): string | null {
+  return sweep ? `${sweep.spec.slice}.${sweep.spec.key}` : null;
+}
+
+/** Calls `listener` when a sweep starts or stops. Returns the unsubscribe function. */
+export function subscribeSweep(listener: () => void): () => void {
+  sweepListeners.add(listener);
+  return () => {
+    sweepListeners.delete(listener);
+  };
+}
+
+/** The sweep's value after `step` units: there and back between 0 and 1. */
+function sweptBy(current: Sweep, step: number): Sweep {
+  let value = current.value + current.direction * step;
+  let direction = current.direction;
+  // A step is at most a fraction of the range (rate × MAX_FRAME_SECONDS), so one bounce will do.
+  if (value >= 1) {
+    value = Math.max(0, 2 - value);
+    direction = -1;
+  } else if (value <= 0) {
+    value = Math.min(1, -value);
+    direction = 1;
+  }
+  return { spec: current.spec, value, direction };
+}
+
+/**
  * Follows a write to the store: what plays and how fast, and, when the write set an angle or a
  * trace (the user acted, or the playhead was committed), the values to go on from.
  */
 export function followStore(state: AppState, previous?: AppState): void {
   playing = state.playing;
   speed = state.speed;
+  // A sweep's own value written to the store (a slider, a link) is the user's choice: it ends
+  // the sweep, and what was written stands.
+  if (sweep && previous && state.slices !== previous.slices) {
+    const { slice, key } = sweep.spec;
+    const now = (state.slices[slice] as Record<string, unknown> | undefined)?.[key];
+    const before = (previous.slices[slice] as Record<string, unknown> | undefined)?.[key];
+    if (now !== before) setSweep(null);
+  }
+  // Another chapter is another picture: nothing sweeps unseen. The value it stopped at is
+  // committed after this write (a write from within a write's listeners would reorder them).
+  if (
+    sweep &&
+    previous &&
+    state.chapter !== previous.chapter &&
+    state.chapter !== sweep.spec.slice
+  ) {
+    const left = sweep;
+    setSweep(null);
+    queueMicrotask(() => left.spec.commit(left.value));
+  }
   if (!isPlaying(playing)) {
     values = null;
     return;
@@ -66,9 +166,15 @@ export function followStore(state: AppState, previous?: AppState): void {
  * Nothing happens at rest.
  */
 export function advancePlayhead(dt: number): void {
-  if (!values || held || !(dt > 0)) return;
-  const step = speed * Math.min(dt, MAX_FRAME_SECONDS);
-  let { phi, theta, phiTrace, thetaTrace } = values;
+  if (held || !(dt > 0) || (!values && !sweep)) return;
+  const seconds = Math.min(dt, MAX_FRAME_SECONDS);
+  if (sweep) sweep = sweptBy(sweep, sweep.spec.rate * Math.abs(speed) * seconds);
+  if (values) advanceAngles(values, speed * seconds);
+  for (const listener of listeners) listener();
+}
+
+function advanceAngles(from: PlayheadValues, step: number): void {
+  let { phi, theta, phiTrace, thetaTrace } = from;
   if (playing.phi) phi = wrapAngle(phi + step);
   if (playing.theta) theta = wrapAngle(theta + step);
   if (playing.phi && playing.theta) {
@@ -82,10 +188,9 @@ export function advancePlayhead(dt: number): void {
     phiTrace = startRange(phi);
   }
   values = { phi, theta, phiTrace, thetaTrace };
-  for (const listener of listeners) listener();
 }
 
-/** The playing angles and traces as they are now; null at rest, when the store has them. */
+/** The playing angles and traces as they are now; null at rest, when the store has them (a sweep aside). */
 export function playheadValues(): PlayheadValues | null {
   return values;
 }
@@ -95,9 +200,15 @@ export function playheadValues(): PlayheadValues | null {
  * while an angle plays, and `state` itself at rest. The same object until either moves on.
  */
 export function withPlayhead(state: AppState): AppState {
-  if (!values) return state;
-  if (overlaid?.base !== state || overlaid.values !== values) {
-    overlaid = { base: state, values, state: { ...state, ...values } };
+  if (!values && !sweep) return state;
+  if (overlaid?.base !== state || overlaid.values !== values || overlaid.sweep !== sweep) {
+    let next: AppState = values ? { ...state, ...values } : { ...state };
+    if (sweep) {
+      const { slice, key, defaults } = sweep.spec;
+      const own = (state.slices[slice] as object | undefined) ?? defaults;
+      next = { ...next, slices: { ...state.slices, [slice]: { ...own, [key]: sweep.value } } };
+    }
+    overlaid = { base: state, values, sweep, state: next };
   }
   return overlaid.state;
 }

@@ -4,6 +4,7 @@
  * the store keeps every slice under `slices[chapter id]` (absent: the defaults), and the link
  * codec reads and writes the parameters of every installed slice.
  */
+import { useLiveState } from './live';
 import type { Reading } from './params';
 import { setSlice, useStore } from './store';
 
@@ -33,6 +34,8 @@ export interface Slice<S> extends SliceSpec<S> {
   get(): S;
   /** A React selector on the slice. */
   use<T>(select: (slice: S) => T): T;
+  /** The same on the slice as the DOM shows it while time runs (live.ts): for a swept value. */
+  useLive<T>(select: (slice: S) => T): T;
   /** Changes some of the slice's choices; the result is clamped. Refused while locked. */
   patch(patch: Partial<S>): void;
 }
@@ -48,6 +51,7 @@ export function defineSlice<S extends object>(id: string, spec: SliceSpec<S>): S
     of,
     get: () => of(useStore.getState()),
     use: (select) => useStore((s) => select(of(s))),
+    useLive: (select) => useLiveState((s) => select(of(s))),
     patch(patch) {
       setSlice(id, clamp({ ...of(useStore.getState()), ...patch }));
     },

@@ -4,6 +4,7 @@
  * One store update per animation frame; with prefers-reduced-motion it jumps at once.
  */
 import { normalizeVec3, type Vec3, vec3, wrapAngle } from '../quaternion';
+import { prefersReducedMotion } from './motion';
 import { applyChoices, type Choices, choicesOf, commitPlayhead, useStore } from './store';
 
 const DURATION_MS = 800;
@@ -19,16 +20,12 @@ function blendAxis(a: Vec3, b: Vec3, t: number): Vec3 {
   return Math.hypot(v.x, v.y, v.z) > 1e-3 ? normalizeVec3(v) : t < 1 ? a : b;
 }
 
-function reducedMotion(): boolean {
-  return typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
-}
-
 /** Moves to `target` over about 0.8 s. A new call cancels one still running. */
 export function animateTo(target: Choices): void {
   const id = ++running;
   commitPlayhead();
   const start = choicesOf(useStore.getState());
-  if (reducedMotion()) {
+  if (prefersReducedMotion()) {
     applyChoices(target);
     return;
   }

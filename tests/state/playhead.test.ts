@@ -6,8 +6,11 @@ import {
   playheadHeld,
   playheadValues,
   setPlayheadHeld,
+  startSweep,
+  stopSweep,
   subscribePlayhead,
   subscribePlayheadHeld,
+  sweeping,
   withPlayhead,
 } from '../../src/state/playhead';
 import {
@@ -16,8 +19,10 @@ import {
   commitPlayhead,
   defaultChoices,
   setAxis,
+  setChapter,
   setPhi,
   setPlaying,
+  setSlice,
   setTheta,
   stepAngle,
   useStore,
@@ -210,5 +215,100 @@ describe('time held while the figure is off screen', () => {
     stop();
     setPlayheadHeld(true);
     expect(heard).toEqual([true, false]);
+  });
+});
+
+describe('a sweep: a chapter’s number that time moves there and back', () => {
+  const COVER = { view: 'ball', half: false, shrink: 0 };
+  const committed: number[] = [];
+  const begin = (from: number) =>
+    startSweep({
+      slice: 'cover',
+      key: 'shrink',
+      defaults: COVER,
+      from,
+      rate: 0.25,
+      commit: (value) => {
+        committed.push(value);
+        setSlice('cover', { ...COVER, shrink: value });
+      },
+    });
+  const shrinkOf = (s: AppState) => (s.slices.cover as typeof COVER | undefined)?.shrink;
+
+  beforeEach(() => {
+    committed.length = 0;
+    applyChoices({ ...defaultChoices('en'), chapter: 'cover', speed: 1 });
+  });
+  afterEach(() => stopSweep());
+
+  it('lays its value over the slice in the live state, and never writes the store while it runs', () => {
+    const writes = countWrites();
+    begin(0.2);
+    expect(sweeping()).toBe('cover.shrink');
+    expect(shrinkOf(live())).toBeCloseTo(0.2, 12);
+    for (let i = 0; i < 10; i++) advancePlayhead(0.1);
+    expect(shrinkOf(live())).toBeCloseTo(0.45, 12);
+    // The slice's other choices are its own (the defaults here), and the store has no shrink.
+    expect((live().slices.cover as typeof COVER).view).toBe('ball');
+    expect(shrinkOf(useStore.getState())).toBeUndefined();
+    expect(writes.count).toBe(0);
+  });
+
+  it('turns back at 1 and at 0, and the page’s speed scales it', () => {
+    begin(0.9);
+    // 0.025 a step (0.25 a second for 0.1 s): 0.925, 0.95, 0.975, 1, and then back from 1.025.
+    for (let i = 0; i < 5; i++) advancePlayhead(0.1);
+    expect(shrinkOf(live())).toBeCloseTo(0.975, 12);
+    useStore.setState({ speed: 2 });
+    advancePlayhead(0.1);
+    expect(shrinkOf(live())).toBeCloseTo(0.925, 12);
+    stopSweep();
+    // At speed 2, 0.05 a step: from 1 it runs down first, and turns back 0.05 past 0.
+    begin(1);
+    advancePlayhead(0.1);
+    expect(shrinkOf(live())).toBeCloseTo(0.95, 12);
+    for (let i = 0; i < 10; i++) advancePlayhead(0.1);
+    expect(shrinkOf(live())).toBeCloseTo(0.45, 12);
+    for (let i = 0; i < 10; i++) advancePlayhead(0.1);
+    expect(shrinkOf(live())).toBeCloseTo(0.05, 12);
+  });
+
+  it('commits where it stopped, once, and then the store has it', () => {
+    begin(0);
+    advancePlayhead(0.1);
+    stopSweep();
+    expect(committed).toEqual([0.025]);
+    expect(sweeping()).toBeNull();
+    expect(shrinkOf(useStore.getState())).toBeCloseTo(0.025, 12);
+    expect(live()).toBe(useStore.getState());
+    stopSweep();
+    expect(committed).toHaveLength(1);
+  });
+
+  it('stands still while time is held', () => {
+    begin(0.5);
+    setPlayheadHeld(true);
+    advancePlayhead(0.1);
+    expect(shrinkOf(live())).toBeCloseTo(0.5, 12);
+    setPlayheadHeld(false);
+  });
+
+  it('ends without a commit when its own value is written (a slider, a link)', () => {
+    begin(0.5);
+    advancePlayhead(0.1);
+    setSlice('cover', { ...COVER, shrink: 0.8 });
+    expect(sweeping()).toBeNull();
+    expect(committed).toEqual([]);
+    expect(shrinkOf(live())).toBe(0.8);
+  });
+
+  it('stops on another chapter and commits where it was, after that write', async () => {
+    begin(0.5);
+    advancePlayhead(0.1);
+    setChapter('left');
+    expect(sweeping()).toBeNull();
+    await Promise.resolve();
+    expect(committed).toEqual([0.525]);
+    expect(useStore.getState().chapter).toBe('left');
   });
 });

@@ -1,9 +1,13 @@
+import { useEffect, useSyncExternalStore } from 'react';
 import { CommonControls } from '../../components/CommonControls';
 import { NumberSlider } from '../../components/NumberSlider';
+import { PlayButton } from '../../components/PlayButton';
 import { QuatControls } from '../../components/QuatControls';
 import { ToggleList } from '../../components/ToggleList';
 import { useT } from '../../components/useT';
 import { degToRad, Z_AXIS } from '../../quaternion';
+import { prefersReducedMotion } from '../../state/motion';
+import { startSweep, stopSweep, subscribeSweep, sweeping } from '../../state/playhead';
 import { patchChoices } from '../../state/store';
 import {
   COVER_VIEWS,
@@ -48,15 +52,45 @@ const PRESETS: readonly {
   },
 ];
 
+const SHRINK_SWEEP = 'cover.shrink';
+/** The shrink runs from the loop to a point in 4 s at speed 1. */
+const SHRINK_RATE = 0.25;
+
+/** Plays the shrink there and back in the render loop (playhead.ts); reduced motion jumps. */
+function toggleShrink(playing: boolean): void {
+  if (playing) {
+    stopSweep();
+    return;
+  }
+  const from = coverState.get().shrink;
+  if (prefersReducedMotion()) {
+    setShrink(from < 1 ? 1 : 0);
+    return;
+  }
+  startSweep({
+    slice: coverState.id,
+    key: 'shrink',
+    defaults: coverState.defaults,
+    from,
+    rate: SHRINK_RATE,
+    commit: (value) => setShrink(Math.round(value * 1000) / 1000),
+  });
+}
+
 /**
  * The picture (die, ball, belt), q's angle with play and its axis, whether the object turns
- * 720° or 360°, the shrink of the loop in the ball, presets, and what to show.
+ * 720° or 360°, the shrink of the loop in the ball with its play, presets, and what to show.
  */
 export function CoverControls() {
   const t = useT();
   const view = useCover((s) => s.view);
   const half = useCover((s) => s.half);
-  const shrink = useCover((s) => s.shrink);
+  const shrink = coverState.useLive((s) => s.shrink);
+  const shrinking = useSyncExternalStore(subscribeSweep, sweeping) === SHRINK_SWEEP;
+  // The shrink plays only in the ball: another picture stops it where it is.
+  useEffect(() => {
+    if (view !== 'ball' && sweeping() === SHRINK_SWEEP) stopSweep();
+  }, [view]);
   return (
     <>
       <fieldset className="cover-views">
@@ -100,9 +134,19 @@ export function CoverControls() {
             max={1}
             step={0.01}
             digits={2}
-            onChange={setShrink}
+            onChange={(v) => {
+              stopSweep();
+              setShrink(v);
+            }}
+          />
+          <PlayButton
+            playing={shrinking}
+            onToggle={() => toggleShrink(shrinking)}
+            playLabel={t('cover.shrink.play')}
+            pauseLabel={t('cover.shrink.pause')}
           />
           <p className="hint">{t('cover.shrink.hint')}</p>
+          <p className="hint">{t('cover.shrink.playHint')}</p>
         </>
       )}
       <fieldset className="cover-presets">

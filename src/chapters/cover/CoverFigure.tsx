@@ -5,7 +5,7 @@ import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
 import { COVER_COLORS } from './colors';
 import { COVER_TOLERANCE, coverView } from './model';
-import { useCover } from './state';
+import { coverState } from './state';
 
 const W = 230;
 const H = 200;
@@ -40,7 +40,7 @@ export function CoverFigure() {
   const t = useT();
   const d = useLiveState(selectDerived);
   const phi = useLiveState((s) => s.phi);
-  const slice = useCover((s) => s);
+  const slice = coverState.useLive((s) => s);
   const v = coverView(d, phi, slice);
   // The die turns by q itself; the ball and the belt follow the object at the belt's end,
   // H(1, t) = cos t + n sin t, which is q while it turns 720° (t = φ) and not when t = φ/2.

@@ -7,7 +7,7 @@ import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
 import { COVER_COLORS } from './colors';
 import { coverView } from './model';
-import { useCover } from './state';
+import { coverState } from './state';
 
 function plainVec(v: Vec3): string {
   return `(${formatNumber(v.x)}, ${formatNumber(v.y)}, ${formatNumber(v.z)})`;
@@ -22,7 +22,7 @@ export function CoverReadouts() {
   const t = useT();
   const d = useLiveState(selectDerived);
   const phi = useLiveState((s) => s.phi);
-  const slice = useCover((s) => s);
+  const slice = coverState.useLive((s) => s);
   const v = coverView(d, phi, slice);
   const yesNo = (b: boolean) => t(b ? 'cover.readout.yes' : 'cover.readout.no');
   return (

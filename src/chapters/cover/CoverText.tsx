@@ -6,7 +6,7 @@ import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
 import { circleFormulas, loopFormulas, matrixFormulas } from './formulas';
 import { coverView } from './model';
-import { useCover } from './state';
+import { coverState } from './state';
 
 /** What to try, a prediction to check, what to notice and why; the ball and the belt; the live formulas. */
 export function CoverText() {
@@ -14,7 +14,7 @@ export function CoverText() {
   const [revealed, setRevealed] = useState(false);
   const d = useLiveState(selectDerived);
   const phi = useLiveState((s) => s.phi);
-  const slice = useCover((s) => s);
+  const slice = coverState.useLive((s) => s);
   const v = coverView(d, phi, slice);
   return (
     <div className="explanation">

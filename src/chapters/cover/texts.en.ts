@@ -20,6 +20,10 @@ export const texts = {
   'cover.shrink.input': 'Shrink the loop, from 0 to 1',
   'cover.shrink.hint':
     'The loop drawn is the path of the belt’s cross-section at s = 1 − shrink: at 0 the object’s own loop, at 1 the wall, which never turns.',
+  'cover.shrink.play': 'Play the shrinking',
+  'cover.shrink.pause': 'Pause the shrinking',
+  'cover.shrink.playHint':
+    'It runs from the object’s loop to the wall and back. The 720° loop stays a loop all the way to a point; the 360° loop breaks open as soon as it starts.',
   'cover.preset.legend': 'Try',
   'cover.preset.minusOne': 'φ = 180°: the die is back, q = −1',
   'cover.preset.twist': 'Belt half way: one full twist',

@@ -1,5 +1,4 @@
 import { useT } from '../../components/useT';
-import { fromPolar } from '../../quaternion';
 import { CoordinateAxes } from '../../scene/CoordinateAxes';
 import { DragToTurn } from '../../scene/DragToTurn';
 import { ProjectedPoint } from '../../scene/ProjectedPoint';
@@ -9,11 +8,11 @@ import { TraceLine } from '../../scene/TraceLine';
 import { TurnedSolid } from '../../scene/TurnedSolid';
 import { UnitSphere } from '../../scene/UnitSphere';
 import type { AppState } from '../../state/store';
-import { setPhi, setPlaying, useStore } from '../../state/store';
+import { useStore } from '../../state/store';
 import { BallMark, BallTrace } from './BallTrace';
 import { SLERP_COLORS } from './colors';
-import { DIE, PATH_SAMPLES, phiOf, SPHERE_DRAWN, slerpModel, slerpNow, timeOf } from './model';
-import { type SlerpMethod, setEnd, slerpState, useSlerp } from './state';
+import { DIE, PATH_SAMPLES, SPHERE_DRAWN, slerpModel, slerpNow, timeOf } from './model';
+import { beginEndDrag, type SlerpMethod, setEnd, slerpState, useSlerp } from './state';
 
 const ORIGIN = { x: 0, y: 0, z: 0 };
 
@@ -22,17 +21,6 @@ const nowOf = (s: AppState) => slerpNow(modelOf(s), timeOf(s.phi));
 
 /** The die's trackball: a sphere a little over its half diagonal (0.5 √3 ≈ 0.87). */
 const DIE_TRACKBALL = 0.9;
-
-/**
- * A drag on the die turns the end it is set to: playback pauses and t goes to that end, so the
- * die shows it, and the drag starts from its orientation.
- */
-function beginDrag() {
-  const s = slerpState.get();
-  setPlaying('phi', false);
-  setPhi(phiOf(s.drag === 'q0' ? 0 : 1));
-  return s.drag === 'q0' ? fromPolar(s.n0, s.phi0) : fromPolar(s.n1, s.phi1);
-}
 
 /** Line slots per way on the 3-sphere: an arc cut off near −1 is at most two runs. */
 const RUN_SLOTS = [0, 1] as const;
@@ -120,7 +108,7 @@ export function SlerpScene() {
       {view === 'die' && (
         <DragToTurn
           radius={DIE_TRACKBALL}
-          begin={beginDrag}
+          begin={beginEndDrag}
           turn={(q) => setEnd(slerpState.get().drag === 'q0' ? 0 : 1, q)}
           hint={t(drag === 'q0' ? 'slerp.drag.hint.q0' : 'slerp.drag.hint.q1')}
           color={drag === 'q0' ? SLERP_COLORS.q0 : SLERP_COLORS.q1}

@@ -7,6 +7,7 @@
  */
 import {
   degToRad,
+  fromPolar,
   normalizeVec3,
   type Quat,
   toPolar,
@@ -23,6 +24,7 @@ import {
   readChoice,
 } from '../../state/params';
 import { defineSlice } from '../../state/slices';
+import { setPhi, setPlaying } from '../../state/store';
 
 export const SLERP_VIEWS = ['ball', 'sphere', 'die'] as const;
 export type SlerpViewId = (typeof SLERP_VIEWS)[number];
@@ -144,6 +146,17 @@ export function setEnd(end: 0 | 1, q: Quat): void {
   const n = r < 1e-12 ? present : flip ? vec3(-axis.x, -axis.y, -axis.z) : axis;
   const angle = wrapAngle(r >= 1e-12 && flip ? -phi : phi);
   slerpState.patch(end === 0 ? { n0: n, phi0: angle } : { n1: n, phi1: angle });
+}
+
+/**
+ * A drag on the die begins: playback pauses and t goes to the end that the drag turns (0 for
+ * q₀, 1 for q₁), so the die shows it. Returns that end's orientation, where the drag starts.
+ */
+export function beginEndDrag(): Quat {
+  const s = slerpState.get();
+  setPlaying('phi', false);
+  setPhi(s.drag === 'q0' ? 0 : Math.PI);
+  return s.drag === 'q0' ? fromPolar(s.n0, s.phi0) : fromPolar(s.n1, s.phi1);
 }
 
 /** Sets an end's axis (a unit vector; AxisControl refuses a zero one before it comes here). */
