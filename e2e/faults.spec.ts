@@ -122,6 +122,29 @@ test.describe('without WebGL', () => {
   });
 });
 
+test.describe('without WebGL, in the slerp chapter', () => {
+  test('its own flat picture: the ball of rotations with the ways, following t', async ({
+    page,
+  }) => {
+    await disableWebgl(page);
+    await gotoApp(page, '?v=1&ch=slerp&lang=en&phi=90');
+    const flat = page.getByTestId('static-figure');
+    await expect(flat).toBeVisible();
+    await expect(flat).toHaveAttribute('aria-label', /ball of rotations/);
+    // Not the arrows of q, p and a product, which this chapter does not draw.
+    await expect(flat.getByTestId('static-arrow-product')).toHaveCount(0);
+    await expect(flat.getByTestId('slerp-flat-path-short')).not.toHaveCount(0);
+    await expect(flat.getByTestId('slerp-flat-q0')).toBeVisible();
+    const point = () => flat.getByTestId('slerp-flat-short').locator('circle').getAttribute('cx');
+    const before = await point();
+    const time = page.getByRole('textbox', { name: 'Time t, from 0 to 1' });
+    await time.fill('0.9');
+    await time.press('Enter');
+    await expect.poll(point).not.toBe(before);
+    await expect(page.locator('body')).not.toContainText('NaN');
+  });
+});
+
 test.describe('a chapter that fails', () => {
   // The app's service worker would answer from its cache, past the route below.
   test.use({

@@ -1,4 +1,13 @@
-import { lazy, Suspense, useCallback, useEffect, useLayoutEffect, useRef, useState } from 'react';
+import {
+  type ComponentType,
+  lazy,
+  Suspense,
+  useCallback,
+  useEffect,
+  useLayoutEffect,
+  useRef,
+  useState,
+} from 'react';
 import { registry } from './chapters/registry';
 import { useChapter } from './chapters/useChapter';
 import { ChapterNav } from './components/ChapterNav';
@@ -58,6 +67,8 @@ function NoWebGL({
   readonly markReady?: boolean;
   readonly chapter?: {
     readonly flat: FlatSceneSpec | undefined;
+    /** The chapter's own flat picture, which takes the place of `flat`'s arrows. */
+    readonly FlatScene: ComponentType | undefined;
     readonly alt: string;
     readonly planes: boolean;
   };
@@ -78,7 +89,11 @@ function NoWebGL({
     <div className="no-webgl-figure">
       {message}
       <FlatPlayer />
-      {chapter.flat && <StaticFigure spec={chapter.flat} alt={chapter.alt} />}
+      {chapter.FlatScene ? (
+        <chapter.FlatScene />
+      ) : (
+        chapter.flat && <StaticFigure spec={chapter.flat} alt={chapter.alt} />
+      )}
       {chapter.planes && (
         <Suspense fallback={null}>
           <PlanesFigure />
@@ -165,6 +180,7 @@ export function App() {
     <NoWebGL
       chapter={{
         flat: registry.flat(chapterId),
+        FlatScene: chapter?.FlatScene,
         alt: chapter ? t(chapter.sceneAlt) : t('app.loading'),
         planes: !chapter?.Figure,
       }}

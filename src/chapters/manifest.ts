@@ -28,6 +28,11 @@ export interface ChapterParts {
   readonly Readouts: ComponentType;
   /** The explanation: what to try, what to notice, why (with formulas). */
   readonly Text: ComponentType;
+  /**
+   * The 3D picture drawn flat in SVG for a browser without WebGL, where the manifest's `flat`
+   * (q, p and the product as arrows) would not show what the scene shows.
+   */
+  readonly FlatScene?: ComponentType;
 }
 
 /** The words known before a chapter's code has loaded: the navigation shows them. */

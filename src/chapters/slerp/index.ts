@@ -28,5 +28,4 @@ export default defineChapter({
   parts: () => import('./parts').then((m) => m.parts),
   state: slerpState,
   plays: ['phi'],
-  flat: { product: 'qpq⁻¹', traces: ['conjugation'] },
 });

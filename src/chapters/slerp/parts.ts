@@ -3,6 +3,7 @@ import { slerpFraming } from './framing';
 import { SlerpCompact } from './SlerpCompact';
 import { SlerpControls } from './SlerpControls';
 import { SlerpFigure } from './SlerpFigure';
+import { SlerpFlat } from './SlerpFlat';
 import { SlerpReadouts } from './SlerpReadouts';
 import { SlerpScene } from './SlerpScene';
 import { SlerpText } from './SlerpText';
@@ -17,4 +18,5 @@ export const parts: ChapterParts = {
   Compact: SlerpCompact,
   Readouts: SlerpReadouts,
   Text: SlerpText,
+  FlatScene: SlerpFlat,
 };
