@@ -188,13 +188,8 @@ test('the 3-sphere shows ±q₁ as two points, keeps its picture in the link, an
   await expect(page.locator('body')).not.toContainText('NaN');
 });
 
-/** Drags on the 3D view from its centre by (dx, dy) px, and back to (bx, by) from there if given. */
-async function dragFromCentre(
-  page: Page,
-  dx: number,
-  dy: number,
-  back?: { readonly dx: number; readonly dy: number },
-): Promise<void> {
+/** Drags on the 3D view from its centre by (dx, dy) px. */
+async function dragFromCentre(page: Page, dx: number, dy: number): Promise<void> {
   const box = await page.getByRole('img', { name: en['chapter.slerp.alt'] }).boundingBox();
   if (!box) throw new Error('the 3D view has no box');
   const x = box.x + box.width / 2;
@@ -202,7 +197,6 @@ async function dragFromCentre(
   await page.mouse.move(x, y);
   await page.mouse.down();
   await page.mouse.move(x + dx, y + dy, { steps: 8 });
-  if (back) await page.mouse.move(x + back.dx, y + back.dy, { steps: 8 });
   await page.mouse.up();
 }
 
@@ -221,10 +215,22 @@ test('dragging the die turns q₁ at t = 1, or q₀ at t = 0, and the camera sta
   expect(new URL(page.url()).searchParams.get('cam')).toBeNull();
   const turned = await readQuat(page.getByTestId('readout-q1'));
   const before = await readQuat(page.getByTestId('readout-q0'));
-  // A drag turns from where it began: out and back to the start gives that orientation again.
-  const dragged = await page.getByTestId('readout-q1').getAttribute('data-quat');
-  await dragFromCentre(page, 0, 70, { dx: 0, dy: 0 });
-  await expect(page.getByTestId('readout-q1')).toHaveAttribute('data-quat', dragged ?? '');
+  // A drag turns from where it began: out and back to the start gives that orientation again
+  // (to rounding: the end is kept as an axis and an angle, and read back from them).
+  const gap = async () => {
+    const now = await readQuat(page.getByTestId('readout-q1'));
+    return Math.max(...(['w', 'x', 'y', 'z'] as const).map((k) => Math.abs(now[k] - turned[k])));
+  };
+  const box = await page.getByRole('img', { name: en['chapter.slerp.alt'] }).boundingBox();
+  if (!box) throw new Error('the 3D view has no box');
+  const centre = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  await page.mouse.move(centre.x, centre.y);
+  await page.mouse.down();
+  await page.mouse.move(centre.x, centre.y + 70, { steps: 8 });
+  await expect.poll(gap).toBeGreaterThan(0.05);
+  await page.mouse.move(centre.x, centre.y, { steps: 8 });
+  await page.mouse.up();
+  await expect.poll(gap).toBeLessThan(1e-12);
   // Now q₀: t goes to 0, q₁ stays as it was dragged.
   await page.getByRole('button', { name: 'q₀', exact: true }).click();
   await expect(page).toHaveURL(/[?&]drag=q0(&|$)/);
