@@ -11,6 +11,10 @@ import { type SlerpMethod, slerpState } from './state';
 const EXTENT = 1.35;
 const VIEW = flatView();
 const RIM_SAMPLES = 96;
+/** A label's height, for stacking labels that would cover one another. */
+const LINE = 0.1;
+/** About the width of one character of a label, for the same. */
+const CHAR = 0.055;
 
 const at = (v: Vec3): FlatPoint => project(VIEW, v);
 /** SVG y grows downwards. */
@@ -44,8 +48,21 @@ export function SlerpFlat() {
     const a = (2 * Math.PI * k) / RIM_SAMPLES;
     return `${Math.cos(a).toFixed(4)},${Math.sin(a).toFixed(4)}`;
   }).join(' ');
+  // Labels are placed in drawing order, each moved down below any earlier one it would cover
+  // (at t = 0.5 nlerp's point is slerp's own).
+  const placed: { x: number; y: number; width: number }[] = [];
+  const labelAt = (p: FlatPoint, label: string): FlatPoint => {
+    const width = CHAR * label.length;
+    let spot = { x: p.x + 0.05, y: p.y + 0.05 };
+    const covers = (o: (typeof placed)[number]) =>
+      o.x < spot.x + width && spot.x < o.x + o.width && Math.abs(o.y - spot.y) < LINE;
+    while (placed.some(covers)) spot = { x: spot.x, y: spot.y - LINE };
+    placed.push({ ...spot, width });
+    return spot;
+  };
   const mark = (v: Vec3, label: string, color: string, key: string, hollow = false) => {
     const p = at(v);
+    const spot = labelAt(p, label);
     return (
       <g key={key} data-testid={`slerp-flat-${key}`}>
         <circle
@@ -56,7 +73,7 @@ export function SlerpFlat() {
           stroke={color}
           strokeWidth={0.012}
         />
-        <text x={p.x + 0.05} y={-p.y - 0.05} fontSize={0.09} fill={color}>
+        <text x={spot.x} y={-spot.y} fontSize={0.09} fill={color}>
           {label}
         </text>
       </g>
@@ -88,7 +105,7 @@ export function SlerpFlat() {
         )}
         {mark(model.ball0, 'q₀', SLERP_COLORS.q0, 'q0', true)}
         {mark(model.ball1, 'q₁', SLERP_COLORS.q1, 'q1', true)}
-        {(['long', 'euler', 'nlerp', 'short'] as const).map((m) =>
+        {(['short', 'nlerp', 'euler', 'long'] as const).map((m) =>
           mark(now.ballAt[m], t(LABELS[m]), SLERP_COLORS[m], m),
         )}
       </svg>
