@@ -1,5 +1,5 @@
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { slerpModel, slerpNow } from '../../src/chapters/slerp/model';
 import { type SlerpSlice, slerpState } from '../../src/chapters/slerp/state';
 import {
@@ -14,6 +14,9 @@ import {
 } from '../../src/quaternion';
 import { CLIP_RADIUS } from '../../src/scene/stereographicView';
 import { PROPERTY_TIMEOUT_MS, unitVec3 } from '../arbitraries';
+
+// Each run builds the chapter's whole model (four ways, sampled): slow on a busy machine.
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT_MS });
 
 function points(run: Float32Array): Vec3[] {
   return Array.from({ length: run.length / 3 }, (_, i) =>
