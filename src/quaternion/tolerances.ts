@@ -30,3 +30,13 @@ export const ZERO_PART = 5e-5;
  * lands inside it except on the lock itself.
  */
 export const GIMBAL_LOCK = 1e-7;
+
+/**
+ * A pasted 3×3 matrix is accepted as a rotation when every entry of MᵀM − I is at most this in
+ * size (and det M > 0). A rotation matrix printed to d decimals has each entry off by at most
+ * ε = ½·10⁻ᵈ, which moves an entry of MᵀM by at most 2√3·ε + 3ε² ≈ 1.73·10⁻ᵈ (its columns are
+ * unit vectors). So this accepts any rotation printed to 3 decimals or more (0.707 for √½ gives
+ * 3·10⁻⁴), while a scale by 1.002, a shear or a mistyped digit is refused. Within it, the
+ * matrix is read as the rotation of its nearest unit quaternion.
+ */
+export const ORTHONORMAL_MATRIX = 2e-3;
