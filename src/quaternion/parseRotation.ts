@@ -49,7 +49,18 @@ import { length, vec3 } from './vec3';
 
 const KEYWORDS = new Set([
   ...['euler', 'intrinsic', 'extrinsic', 'axis', 'angle', 'about', 'rotvec', 'from_rotvec'],
-  ...['rotation', 'vector', 'matrix', 'from_matrix', 'quaternion', 'quat', 'np', 'numpy', 'array'],
+  ...[
+    'rotation',
+    'vector',
+    'matrix',
+    'from_matrix',
+    'quaternion',
+    'quat',
+    'np',
+    'numpy',
+    'array',
+    'r',
+  ],
   ...['deg', 'degree', 'degrees', '°', 'rad', 'radian', 'radians', 'w', 'x', 'y', 'z'],
 ]);
 const LABELS = ['w', 'x', 'y', 'z'] as const;
