@@ -103,3 +103,30 @@ export interface ParseOptions {
   /** The unit of angles when the text names none (not for rotation vectors: radians). */
   readonly angleUnit?: AngleUnit;
 }
+
+/** Every form a text can be read as, for a UI that names them. */
+export const INPUT_KINDS: readonly InputKind[] = Object.freeze([
+  'quaternion',
+  'axisAngle',
+  'rotationVector',
+  'matrix',
+  'euler',
+] as const);
+
+/** Every refusal code (the record makes tsc check that none is missing), for message tables. */
+export const REFUSAL_CODES = Object.freeze(
+  Object.keys({
+    empty: true,
+    notNumbers: true,
+    nonFinite: true,
+    wrongCount: true,
+    bareTriple: true,
+    ambiguousComma: true,
+    mixedUnits: true,
+    zeroQuaternion: true,
+    zeroAxis: true,
+    unknownOrder: true,
+    notOrthonormal: true,
+    reflection: true,
+  } satisfies Record<RefusalReason['code'], true>) as RefusalReason['code'][],
+);

@@ -6,9 +6,9 @@
  * A number is a decimal literal as JavaScript, C#, C++, Python and GLSL print it: an optional
  * sign (the typographic minus − too), digits with an optional decimal point, an optional
  * exponent, and an optional `f` suffix (`0.5f`). A decimal comma is not accepted: a comma
- * always separates numbers. Commas, semicolons, colons, equals signs, dots between words, spaces,
- * quotes, brackets, parentheses and braces only separate. Words are kept for the parser to judge; NaN and Infinity are numbers
- * that are not finite.
+ * always separates numbers. Commas, semicolons, colons, equals signs, spaces, quotes, brackets,
+ * parentheses, braces and a dot not followed by a digit only separate. Words are kept for the
+ * parser to judge; NaN, Infinity and inf are numbers that are not finite.
  */
 import type { ComponentOrder } from './conventions';
 

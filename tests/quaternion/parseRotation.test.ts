@@ -6,11 +6,13 @@ import {
   EULER_ORDERS,
   fromAxisAngle,
   fromEuler,
+  INPUT_KINDS,
   ORTHONORMAL_MATRIX,
   type ParsedRotation,
   parseRotation,
   type Quat,
   quat,
+  REFUSAL_CODES,
   type RefusalReason,
   rotate,
   rotationForms,
@@ -377,4 +379,39 @@ describe('refusals: what is wrong, with the values to say it, never NaN', () => 
     },
     PROPERTY_TIMEOUT_MS,
   );
+});
+
+describe('the lists a UI builds its messages from', () => {
+  it('REFUSAL_CODES lists exactly the codes that some text is refused with', () => {
+    const seen = new Set(
+      [
+        '',
+        'hello',
+        'NaN 1 1 1',
+        '1 2',
+        '1 2 3',
+        '1,5 2,5',
+        '1° 1 rad 1',
+        '0 0 0 0',
+        'axis 0 0 0 angle 1',
+      ]
+        .concat(['euler 1 2 3', '2 0 0 0 1 0 0 0 1', '1 0 0 0 1 0 0 0 -1'])
+        .map((text) => reasonOf(parseRotation(text)).code),
+    );
+    expect([...seen].sort()).toEqual([...REFUSAL_CODES].sort());
+  });
+
+  it('names every input kind once', () => {
+    expect(new Set(INPUT_KINDS).size).toBe(5);
+    const kinds = [
+      '0 0 0 1',
+      'axis 0 0 1 angle 1',
+      'rotvec 0 0 1',
+      '1 0 0 0 1 0 0 0 1',
+      'XYZ 1 2 3',
+    ];
+    expect(kinds.map((text) => parseRotation(text)).map((r) => r.ok && r.input.kind)).toEqual(
+      INPUT_KINDS,
+    );
+  });
 });
