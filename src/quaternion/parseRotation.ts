@@ -257,6 +257,9 @@ export function parseRotation(text: string, options: ParseOptions = {}): ParsedR
     const { order, basis } = bareOrder(values);
     return quaternionInput(values, order, basis);
   }
+  if (has('quaternion') || has('quat')) {
+    return refuse({ code: 'wrongCount', kind: 'quaternion', count: numbers.length, expected: [4] });
+  }
   if (numbers.length === 3) return refuse({ code: 'bareTriple' });
   return refuse({ code: 'wrongCount', kind: null, count: numbers.length, expected: [4, 9] });
 }

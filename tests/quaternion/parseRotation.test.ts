@@ -249,6 +249,14 @@ describe('bare numbers: both readings, and which one is used', () => {
     expect(read.ok && read.input.kind === 'quaternion' && read.input.basis.code).toBe('ambiguous');
   });
 
+  it('reads commas without spaces as separators: 0,0,0.6,0.8 is four numbers', () => {
+    const read = parseRotation('0,0,0.6,0.8');
+    expect(read.ok && read.input.kind === 'quaternion' && read.input.values).toEqual([
+      0, 0, 0.6, 0.8,
+    ]);
+    expect(parseRotation('[[1,0,0],[0,1,0],[0,0,1]]').ok).toBe(true);
+  });
+
   it('labelled components fix the order, in any order of the labels', () => {
     const read = parseRotation('x=0.1 y=0.2 z=0.3 w=0.927');
     expect(read.ok && read.input.kind === 'quaternion' && read.input.basis.code).toBe('labelled');
@@ -291,6 +299,18 @@ describe('axis-angle, rotation vector, matrix and Euler angles as a person types
     );
   });
 
+  it('reads angles in radians when the options say so, unless the text names a unit', () => {
+    const rad = { angleUnit: 'rad' } as const;
+    expect(rotationOf(parseRotation('euler XYZ 0 0 1.5707963267948966', rad))).toBeQuatCloseTo(
+      quarterZ,
+      1e-15,
+    );
+    expect(rotationOf(parseRotation('axis 0 0 1 angle 90 deg', rad))).toBeQuatCloseTo(
+      quarterZ,
+      1e-15,
+    );
+  });
+
   it('accepts a rotation matrix rounded to 3 decimals, and reads its rotation', () => {
     const read = parseRotation('0.707 -0.707 0\n0.707 0.707 0\n0 0 1');
     expect(rotationOf(read)).toBeQuatCloseTo(fromAxisAngle(vec3(0, 0, 1), Math.PI / 4), 1e-3);
@@ -329,6 +349,7 @@ describe('refusals: what is wrong, with the values to say it, never NaN', () => 
     ['axis 0 0 1', { code: 'wrongCount', kind: 'axisAngle', count: 3, expected: [4] }],
     ['rotvec 1 2', { code: 'wrongCount', kind: 'rotationVector', count: 2, expected: [3] }],
     ['10 20 30', { code: 'bareTriple' }],
+    ['quaternion 0 0 1', { code: 'wrongCount', kind: 'quaternion', count: 3, expected: [4] }],
     ['1,5 2,5', { code: 'ambiguousComma' }],
     ['axis 0 0 1 angle 90° 1 rad', { code: 'mixedUnits' }],
     ['0 0 0 0', { code: 'zeroQuaternion' }],
