@@ -47,22 +47,15 @@ import {
 import { ORTHONORMAL_MATRIX } from './tolerances';
 import { length, vec3 } from './vec3';
 
-const KEYWORDS = new Set([
-  ...['euler', 'intrinsic', 'extrinsic', 'axis', 'angle', 'about', 'rotvec', 'from_rotvec'],
-  ...[
-    'rotation',
-    'vector',
-    'matrix',
-    'from_matrix',
-    'quaternion',
-    'quat',
-    'np',
-    'numpy',
-    'array',
-    'r',
-  ],
-  ...['deg', 'degree', 'degrees', '°', 'rad', 'radian', 'radians', 'w', 'x', 'y', 'z'],
-]);
+/** Words that may stand beside the numbers; any other word is refused. */
+const KEYWORDS = new Set(
+  [
+    'euler intrinsic extrinsic axis angle about rotvec from_rotvec rotation vector matrix',
+    'from_matrix quaternion quat np numpy array r deg degree degrees ° rad radian radians w x y z',
+  ]
+    .join(' ')
+    .split(' '),
+);
 const LABELS = ['w', 'x', 'y', 'z'] as const;
 
 function refuse(reason: RefusalReason): ParsedRotation {
@@ -101,6 +94,8 @@ function quaternionInput(
 ): ParsedRotation {
   const size = norm(quat(...values));
   if (!(size > 0)) return refuse({ code: 'zeroQuaternion' });
+  // Finite components whose norm overflows (four of 1e308): no norm to report.
+  if (!Number.isFinite(size)) return refuse({ code: 'nonFinite', fragment: 'norm' });
   const unit = values.map((v) => v / size) as unknown as Components;
   const readings = { wxyz: fromComponents(unit, 'wxyz'), xyzw: fromComponents(unit, 'xyzw') };
   const input: RotationInput = { kind: 'quaternion', values, norm: size, readings, order, basis };

@@ -70,6 +70,7 @@ export type RefusalReason =
   | { readonly code: 'empty' }
   /** A word or character that is neither a number nor a known keyword. */
   | { readonly code: 'notNumbers'; readonly fragment: string }
+  /** A number that is NaN or ±∞ as written, or `norm` for a quaternion whose norm overflows. */
   | { readonly code: 'nonFinite'; readonly fragment: string }
   /** `kind` is null when the text named no form and the count fits none. */
   | {

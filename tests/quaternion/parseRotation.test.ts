@@ -338,6 +338,8 @@ describe('refusals: what is wrong, with the values to say it, never NaN', () => 
     ['NaN 0 0 1', { code: 'nonFinite', fragment: 'NaN' }],
     ['0 0 0 -Infinity', { code: 'nonFinite', fragment: '-Infinity' }],
     ['1e999 0 0 0', { code: 'nonFinite', fragment: '1e999' }],
+    ['1e308 1e308 1e308 1e308', { code: 'nonFinite', fragment: 'norm' }],
+    ['rotvec 1.5e308 1.5e308 1.5e308', { code: 'nonFinite', fragment: '1.5e308' }],
     ['1 2', { code: 'wrongCount', kind: null, count: 2, expected: [4, 9] }],
     ['1 2 3 4 5 6', { code: 'wrongCount', kind: null, count: 6, expected: [4, 9] }],
     [
