@@ -66,15 +66,21 @@ function accept(rotation: Quat, input: RotationInput): ParsedRotation {
   return { ok: true, rotation, input };
 }
 
-/** The numbers of `text`, or the refusal for its first word or non-finite number. */
+/** NumPy's wrapper, `np.array([…])`, may stand around a constructor's numbers. */
+const ARRAY_WORDS = new Set(['np', 'numpy', 'array']);
+const inCall = (word: string) => ARRAY_WORDS.has(word);
+/** A keyword, or three letters x, y, z that may name an Euler order. */
+const inText = (word: string) => KEYWORDS.has(word) || /^[xyz]{3}$/.test(word);
+
+/** The numbers of `tokens`, or the refusal for its first word not allowed or non-finite number. */
 function numbersOf(
   tokens: ReturnType<typeof tokenize>,
-  allowWords: boolean,
+  isAllowed: (word: string) => boolean,
 ): NumberToken[] | RefusalReason {
   const numbers: NumberToken[] = [];
   for (const token of tokens) {
     if (token.kind === 'word') {
-      if (!allowWords) return { code: 'notNumbers', fragment: token.text };
+      if (!isAllowed(token.text)) return { code: 'notNumbers', fragment: token.text };
       continue;
     }
     if (!Number.isFinite(token.value)) return { code: 'nonFinite', fragment: token.text };
@@ -207,7 +213,7 @@ export function parseRotation(text: string, options: ParseOptions = {}): ParsedR
   if (hasAmbiguousComma(text)) return refuse({ code: 'ambiguousComma' });
   const call = findLibraryCall(text);
   if (call) {
-    const numbers = numbersOf(tokenize(call.args), false);
+    const numbers = numbersOf(tokenize(call.args), inCall);
     if (!Array.isArray(numbers)) return refuse(numbers);
     if (numbers.length !== 4) {
       return refuse({
@@ -221,11 +227,7 @@ export function parseRotation(text: string, options: ParseOptions = {}): ParsedR
     return quaternionInput(values, call.order, { code: 'library', library: call.library });
   }
   const tokens = tokenize(text);
-  const unknown = tokens.find(
-    (t) => t.kind === 'word' && !KEYWORDS.has(t.text) && !/^[xyz]{3}$/.test(t.text),
-  );
-  if (unknown) return refuse({ code: 'notNumbers', fragment: unknown.text });
-  const numbers = numbersOf(tokens, true);
+  const numbers = numbersOf(tokens, inText);
   if (!Array.isArray(numbers)) return refuse(numbers);
   // The words in sequence, each number standing as '#', to find what follows a keyword.
   const words = tokens.map((t) => (t.kind === 'word' ? t.text : '#'));

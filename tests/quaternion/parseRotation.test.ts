@@ -159,6 +159,7 @@ describe('a constructor call fixes the component order and names the library', (
     ['Quaternionf(0.927f, 0.1f, 0.2f, 0.3f)', 'eigen', 'wxyz'],
     ['quat.fromValues(0.1, 0.2, 0.3, 0.927)', 'glMatrix', 'xyzw'],
     ['r = R.from_quat([0.1, 0.2, 0.3, 0.927])', 'scipy', 'xyzw'],
+    ['R.from_quat(np.array([0.1, 0.2, 0.3, 0.927]))', 'scipy', 'xyzw'],
     ['Rotation.from_quat([0.927, 0.1, 0.2, 0.3], scalar_first=True)', 'scipyScalarFirst', 'wxyz'],
   ])('%s is read as %s, %s', (text, library, order) => {
     const read = parseRotation(text);
