@@ -46,7 +46,7 @@ export function AngleSlider(props: AngleSliderProps) {
           min={-180}
           max={180}
           step={1}
-          value={degrees}
+          value={angleDegrees(value, 0)}
           aria-valuetext={formatAngle(value)}
           onChange={(e) => onChange((Number(e.currentTarget.value) * Math.PI) / 180)}
         />

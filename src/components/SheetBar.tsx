@@ -24,7 +24,7 @@ export function MainAngleBar({ angle }: { readonly angle: AngleId }) {
         label={t(spec.label)}
         symbol={spec.symbol}
         color={spec.color}
-        degrees={angleDegrees(value, 1)}
+        degrees={angleDegrees(value, 0)}
         valueText={formatAngle(value)}
         onChange={(deg) => setAngle(angle, (deg * Math.PI) / 180)}
       />

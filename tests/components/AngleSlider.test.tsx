@@ -31,4 +31,13 @@ describe('AngleSlider', () => {
     expect(slider(-90, true)).toContain('rotation angle 2φ = 180.0°');
     expect(slider(180, true)).toContain('rotation angle 2φ = 0.0°');
   });
+
+  // The range steps by 1°: it must sit at the whole degree nearest the angle itself. Rounding to
+  // 0.1° first would carry 26.4997° to 26.5° and the browser on to 27°.
+  it('puts the range at the whole degree nearest the angle, rounded once', () => {
+    expect(slider(26.4997)).toMatch(/type="range"[^>]*value="26"/);
+    expect(slider(-26.4997)).toMatch(/type="range"[^>]*value="-26"/);
+    expect(slider(179.6)).toMatch(/type="range"[^>]*value="180"/);
+    expect(slider(-179.6)).toMatch(/type="range"[^>]*value="180"/);
+  });
 });

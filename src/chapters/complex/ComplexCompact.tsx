@@ -14,7 +14,7 @@ export function ComplexCompact() {
       label={t('complex.angle', { name: 'z₂' })}
       symbol="φ₂"
       color={PALETTE.p}
-      degrees={angleDegrees(angle, 1)}
+      degrees={angleDegrees(angle, 0)}
       valueText={formatAngle(angle)}
       onChange={(deg) => setComplexAngle('z2', degToRad(deg))}
     />
