@@ -46,7 +46,7 @@ export const texts = {
   'slerp.plot.euler': 'Euler XYZ: {value}° now, from {min}° to {max}°',
   'slerp.plot.long': 'slerp the long way (not plotted): {value}°, constant',
   'slerp.degenerate.same':
-    'q₀ = q₁: there is nothing to interpolate. The short path is a single point and every way stands still; the long way is a full turn of 360° that ends where it began.',
+    'q₀ = q₁: there is nothing to interpolate. The short way is a single point, and nlerp and the Euler blend stand still with it. Only the long way moves: it goes half round the 3-sphere to −q₀, and the die makes a full turn of 360° about q₀’s axis, ending where it began.',
   'slerp.degenerate.opposite':
     'q₁ = −q₀: the same rotation with the opposite sign. The short path is a single point, since the libraries flip q₁ back to q₀; the long way goes half round the 3-sphere, and the die makes a full turn of 360° about q₀’s axis.',
   'slerp.degenerate.lock':
@@ -70,7 +70,7 @@ export const texts = {
   'slerp.answer':
     'None of them. The short way always goes to whichever of q₁ and −q₁ is nearer q₀, so it goes where it went before; only the sign of q₀ · q₁ changes, and with it whether q₁ is flipped. The long way still takes the other way round, and the Euler angles of −q₁ are those of q₁.',
   'slerp.notice':
-    'slerp(q₀, q₁, t) = q₀ (q₀⁻¹ q₁)^t runs along the great circle of the 3-sphere through q₀ and q₁ at a constant pace: the die turns about one fixed axis at a constant angular speed, the flat red line of the plot. In the ball its path is straight only when q₀ and q₁ turn about one axis (q₀ = 1, say); in general it is a curve, yet it is the shortest way between the two orientations.',
+    'slerp(q₀, q₁, t) = q₀ (q₀⁻¹ q₁)^t runs along the great circle of the 3-sphere through q₀ and q₁ at a constant pace: the die turns about one fixed axis at a constant angular speed, the flat red line of the plot. In the ball its path is straight only when q₀ and q₁ turn about one axis, or one of them is 1; in general it is a curve, yet it is the shortest way between the two orientations.',
   'slerp.sign':
     'Every rotation has two quaternions, q₁ and −q₁, opposite points of the 3-sphere. From q₀ one of them is less than 90° away along the great circle and the other more: slerp towards the first is the short way round (solid), towards the second the long way (faint), and both end at the same rotation. The long way turns the die 360° − 2Ω instead of 2Ω, the other way about the same axis.',
   'slerp.sphereView':

@@ -17,7 +17,7 @@ export const texts = {
   'sphere.field.hintRight':
     'Each circle is the orbit of one starting point under right multiplication. The starting points are (cos s + n sin s) p, for s from 0 to 180°: they lie on p’s left orbit, so their fibres fill a torus about q’s line.',
   'sphere.preset.legend': 'Examples for this chapter',
-  'sphere.preset.clifford': 'Round torus (n ⊥ m)',
+  'sphere.preset.clifford': 'Clifford torus (n ⊥ m, θ = 45°)',
   'sphere.preset.thin': 'Thin torus (n close to m)',
   'sphere.preset.pMinusOne': 'p = −1',
   'sphere.preset.qMinusOne': 'q = −1 (φ = 180°)',
@@ -54,7 +54,7 @@ export const texts = {
   'sphere.notice':
     'A unit quaternion has four components with q₀² + q₁² + q₂² + q₃² = 1: it is a point of the 3-sphere S³ in ℝ⁴. To see it, project from −1: 1 goes to the origin, the pure unit quaternions (q₀ = 0) to the unit sphere, and −1 to infinity. Points close to −1 fly far out; the picture fades them and then cuts them off.',
   'sphere.why':
-    'As φ runs, qp = (cos φ + n sin φ) p runs round a great circle of S³, and the projection takes a great circle to an exact circle, or to a line when it passes through −1. That circle is p’s Hopf fibre. Through every point of S³ there is exactly one such fibre, and no two of them meet. q itself is the fibre through 1: cos t + n sin t lands at tan(t/2) n, on the line along n.',
+    'As φ runs, qp = (cos φ + n sin φ) p runs round a great circle of S³, and the projection takes a great circle to an exact circle, or to a line when it passes through −1. That circle is p’s Hopf fibre. Through every point of S³ there is exactly one such fibre, and no two of them meet. q’s own great circle, cos t + n sin t, is the fibre through 1 (and through −1, so it is drawn as a line): cos t + n sin t lands at tan(t/2) n, on the line along n.',
   'sphere.planes':
     'Why the article’s 2+2 picture works: left multiplication by q is one rigid turn of ℝ⁴ that turns two orthogonal planes by the same φ. In q’s frame (n along z) these are the (w, z) and (x, y) planes, drawn below. Right multiplication turns (x, y) the other way, by −φ, which is why its fibres link the other way: switch the field to right fibres, and the planes show pq.',
   'sphere.formula.circle': 'circle,',
@@ -66,7 +66,7 @@ export const texts = {
   'sphere.degenerate.line':
     'p lies on q’s own great circle (m ∥ n), which passes through −1: its fibre is drawn as a line, the line along n.',
   'sphere.degenerate.parallel':
-    'n ∥ m, the field’s axis (or p = ±1): p commutes with cos s + n sin s, so all the starting points lie on p’s own fibre and the field is a single circle. Turn m away from n to spread it out.',
+    'The field’s axis n is parallel to m (or p = ±1). Then p lies on q’s own great circle and commutes with cos s + n sin s, so every starting point lies on that circle: the field shrinks to one fibre, drawn as the line along n. Turn m away from n to spread it into a torus.',
 } as const;
 
 declare module '../../i18n' {
