@@ -143,6 +143,10 @@ test('in Russian: the same numbers with a decimal comma, and the plain sentence'
   await expect(page.getByTestId('slerp-degenerate')).toHaveText(ru['slerp.degenerate.opposite']);
   await expect(page.getByTestId('readout-t').locator('dd')).toHaveText('0,50');
   await expect(page.getByTestId('readout-longTurn').locator('dd')).toHaveText('360,0°');
+  // The words inside the formulas are Russian too.
+  const text = page.getByRole('complementary', { name: ru['app.panel'] });
+  await expect(text).toContainText(ru['slerp.formula.perUnit']);
+  await expect(text).not.toContainText(en['slerp.formula.perUnit']);
 });
 
 for (const lang of ['en', 'ru'] as const) {

@@ -38,7 +38,10 @@ export function SlerpText() {
         <Prose text={t('slerp.notice')} />
       </p>
       <div className="slerp-formulas">
-        {slerpFormulas(model, now).map((f) => (
+        {slerpFormulas(model, now, {
+          perUnit: t('slerp.formula.perUnit'),
+          long: t('slerp.formula.long'),
+        }).map((f) => (
           <Formula key={f.id} tex={f.tex} display />
         ))}
       </div>

@@ -16,8 +16,23 @@ const Q0 = (body: string) => texColor(SLERP_COLORS.q0, body);
 const Q1 = (body: string) => texColor(SLERP_COLORS.q1, body);
 const S = (body: string) => texColor(SLERP_COLORS.short, body);
 
-/** The product form, to the end q₁′ (q₁, or −q₁ when q₀ · q₁ < 0), at the current t. */
-export function slerpFormulas(model: SlerpModel, now: SlerpNow): readonly SlerpTex[] {
+/** The words inside the formulas, in the page's language. */
+export interface SlerpFormulaWords {
+  /** “per unit t” after the speed. */
+  readonly perUnit: string;
+  /** “the long way:” before the long way's turn. */
+  readonly long: string;
+}
+
+/**
+ * The product form, to the end q₁′ (q₁, or −q₁ when q₀ · q₁ < 0), at the current t; `words`
+ * are the formulas' words in the page's language.
+ */
+export function slerpFormulas(
+  model: SlerpModel,
+  now: SlerpNow,
+  words: SlerpFormulaWords,
+): readonly SlerpTex[] {
   const { way } = model;
   const t = texNumber(now.t, 2);
   const end = way.flipped ? '-q_1' : 'q_1';
@@ -49,8 +64,8 @@ export function slerpFormulas(model: SlerpModel, now: SlerpNow): readonly SlerpT
     {
       id: 'speed',
       tex:
-        `|\\omega| = 2\\Omega = ${texDegrees(way.shortTurn)}\\ \\text{per unit } t,` +
-        `\\qquad \\text{the long way: } 2\\pi - 2\\Omega = ${texDegrees(way.longTurn)}`,
+        `|\\omega| = 2\\Omega = ${texDegrees(way.shortTurn)}\\ \\text{${words.perUnit}},` +
+        `\\qquad \\text{${words.long}}\\ 2\\pi - 2\\Omega = ${texDegrees(way.longTurn)}`,
     },
   ];
 }

@@ -38,6 +38,8 @@ export const texts = {
   'slerp.preset.same': 'q₀ = q₁',
   'slerp.flat.caption':
     'The ball of rotations drawn flat, as the starting view sees it: slerp the short way (solid) and the long way (faint), the Euler blend (dotted), the ends q₀ and q₁ (rings), and each way’s point at t.',
+  'slerp.formula.perUnit': 'per unit of t',
+  'slerp.formula.long': 'the long way:',
   'slerp.plot.title': 'Angular speed over t, degrees per unit of t',
   'slerp.plot.alt':
     'A plot of the angular speed over t from 0 to 1. slerp is a flat line at {short}° per unit of t; nlerp runs from {nlerpMin}° to {nlerpMax}°; the Euler-angle blend from {eulerMin}° to {eulerMax}°.',

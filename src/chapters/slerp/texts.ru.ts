@@ -39,6 +39,8 @@ export const texts: Translation<typeof en> = {
   'slerp.preset.same': 'q₀ = q₁',
   'slerp.flat.caption':
     'Шар поворотов, нарисованный плоско, как его видит начальный вид: slerp коротким путём (сплошная линия) и длинным (бледная), смешение углов Эйлера (пунктир), концы q₀ и q₁ (кольца) и точка каждого способа в момент t.',
+  'slerp.formula.perUnit': 'на единицу t',
+  'slerp.formula.long': 'длинный путь:',
   'slerp.plot.title': 'Угловая скорость по t, градусов на единицу t',
   'slerp.plot.alt':
     'График угловой скорости по t от 0 до 1. У slerp это горизонтальная прямая на уровне {short}° на единицу t; у nlerp скорость меняется от {nlerpMin}° до {nlerpMax}°, у смешения углов Эйлера — от {eulerMin}° до {eulerMax}°.',
