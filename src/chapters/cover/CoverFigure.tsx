@@ -45,6 +45,8 @@ export function CoverFigure() {
   // The die turns by q itself; the ball and the belt follow the object at the belt's end,
   // H(1, t) = cos t + n sin t, which is q while it turns 720° (t = φ) and not when t = φ/2.
   const onDie = slice.view === 'die';
+  // Turning only 360°, the object's quaternion is not q: it is named q′.
+  const isQ = onDie || !slice.half;
   const turn = onDie ? v.phiTurned : v.t;
   const atMinusOne = onDie ? v.qIsMinusOne : 1 + v.object.w < COVER_TOLERANCE;
   const atOne = onDie ? v.qIsOne : 1 - v.object.w < COVER_TOLERANCE;
@@ -81,11 +83,13 @@ export function CoverFigure() {
         <line className="cover-radius" x1={CX} y1={CY} x2={q.x} y2={q.y} stroke={COVER_COLORS.q} />
         <circle cx={q.x} cy={q.y} r={6} fill={COVER_COLORS.q} />
         <text className="cover-point-label" x={label.x + 2} y={label.y + 5} fill={COVER_COLORS.q}>
-          q
+          {isQ ? 'q' : 'q′'}
         </text>
       </svg>
       <figcaption>
-        <p className="cover-figure-title">{t('cover.figure.title')}</p>
+        <p className="cover-figure-title">
+          {t(isQ ? 'cover.figure.title' : 'cover.figure.titleHalf')}
+        </p>
         <p className="mono" data-testid="cover-angles" data-turn={turn}>
           {t(onDie ? 'cover.figure.angles' : 'cover.figure.anglesBelt', vars)}
         </p>

@@ -59,12 +59,12 @@ export function matrixFormulas(v: CoverView): readonly CoverTex[] {
   ];
 }
 
-/** The rotation as a point of the ball: (α/π) n, and the belt's H(s, t) in its own frame (n = k). */
+/** The rotation as a point of the ball, (α/π) u about its own axis u, and the belt's H(s, t) in its own frame (n = k). */
 export function loopFormulas(v: CoverView): readonly CoverTex[] {
   return [
     {
       id: 'ball',
-      tex: `\\frac{\\alpha}{\\pi}\\,\\vec n = ${Q(texVec(v.ballPoint))}`,
+      tex: `\\frac{\\alpha}{\\pi}\\,\\vec u = ${Q(texVec(v.ballPoint))}`,
     },
     {
       id: 'belt',

@@ -11,8 +11,8 @@ export const texts = {
   'cover.view.ball': 'Ball of rotations',
   'cover.view.belt': 'Belt trick',
   'cover.turn.legend': 'The object turns',
-  'cover.turn.full': '720° (q goes once round)',
-  'cover.turn.half': '360° (q goes half round)',
+  'cover.turn.full': '720° (the object’s quaternion goes once round)',
+  'cover.turn.half': '360° (the object’s quaternion goes only half round)',
   'cover.turn.fullHint': 'The belt’s time t is φ: 0 → 360° while the object turns 720°.',
   'cover.turn.halfHint':
     'The belt’s time t is φ/2: 0 → 180° while φ goes once round and the object turns 360°.',
@@ -38,14 +38,15 @@ export const texts = {
   'cover.readout.t': 'the belt’s time t',
   'cover.readout.object': 'the object at the belt’s end, H(1, t) about n',
   'cover.readout.s': 'the cross-section s whose loop is drawn',
-  'cover.readout.section': 'its turn H(s, t) about n',
-  'cover.readout.ballPoint': 'its point of the ball, (α/π) n',
+  'cover.readout.section': 'its turn, H(s, t) in n’s frame (about n only at s = 1)',
+  'cover.readout.ballPoint': 'its point of the ball, (α/π) u, u its own axis',
   'cover.degenerate.minusOne':
     'q = −1: the die is exactly where it started, because R(−1) is the identity, yet the quaternion is not 1. The rotation is the same; the quaternion is not.',
   'cover.degenerate.one': 'q = 1: no rotation, and the quaternion is back at its start.',
   'cover.degenerate.loopOpen':
     'This path does not close: its end H(s, 180°) is not the identity, so it is no longer a loop. A 360° loop cannot be shrunk with its ends held at the identity.',
   'cover.figure.title': 'q on its circle: 1 → −1 → 1',
+  'cover.figure.titleHalf': 'The object’s quaternion q′ = cos(φ/2) + n sin(φ/2): only 1 → −1',
   'cover.figure.alt':
     'The circle of the unit quaternions cos φ + n sin φ in the plane spanned by 1 and n, with 1 at the top and −1 at the bottom. q is the point φ = {phi} round from 1; the die has turned 2φ = {angle}.',
   'cover.figure.angles': 'φ = {phi}: the die has turned 2φ = {angle}',
@@ -66,7 +67,7 @@ export const texts = {
   'cover.ball':
     'The ball of rotations: the rotation by α about n is the point (α/π) n of the unit ball, so “no rotation” is the centre and the half turns (α = 180°) are the surface, where opposite points are one rotation. As the die turns 0 → 360° its point runs out along n, jumps from the surface to the opposite point, and comes back: one diameter, a loop that cannot be shrunk to a point. The 720° loop runs that diameter twice, and it can be shrunk: move “Shrink the loop”.',
   'cover.belt':
-    'The belt trick (Dirac): a belt runs from a fixed wall to the die. Its cross-section at s is turned by R(H(s, t)); at the wall nothing turns, at the die the turn is q. At t = 180° the die has turned 360° and the belt has one full twist. Go on to 360° and the belt comes back flat, with the die turned 720° and the wall never moved. Switch to “360°” to see that after one turn the twist stays.',
+    'The belt trick (Dirac): a belt runs from a fixed wall to the die. Its cross-section at s is turned by R(H(s, t)); at the wall nothing turns, at the die the turn is cos t + n sin t, which is q while the object turns 720°. At t = 180° the die has turned 360° and the belt has one full twist. Go on to 360° and the belt comes back flat, with the die turned 720° and the wall never moved. Switch to “360°” to see that after one turn the twist stays.',
   'cover.halfNote':
     'The object turns only 360°. When φ comes round to 0 again the belt’s time jumps from 180° back to 0°: the twist cannot be taken out without turning the object again.',
 } as const;
