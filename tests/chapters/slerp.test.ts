@@ -5,8 +5,10 @@ import { type SlerpSlice, slerpState } from '../../src/chapters/slerp/state';
 import {
   circumcircle,
   dot,
+  inverseStereographic,
   length,
   neg,
+  type Quat,
   stereographic,
   sub,
   type Vec3,
@@ -17,6 +19,11 @@ import { PROPERTY_TIMEOUT_MS, unitVec3 } from '../arbitraries';
 
 // Each run builds the chapter's whole model (four ways, sampled): slow on a busy machine.
 vi.setConfig({ testTimeout: PROPERTY_TIMEOUT_MS });
+
+/** |a − b| in ℝ⁴. */
+function quatDistance(a: Quat, b: Quat): number {
+  return Math.hypot(a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z);
+}
 
 function points(run: Float32Array): Vec3[] {
   return Array.from({ length: run.length / 3 }, (_, i) =>
@@ -81,25 +88,20 @@ describe('the slerp chapter on the 3-sphere', () => {
   );
 
   it('starts the Euler blend at q₀ itself, not −q₀, and ends it at q₁ or −q₁', () => {
+    // Compared on S³ (σ⁻¹ of the drawn point), where σ's blow-up near −1 does not count. The
+    // end is as near ±q₁ as Euler XYZ reads q₁: with asin, as three.js does, which keeps only
+    // about half the digits next to gimbal lock.
+    const gap = (v: Vec3 | null, q: Quat) =>
+      v === null ? Number.POSITIVE_INFINITY : quatDistance(inverseStereographic(v), q);
     fc.assert(
       fc.property(slices, (slice) => {
         const model = slerpModel(slice);
         const { way } = model;
-        const start = slerpNow(model, 0).sphereAt.euler;
-        const q0 = stereographic(way.q0);
-        fc.pre(start !== null && q0 !== null && length(q0) < 1e6);
-        expect(length(sub(start as Vec3, q0 as Vec3))).toBeLessThan(
-          1e-7 * (1 + length(q0 as Vec3)),
-        );
+        // A point at −1 is not drawn (σ has no value there): ends away from it.
+        fc.pre(way.q0.w > -1 + 1e-6 && Math.abs(way.q1.w) < 1 - 1e-6);
+        expect(gap(slerpNow(model, 0).sphereAt.euler, way.q0)).toBeLessThan(1e-12);
         const end = slerpNow(model, 1).sphereAt.euler;
-        const ends = [way.q1, neg(way.q1)].map(stereographic);
-        fc.pre(end !== null);
-        const gap = Math.min(
-          ...ends.map((e) =>
-            e ? length(sub(end as Vec3, e)) / (1 + length(e)) : Number.POSITIVE_INFINITY,
-          ),
-        );
-        expect(gap).toBeLessThan(1e-7);
+        expect(Math.min(gap(end, way.q1), gap(end, neg(way.q1)))).toBeLessThan(1e-6);
       }),
       { numRuns: 300 },
     );
