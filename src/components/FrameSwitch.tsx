@@ -1,5 +1,6 @@
 import { offeredFrames } from '../state/chapters';
 import { type FrameId, setFrame, useStore } from '../state/store';
+import { ChoiceButtons } from './ChoiceButtons';
 import { useT } from './useT';
 
 const LABELS = { world: 'frame.world', q: 'frame.q', p: 'frame.p' } as const;
@@ -13,15 +14,14 @@ export function FrameSwitch() {
   const current = useStore((s) => s.frame);
   const frames: readonly FrameId[] = offeredFrames(useStore((s) => s.chapter));
   return (
-    <fieldset className="frame-switch">
-      <legend className="control-label">{t('control.frame')}</legend>
-      <div className="button-row">
-        {frames.map((id) => (
-          <button key={id} type="button" aria-pressed={id === current} onClick={() => setFrame(id)}>
-            {t(LABELS[id])}
-          </button>
-        ))}
-      </div>
-    </fieldset>
+    <ChoiceButtons
+      className="frame-switch"
+      legend={t('control.frame')}
+      choices={frames}
+      chosen={current}
+      onChoose={setFrame}
+      label={(id) => t(LABELS[id])}
+      wrap={false}
+    />
   );
 }

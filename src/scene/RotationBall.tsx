@@ -2,7 +2,7 @@ import { useRef } from 'react';
 import type { Group } from 'three';
 import type { Derived, Vec3 } from '../quaternion';
 import type { AppState } from '../state/store';
-import type { BallPath } from './ballPath';
+import { type BallPath, writePoints } from './ballPath';
 import { PALETTE } from './palette';
 import { SceneLabel } from './SceneLabel';
 import { TraceLine } from './TraceLine';
@@ -126,17 +126,4 @@ export function RotationBall(props: RotationBallProps) {
       </group>
     </group>
   );
-}
-
-/** Writes the points into `out` (as many as fit) and returns how many it wrote. */
-function writePoints(out: Float32Array, points: readonly Vec3[]): number {
-  const count = Math.min(points.length, out.length / 3);
-  for (let i = 0; i < count; i++) {
-    const p = points[i];
-    if (!p) break;
-    out[3 * i] = p.x;
-    out[3 * i + 1] = p.y;
-    out[3 * i + 2] = p.z;
-  }
-  return count;
 }

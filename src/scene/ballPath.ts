@@ -69,3 +69,16 @@ export function ballPath(
   pieces.push(piece);
   return { pieces, jumps };
 }
+
+/** Writes the points into `out` (as many as fit, xyz triplets) and returns how many it wrote. */
+export function writePoints(out: Float32Array, points: readonly Vec3[]): number {
+  const count = Math.min(points.length, out.length / 3);
+  for (let i = 0; i < count; i++) {
+    const p = points[i];
+    if (!p) break;
+    out[3 * i] = p.x;
+    out[3 * i + 1] = p.y;
+    out[3 * i + 2] = p.z;
+  }
+  return count;
+}

@@ -1,4 +1,5 @@
 import { useEffect, useSyncExternalStore } from 'react';
+import { ChoiceButtons } from '../../components/ChoiceButtons';
 import { CommonControls } from '../../components/CommonControls';
 import { NumberSlider } from '../../components/NumberSlider';
 import { PlayButton } from '../../components/PlayButton';
@@ -93,21 +94,14 @@ export function CoverControls() {
   }, [view]);
   return (
     <>
-      <fieldset className="cover-views">
-        <legend className="control-label">{t('cover.view.legend')}</legend>
-        <div className="button-row wrap">
-          {COVER_VIEWS.map((id) => (
-            <button
-              key={id}
-              type="button"
-              aria-pressed={id === view}
-              onClick={() => setCoverView(id)}
-            >
-              {t(VIEW_LABELS[id])}
-            </button>
-          ))}
-        </div>
-      </fieldset>
+      <ChoiceButtons
+        className="cover-views"
+        legend={t('cover.view.legend')}
+        choices={COVER_VIEWS}
+        chosen={view}
+        onChoose={setCoverView}
+        label={(id) => t(VIEW_LABELS[id])}
+      />
       {/* No 2φ note under the slider: the readouts count 2φ on from 0 to 720°. */}
       <QuatControls which="q" />
       {view !== 'die' && (

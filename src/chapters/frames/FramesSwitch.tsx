@@ -1,3 +1,4 @@
+import { ChoiceButtons } from '../../components/ChoiceButtons';
 import { useT } from '../../components/useT';
 import { offeredFrames } from '../../state/chapters';
 import { useStore } from '../../state/store';
@@ -17,16 +18,16 @@ export function FramesSwitch() {
   const step = useFrameStep();
   const shown = step === 0 ? 'world' : step === 3 ? frame : null;
   return (
-    <fieldset className="frame-switch">
-      <legend className="control-label">{t('control.frame')}</legend>
-      <div className="button-row">
-        {offeredFrames('frames').map((id) => (
-          <button key={id} type="button" aria-pressed={id === shown} onClick={() => goToFrame(id)}>
-            {t(LABELS[id])}
-          </button>
-        ))}
-      </div>
+    <ChoiceButtons
+      className="frame-switch"
+      legend={t('control.frame')}
+      choices={offeredFrames('frames')}
+      chosen={shown}
+      onChoose={goToFrame}
+      label={(id) => t(LABELS[id])}
+      wrap={false}
+    >
       <p className="hint">{t('frames.switchNote')}</p>
-    </fieldset>
+    </ChoiceButtons>
   );
 }

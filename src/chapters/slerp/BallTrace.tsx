@@ -1,7 +1,7 @@
 import { useRef } from 'react';
 import type { Group } from 'three';
 import type { Vec3 } from '../../quaternion';
-import type { BallPath } from '../../scene/ballPath';
+import { type BallPath, writePoints } from '../../scene/ballPath';
 import { SceneLabel } from '../../scene/SceneLabel';
 import { TraceLine } from '../../scene/TraceLine';
 import { useSceneColor } from '../../scene/useSceneColor';
@@ -71,16 +71,4 @@ export function BallMark({ at, label, color }: { at: Vec3; label: string; color:
       <SceneLabel text={label} color={color} priority={3} />
     </group>
   );
-}
-
-function writePoints(out: Float32Array, points: readonly Vec3[]): number {
-  const count = Math.min(points.length, out.length / 3);
-  for (let i = 0; i < count; i++) {
-    const p = points[i];
-    if (!p) break;
-    out[3 * i] = p.x;
-    out[3 * i + 1] = p.y;
-    out[3 * i + 2] = p.z;
-  }
-  return count;
 }

@@ -1,5 +1,6 @@
 import { AngleSlider } from '../../components/AngleSlider';
 import { AxisControl } from '../../components/AxisControl';
+import { ChoiceButtons } from '../../components/ChoiceButtons';
 import { NumberSlider } from '../../components/NumberSlider';
 import { PlayButton } from '../../components/PlayButton';
 import { SpeedControl } from '../../components/SpeedControl';
@@ -149,21 +150,14 @@ export function SlerpControls() {
   const drag = useSlerp((s) => s.drag);
   return (
     <>
-      <fieldset className="slerp-views">
-        <legend className="control-label">{t('slerp.view.legend')}</legend>
-        <div className="button-row wrap">
-          {SLERP_VIEWS.map((id) => (
-            <button
-              key={id}
-              type="button"
-              aria-pressed={id === view}
-              onClick={() => setSlerpView(id)}
-            >
-              {t(VIEW_LABELS[id])}
-            </button>
-          ))}
-        </div>
-      </fieldset>
+      <ChoiceButtons
+        className="slerp-views"
+        legend={t('slerp.view.legend')}
+        choices={SLERP_VIEWS}
+        chosen={view}
+        onChoose={setSlerpView}
+        label={(id) => t(VIEW_LABELS[id])}
+      />
       <TimeControl />
       <EndControls end={0} />
       <EndControls end={1} />
@@ -179,39 +173,26 @@ export function SlerpControls() {
         </button>
       </div>
       {view === 'die' && (
-        <fieldset className="slerp-drag">
-          <legend className="control-label">{t('slerp.drag.legend')}</legend>
-          <div className="button-row wrap">
-            {DRAG_ENDS.map((id) => (
-              <button
-                key={id}
-                type="button"
-                aria-pressed={id === drag}
-                onClick={() => setDragEnd(id)}
-              >
-                {id === 'q0' ? 'q₀' : 'q₁'}
-              </button>
-            ))}
-          </div>
+        <ChoiceButtons
+          className="slerp-drag"
+          legend={t('slerp.drag.legend')}
+          choices={DRAG_ENDS}
+          chosen={drag}
+          onChoose={setDragEnd}
+          label={(id) => (id === 'q0' ? 'q₀' : 'q₁')}
+        >
           <p className="hint">{t('slerp.drag.note')}</p>
-        </fieldset>
+        </ChoiceButtons>
       )}
       {view === 'die' && (
-        <fieldset className="slerp-follow">
-          <legend className="control-label">{t('slerp.follow.legend')}</legend>
-          <div className="button-row wrap">
-            {SLERP_METHODS.map((id) => (
-              <button
-                key={id}
-                type="button"
-                aria-pressed={id === follow}
-                onClick={() => setFollow(id)}
-              >
-                {t(METHOD_LABELS[id])}
-              </button>
-            ))}
-          </div>
-        </fieldset>
+        <ChoiceButtons
+          className="slerp-follow"
+          legend={t('slerp.follow.legend')}
+          choices={SLERP_METHODS}
+          chosen={follow}
+          onChoose={setFollow}
+          label={(id) => t(METHOD_LABELS[id])}
+        />
       )}
       <fieldset className="slerp-presets">
         <legend className="control-label">{t('slerp.preset.legend')}</legend>
