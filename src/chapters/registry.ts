@@ -7,6 +7,7 @@
 import algebra from './algebra';
 import { buildRegistry } from './buildRegistry';
 import complex from './complex';
+import convert from './convert';
 import cover from './cover';
 import example from './example';
 import frames from './frames';
@@ -36,6 +37,7 @@ export const CHAPTERS = [
   sphere,
   cover,
   slerp,
+  convert,
 ] as const;
 
 type RegisteredId = (typeof CHAPTERS)[number]['id'];

@@ -211,6 +211,7 @@ export const commonEn = {
   'url.unknownKeys': 'the only value is keys=host (every clicker key goes to the slides)',
   'url.badSequence': 'one of its states is not a valid link',
   'url.tooLong': 'value too long',
+  'url.notRotation': 'not a rotation this page can read',
   'url.notOneOf': 'must be one of: {list}',
   'url.notCell': 'not a row and a column of 1, i, j, k, such as ij',
   // A lecture's limits (seq=).

@@ -1,0 +1,132 @@
+import { formatNumber } from '../../components/format';
+import { QuatReadout } from '../../components/QuatReadout';
+import { useT } from '../../components/useT';
+import type { Components, RotationInput } from '../../quaternion';
+import { PALETTE } from '../../scene/palette';
+import { convertModel } from './model';
+import { useConvert } from './state';
+
+const numbers = (values: readonly number[], digits = 4) =>
+  `(${values.map((v) => formatNumber(v, digits)).join(', ')})`;
+
+/** What the text was read as, in words. */
+function readAs(t: ReturnType<typeof useT>, input: RotationInput): string {
+  switch (input.kind) {
+    case 'quaternion': {
+      const basis = input.basis;
+      if (basis.code === 'library') return t(`convert.readAs.library.${basis.library}`);
+      return t(`convert.readAs.quaternion.${basis.code}`);
+    }
+    case 'axisAngle':
+    case 'rotationVector':
+    case 'matrix':
+      return t(`convert.readAs.${input.kind}`);
+    case 'euler':
+      return t('convert.readAs.euler', {
+        order: input.euler.order,
+        frame: t(`convert.frame.${input.euler.frame}`),
+      });
+  }
+}
+
+/**
+ * The pasted text as it was read, and the same rotation in every form: the quaternion in both
+ * orders and with both signs, axis and angle, the matrix, and the Euler angles in all 12 orders,
+ * intrinsic and extrinsic, with gimbal lock flagged.
+ */
+export function ConvertReadouts() {
+  const t = useT();
+  const slice = useConvert((s) => s);
+  const model = convertModel(slice);
+  if (!model) return null;
+  const { input, forms } = model;
+  const order = (c: Components, names: string) => `${names} = ${numbers(c)}`;
+  return (
+    <>
+      <p className="convert-read-as" data-testid="convert-read-as">
+        {readAs(t, input)}
+      </p>
+      {input.kind === 'quaternion' && Math.abs(input.norm - 1) > 1e-9 && (
+        <p className="hint" data-testid="convert-norm">
+          {t('convert.normalised', { norm: formatNumber(input.norm, 6) })}
+        </p>
+      )}
+      <dl className="readouts">
+        <QuatReadout id="rotation" name="q" value={forms.quaternion} color={PALETTE.q} />
+        <div className="readout" data-testid="readout-wxyz">
+          <dt>{t('convert.form.wxyz')}</dt>
+          <dd className="mono">{order(forms.components.wxyz, '(w, x, y, z)')}</dd>
+        </div>
+        <div className="readout" data-testid="readout-xyzw">
+          <dt>{t('convert.form.xyzw')}</dt>
+          <dd className="mono">{order(forms.components.xyzw, '(x, y, z, w)')}</dd>
+        </div>
+        <div className="readout" data-testid="readout-negated">
+          <dt>{t('convert.form.negated')}</dt>
+          <dd className="mono">
+            {order(forms.components.negatedWxyz, '(w, x, y, z)')}
+            <br />
+            {order(forms.components.negatedXyzw, '(x, y, z, w)')}
+          </dd>
+        </div>
+        <div className="readout" data-testid="readout-axisAngle">
+          <dt>{t('convert.form.axisAngle')}</dt>
+          <dd className="mono">
+            {t('convert.form.axisAngleValue', {
+              axis: numbers([
+                forms.axisAngle.axis.x,
+                forms.axisAngle.axis.y,
+                forms.axisAngle.axis.z,
+              ]),
+              angle: formatNumber(forms.axisAngle.degrees, 3),
+            })}
+          </dd>
+        </div>
+        <div className="readout" data-testid="readout-matrix">
+          <dt>{t('convert.form.matrix')}</dt>
+          <dd className="mono">
+            {forms.matrix.map((row, i) => (
+              // biome-ignore lint/suspicious/noArrayIndexKey: the matrix's three rows
+              <span key={i} className="convert-row">
+                {numbers(row)}
+              </span>
+            ))}
+          </dd>
+        </div>
+      </dl>
+      <table className="convert-euler" data-testid="convert-euler">
+        <caption>{t('convert.euler.caption')}</caption>
+        <thead>
+          <tr>
+            <th scope="col">{t('convert.euler.order')}</th>
+            <th scope="col">{t('convert.frame.intrinsic')}</th>
+            <th scope="col">{t('convert.frame.extrinsic')}</th>
+          </tr>
+        </thead>
+        <tbody>
+          {forms.euler
+            .filter((e) => e.frame === 'intrinsic')
+            .map((intrinsic) => {
+              const extrinsic = forms.euler.find(
+                (e) => e.order === intrinsic.order && e.frame === 'extrinsic',
+              );
+              const cell = (e: typeof intrinsic | undefined) =>
+                e && (
+                  <td className="mono" data-lock={e.lockedAngle !== null || undefined}>
+                    {e.degrees.map((d) => `${formatNumber(d, 2)}°`).join(', ')}
+                    {e.lockedAngle !== null && ` (${t('convert.euler.lock')})`}
+                  </td>
+                );
+              return (
+                <tr key={intrinsic.order}>
+                  <th scope="row">{intrinsic.order}</th>
+                  {cell(intrinsic)}
+                  {cell(extrinsic)}
+                </tr>
+              );
+            })}
+        </tbody>
+      </table>
+    </>
+  );
+}
