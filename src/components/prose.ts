@@ -1,10 +1,11 @@
 /**
  * The small markup that chapter texts may hold, and its parser. A text is plain words with:
  * - `$…$`: inline TeX, typeset by KaTeX (for symbols such as `$\vec p$`);
+ * - `` `…` ``: code, shown as written in a monospace font (for a call such as `` `q.invert()` ``);
  * - `[[id|label]]`: a glossary term, shown as `label` with the definition `glossary.id` a tap,
  *   hover or focus away; the label may hold `$…$`.
- * Nothing else is special, so a text without `$` or `[[` reads as it is written. The parser is
- * total: an unclosed `$` or `[[` is kept as the characters it is.
+ * Nothing else is special, so a text without `$`, `` ` `` or `[[` reads as it is written. The
+ * parser is total: an unclosed `$`, `` ` `` or `[[` is kept as the characters it is.
  */
 
 /** The terms that have a definition in the dictionaries (`glossary.<id>`). */
@@ -13,7 +14,8 @@ export type GlossaryId = (typeof GLOSSARY_IDS)[number];
 
 export type InlinePiece =
   | { readonly kind: 'text'; readonly text: string }
-  | { readonly kind: 'math'; readonly tex: string };
+  | { readonly kind: 'math'; readonly tex: string }
+  | { readonly kind: 'code'; readonly text: string };
 
 export type ProsePiece =
   | InlinePiece
@@ -23,23 +25,28 @@ function isGlossaryId(id: string): id is GlossaryId {
   return (GLOSSARY_IDS as readonly string[]).includes(id);
 }
 
-/** Splits words and `$…$` math; an unpaired `$` stays text. */
+/** The first place in `text` from `from` where a `$…$` or `` `…` `` span opens and closes. */
+function nextSpan(text: string, from: number) {
+  for (let at = from; at < text.length; at++) {
+    const mark = text[at];
+    if (mark !== '$' && mark !== '`') continue;
+    const close = text.indexOf(mark, at + 1);
+    if (close >= 0) return { open: at, close, mark };
+  }
+  return null;
+}
+
+/** Splits words, `$…$` math and `` `…` `` code; an unpaired `$` or `` ` `` stays text. */
 export function parseInline(text: string): InlinePiece[] {
   const pieces: InlinePiece[] = [];
-  let rest = text;
-  let words = '';
-  for (;;) {
-    const open = rest.indexOf('$');
-    const close = open < 0 ? -1 : rest.indexOf('$', open + 1);
-    if (close < 0) break;
-    words += rest.slice(0, open);
-    if (words) pieces.push({ kind: 'text', text: words });
-    words = '';
-    pieces.push({ kind: 'math', tex: rest.slice(open + 1, close) });
-    rest = rest.slice(close + 1);
+  let last = 0;
+  for (let span = nextSpan(text, 0); span; span = nextSpan(text, last)) {
+    if (span.open > last) pieces.push({ kind: 'text', text: text.slice(last, span.open) });
+    const body = text.slice(span.open + 1, span.close);
+    pieces.push(span.mark === '$' ? { kind: 'math', tex: body } : { kind: 'code', text: body });
+    last = span.close + 1;
   }
-  words += rest;
-  if (words) pieces.push({ kind: 'text', text: words });
+  if (last < text.length) pieces.push({ kind: 'text', text: text.slice(last) });
   return pieces;
 }
 
@@ -65,11 +72,11 @@ export function parseProse(text: string): ProsePiece[] {
 export function proseToPlain(text: string): string {
   return parseProse(text)
     .flatMap((piece) => (piece.kind === 'term' ? piece.label : [piece]))
-    .map((piece) => (piece.kind === 'text' ? piece.text : piece.tex))
+    .map((piece) => (piece.kind === 'math' ? piece.tex : piece.text))
     .join('');
 }
 
-/** The words of a text outside its math: what a test reads to find a raw symbol in prose. */
+/** The words of a text outside its math and code: what a test reads to find a raw symbol in prose. */
 export function proseWords(text: string): string {
   return parseProse(text)
     .flatMap((piece) => (piece.kind === 'term' ? piece.label : [piece]))

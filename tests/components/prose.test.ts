@@ -36,6 +36,23 @@ describe('parseProse', () => {
   });
 });
 
+describe('code in prose', () => {
+  it('is a piece of its own, with a $ inside kept as code', () => {
+    expect(parseInline('paste `new Quaternion(0.1, $x)` here, for $q$')).toEqual([
+      { kind: 'text', text: 'paste ' },
+      { kind: 'code', text: 'new Quaternion(0.1, $x)' },
+      { kind: 'text', text: ' here, for ' },
+      { kind: 'math', tex: 'q' },
+    ]);
+  });
+
+  it('keeps an unpaired backquote as text, and counts as no words', () => {
+    expect(parseInline('it`s')).toEqual([{ kind: 'text', text: 'it`s' }]);
+    expect(proseToPlain('call `f(1.5)` now')).toBe('call f(1.5) now');
+    expect(proseWords('call `f(1.5)` now')).toBe('call   now');
+  });
+});
+
 describe('proseToPlain and proseWords', () => {
   const text = 'in the [[qframe|q-frame]], $\\vec p$ turns';
   it('give the text without its markup, and the words without their math', () => {

@@ -22,20 +22,23 @@ const SCENE_LABELS = new Set(['algebra.scene.uv']);
 /** An equation number of the article, such as (6.18) or (4.1.7–4.1.10): not a decimal. */
 const EQUATION = /\((?:\d+(?:\.\d+)+[–-]?)+\)/g;
 
+/** Code quoted as written (`…` in prose.ts): its decimals are the language's, not the page's. */
+const CODE = /`[^`]*`/g;
+
 const entries = (lang: (typeof LANGS)[number]) => Object.entries(dictionaries[lang]);
 
 describe('the texts as prose', () => {
   it('write decimals with a comma in Russian, in words and in math alike', () => {
     for (const [key, text] of entries('ru')) {
       if (LINK_SYNTAX.has(key)) continue;
-      expect(text.replace(EQUATION, ''), `ru:${key}`).not.toMatch(/\d\.\d/);
+      expect(text.replace(EQUATION, '').replace(CODE, ''), `ru:${key}`).not.toMatch(/\d\.\d/);
     }
   });
 
   it('write decimals with a point in English', () => {
     for (const [key, text] of entries('en')) {
       if (LINK_SYNTAX.has(key)) continue;
-      expect(text, `en:${key}`).not.toMatch(/\d,\d/);
+      expect(text.replace(CODE, ''), `en:${key}`).not.toMatch(/\d,\d/);
     }
   });
 

@@ -71,7 +71,7 @@ export const texts = {
     'This matrix is a mirror image (determinant {determinant}), which no rotation makes.',
   'convert.refuse.tooLong': 'The text is longer than {max} characters.',
   'convert.try':
-    'Paste a quaternion straight from your code, for example new THREE.Quaternion(0.1, 0.2, 0.3, 0.927), and see the die turned by it. Then switch the order of four bare numbers, or try the examples: the same rotation in Eigen’s order, a matrix, Euler angles.',
+    'Paste a quaternion straight from your code, for example `new THREE.Quaternion(0.1, 0.2, 0.3, 0.927)`, and see the die turned by it. Then switch the order of four bare numbers, or try the examples: the same rotation in Eigen’s order, a matrix, Euler angles.',
   'convert.order':
     'The same four numbers mean different rotations in different libraries. three.js, Unity, gl-matrix and SciPy (by default) store x, y, z, w, with w last; Eigen’s constructor and this page take w first. A constructor call says which order it is, so it is read in that order; four bare numbers do not.',
   'convert.sign':
