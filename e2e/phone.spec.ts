@@ -215,6 +215,8 @@ const PHONE_LAYOUT: Record<
     slider: en['slerp.t.label'],
     figures: (page) => [page.getByRole('img', { name: startOf(en['slerp.plot.alt']) })],
   },
+  // The converter turns the die by what is pasted: its main control is a text box, not a slider.
+  convert: { scene: true, slider: null },
 };
 
 test('the phone layout table names every chapter', () => {

@@ -25,31 +25,52 @@ import type { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 const CORNERS = [-1, 2, 0, 1, 2, 0, -1, 1, 0, 1, 1, 0, -1, 0, 0, 1, 0, 0, -1, -1, 0, 1, -1, 0];
 const UVS = [-1, 2, 1, 2, -1, 1, 1, 1, -1, -1, 1, -1, -1, -2, 1, -2];
 const TRIANGLES = [0, 2, 1, 2, 3, 1, 2, 4, 3, 4, 5, 3, 4, 6, 5, 6, 7, 5];
-const VERTICES_PER_SEGMENT = 8;
-const INDICES_PER_SEGMENT = TRIANGLES.length;
+/** The same quad without its caps: its middle four corners (y = 1 at the end, 0 at the start). */
+const BARE_CORNERS = CORNERS.slice(6, 18);
+const BARE_UVS = UVS.slice(4, 12);
+const BARE_TRIANGLES = [0, 2, 1, 2, 3, 1];
+
+/** How each segment is drawn. */
+export interface FlatSegmentsOptions {
+  /**
+   * Round caps at both ends of every segment (the default, as Line2 draws them): 8 corners and
+   * 6 triangles a segment. Without them a segment is one quad, 4 corners and 2 triangles, a third
+   * of the rasteriser's work: for a smooth curve of thin segments, whose joins turn by a few
+   * degrees, the caps are not seen.
+   */
+  readonly caps?: boolean;
+}
 
 /** Room for `capacity` segments; the corners, uvs and indices are written once. */
 export class FlatSegmentsGeometry extends BufferGeometry {
   readonly capacity: number;
   private readonly starts: BufferAttribute;
   private readonly ends: BufferAttribute;
+  private readonly verticesPerSegment: number;
+  private readonly indicesPerSegment: number;
   private drawn = 0;
 
-  constructor(capacity: number) {
+  constructor(capacity: number, { caps = true }: FlatSegmentsOptions = {}) {
     super();
     this.capacity = Math.max(0, Math.floor(capacity));
-    const vertices = this.capacity * VERTICES_PER_SEGMENT;
+    const corners = caps ? CORNERS : BARE_CORNERS;
+    const uvs = caps ? UVS : BARE_UVS;
+    const triangles = caps ? TRIANGLES : BARE_TRIANGLES;
+    const perSegment = corners.length / 3;
+    this.verticesPerSegment = perSegment;
+    this.indicesPerSegment = triangles.length;
+    const vertices = this.capacity * perSegment;
     const position = new Float32Array(vertices * 3);
     const uv = new Float32Array(vertices * 2);
     const index =
       vertices > 65535
-        ? new Uint32Array(this.capacity * INDICES_PER_SEGMENT)
-        : new Uint16Array(this.capacity * INDICES_PER_SEGMENT);
+        ? new Uint32Array(this.capacity * triangles.length)
+        : new Uint16Array(this.capacity * triangles.length);
     for (let s = 0; s < this.capacity; s++) {
-      position.set(CORNERS, s * VERTICES_PER_SEGMENT * 3);
-      uv.set(UVS, s * VERTICES_PER_SEGMENT * 2);
-      for (let k = 0; k < INDICES_PER_SEGMENT; k++) {
-        index[s * INDICES_PER_SEGMENT + k] = s * VERTICES_PER_SEGMENT + (TRIANGLES[k] ?? 0);
+      position.set(corners, s * perSegment * 3);
+      uv.set(uvs, s * perSegment * 2);
+      for (let k = 0; k < triangles.length; k++) {
+        index[s * triangles.length + k] = s * perSegment + (triangles[k] ?? 0);
       }
     }
     this.setIndex(new BufferAttribute(index, 1));
@@ -79,7 +100,7 @@ export class FlatSegmentsGeometry extends BufferGeometry {
     let last = -1;
     for (let s = 0; s < segments; s++) {
       const a = 3 * s;
-      const base = s * VERTICES_PER_SEGMENT * 3;
+      const base = s * this.verticesPerSegment * 3;
       // Unchanged segments (the trace so far, as it grows) are left as they are.
       if (
         s < this.drawn &&
@@ -92,7 +113,7 @@ export class FlatSegmentsGeometry extends BufferGeometry {
       ) {
         continue;
       }
-      for (let v = 0; v < VERTICES_PER_SEGMENT; v++) {
+      for (let v = 0; v < this.verticesPerSegment; v++) {
         const o = base + 3 * v;
         starts[o] = points[a] ?? 0;
         starts[o + 1] = points[a + 1] ?? 0;
@@ -105,8 +126,8 @@ export class FlatSegmentsGeometry extends BufferGeometry {
       last = s;
     }
     if (first >= 0) {
-      const start = first * VERTICES_PER_SEGMENT * 3;
-      const length = (last - first + 1) * VERTICES_PER_SEGMENT * 3;
+      const start = first * this.verticesPerSegment * 3;
+      const length = (last - first + 1) * this.verticesPerSegment * 3;
       for (const attribute of [this.starts, this.ends]) {
         attribute.clearUpdateRanges();
         attribute.addUpdateRange(start, length);
@@ -114,7 +135,7 @@ export class FlatSegmentsGeometry extends BufferGeometry {
       }
     }
     this.drawn = segments;
-    this.setDrawRange(0, segments * INDICES_PER_SEGMENT);
+    this.setDrawRange(0, segments * this.indicesPerSegment);
   }
 }
 

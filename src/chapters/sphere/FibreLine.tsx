@@ -35,7 +35,10 @@ export function FibreLine({ pick, color, width, opacity = 1, under = false }: Fi
   const invalidate = useThree((s) => s.invalidate);
   const shown = useRef<Float32Array | null | undefined>(undefined);
   const line = useMemo(() => {
-    const created = new FlatLine(new FlatSegmentsGeometry(FIBRE_SAMPLES), new LineMaterial());
+    const created = new FlatLine(
+      new FlatSegmentsGeometry(FIBRE_SAMPLES, { caps: false }),
+      new LineMaterial(),
+    );
     created.frustumCulled = false; // its positions are quad corners, not the curve's extent
     if (under) {
       created.material.depthWrite = false;
