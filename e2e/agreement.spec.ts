@@ -1,3 +1,4 @@
+import { convertState } from '../src/chapters/convert/state';
 import { registry } from '../src/chapters/registry';
 import { slerpState } from '../src/chapters/slerp/state';
 import { formatQuat } from '../src/components/format';
@@ -9,6 +10,7 @@ import {
   inv,
   mul,
   neg,
+  parseRotation,
   type Quat,
   specialFrame,
   turnQuat,
@@ -47,7 +49,12 @@ const EXPECTED: Readonly<Record<string, Quat>> = {
 const ends = slerpState.defaults;
 const way = interpolation(fromPolar(ends.n0, ends.phi0), fromPolar(ends.n1, ends.phi1));
 const T = 40 / 180;
+/** The converter shows the rotation of its default text (three.js's constructor call). */
+const pasted = parseRotation(convertState.defaults.text);
+if (!pasted.ok) throw new Error('the converter’s default text is no rotation');
+
 const BY_CHAPTER: Partial<Record<(typeof CHAPTER_IDS)[number], Readonly<Record<string, Quat>>>> = {
+  convert: { 'readout-rotation': pasted.rotation },
   slerp: {
     'readout-q0': way.q0,
     'readout-q1': way.q1,

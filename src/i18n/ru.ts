@@ -214,7 +214,7 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'url.unknownKeys': 'допустимо только keys=host (все клавиши пульта уходят слайдам)',
   'url.badSequence': 'одно из его состояний — неправильная ссылка',
   'url.tooLong': 'слишком длинное значение',
-  'url.notRotation': 'не поворот, который эта страница умеет прочитать',
+  'url.notRotation': 'не читается как поворот',
   'url.notOneOf': 'должно быть одним из: {list}',
   'url.notCell': 'не строка и столбец из 1, i, j, k, например ij',
   // A lecture's limits (seq=).

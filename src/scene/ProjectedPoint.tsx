@@ -2,9 +2,9 @@ import { useRef } from 'react';
 import type { Group } from 'three';
 import type { Derived, Vec3 } from '../quaternion';
 import type { AppState } from '../state/store';
+import { MarkerDot } from './MarkerDot';
 import { SceneLabel } from './SceneLabel';
 import { CLIP_RADIUS } from './stereographicView';
-import { useSceneColor } from './useSceneColor';
 import { useSceneUpdate } from './useSceneUpdate';
 
 interface ProjectedPointProps {
@@ -17,7 +17,6 @@ interface ProjectedPointProps {
 
 /** A point of S³ as σ shows it: a small ball with its label, hidden at and near infinity. */
 export function ProjectedPoint({ pick, color, label, radius = 0.06 }: ProjectedPointProps) {
-  const shade = useSceneColor(color);
   const at = useRef<Group>(null);
   useSceneUpdate((derived, state) => {
     const v = pick(derived, state);
@@ -29,11 +28,8 @@ export function ProjectedPoint({ pick, color, label, radius = 0.06 }: ProjectedP
   });
   return (
     <group ref={at}>
-      <mesh>
-        <sphereGeometry args={[radius, 14, 10]} />
-        <meshBasicMaterial color={shade} />
-      </mesh>
-      <SceneLabel text={label} color={color} offset={[0.1, 0.08, 0.1]} priority={3} />
+      <MarkerDot name={label} color={color} radius={radius} />
+      <SceneLabel text={label} color={color} priority={3} />
     </group>
   );
 }

@@ -3,6 +3,7 @@ import type { Group } from 'three';
 import type { Derived, Vec3 } from '../quaternion';
 import type { AppState } from '../state/store';
 import { type BallPath, writePoints } from './ballPath';
+import { MarkerDot } from './MarkerDot';
 import { PALETTE } from './palette';
 import { SceneLabel } from './SceneLabel';
 import { TraceLine } from './TraceLine';
@@ -111,17 +112,11 @@ export function RotationBall(props: RotationBallProps) {
         </group>
       ))}
       <group ref={current}>
-        <mesh>
-          <sphereGeometry args={[0.06, 14, 10]} />
-          <meshBasicMaterial color={shade} />
-        </mesh>
+        <MarkerDot name={pointLabel} color={color} radius={0.06} />
         <SceneLabel text={pointLabel} color={color} priority={3} />
       </group>
       <group ref={opposite}>
-        <mesh>
-          <sphereGeometry args={[0.06, 14, 10]} />
-          <meshBasicMaterial color={shade} wireframe />
-        </mesh>
+        <MarkerDot name={antipodeLabel} color={color} radius={0.06} wireframe />
         <SceneLabel text={antipodeLabel} color={color} priority={2} />
       </group>
     </group>

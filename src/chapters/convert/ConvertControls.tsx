@@ -40,9 +40,9 @@ export function refusalText(
     case 'nonFinite':
       return t(`convert.refuse.${reason.code}`, { fragment: reason.fragment });
     case 'wrongCount':
-      return t('convert.refuse.wrongCount', {
+      // Each form says how many numbers it takes; `expected` is what the parser counted on.
+      return t(`convert.refuse.wrongCount.${reason.kind ?? 'any'}`, {
         count: String(reason.count),
-        expected: reason.expected.join(', '),
       });
     case 'unknownOrder':
       return t(reason.given === null ? 'convert.refuse.noOrder' : 'convert.refuse.unknownOrder', {

@@ -1,3 +1,4 @@
+import { useId } from 'react';
 import { formatNumber } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
@@ -36,6 +37,7 @@ function readAs(t: ReturnType<typeof useT>, input: RotationInput): string {
  */
 export function ConvertReadouts() {
   const t = useT();
+  const id = useId();
   const slice = useConvert((s) => s);
   const model = convertModel(slice);
   if (!model) return null;
@@ -94,39 +96,49 @@ export function ConvertReadouts() {
           </dd>
         </div>
       </dl>
-      <table className="convert-euler" data-testid="convert-euler">
-        <caption>{t('convert.euler.caption')}</caption>
-        <thead>
-          <tr>
-            <th scope="col">{t('convert.euler.order')}</th>
-            <th scope="col">{t('convert.frame.intrinsic')}</th>
-            <th scope="col">{t('convert.frame.extrinsic')}</th>
-          </tr>
-        </thead>
-        <tbody>
-          {forms.euler
-            .filter((e) => e.frame === 'intrinsic')
-            .map((intrinsic) => {
-              const extrinsic = forms.euler.find(
-                (e) => e.order === intrinsic.order && e.frame === 'extrinsic',
-              );
-              const cell = (e: typeof intrinsic | undefined) =>
-                e && (
-                  <td className="mono" data-lock={e.lockedAngle !== null || undefined}>
-                    {e.degrees.map((d) => `${formatNumber(d, 2)}°`).join(', ')}
-                    {e.lockedAngle !== null && ` (${t('convert.euler.lock')})`}
-                  </td>
+      {/* A narrow panel scrolls the table in its own box, which the keyboard can reach. */}
+      <section
+        className="convert-euler-scroll"
+        aria-labelledby={`${id}-euler`}
+        // biome-ignore lint/a11y/noNoninteractiveTabindex: a scrolling region must take focus
+        tabIndex={0}
+      >
+        <table className="convert-euler" data-testid="convert-euler">
+          <caption id={`${id}-euler`}>{t('convert.euler.caption')}</caption>
+          <thead>
+            <tr>
+              <th scope="col">{t('convert.euler.order')}</th>
+              <th scope="col">{t('convert.frame.intrinsic')}</th>
+              <th scope="col">{t('convert.frame.extrinsic')}</th>
+            </tr>
+          </thead>
+          <tbody>
+            {forms.euler
+              .filter((e) => e.frame === 'intrinsic')
+              .map((intrinsic) => {
+                const extrinsic = forms.euler.find(
+                  (e) => e.order === intrinsic.order && e.frame === 'extrinsic',
                 );
-              return (
-                <tr key={intrinsic.order}>
-                  <th scope="row">{intrinsic.order}</th>
-                  {cell(intrinsic)}
-                  {cell(extrinsic)}
-                </tr>
-              );
-            })}
-        </tbody>
-      </table>
+                const cell = (e: typeof intrinsic | undefined) =>
+                  e && (
+                    <td className="mono" data-lock={e.lockedAngle !== null || undefined}>
+                      {e.degrees.map((d) => `${formatNumber(d, 2)}°`).join(', ')}
+                      {e.lockedAngle !== null && (
+                        <span className="convert-lock">{t('convert.euler.lock')}</span>
+                      )}
+                    </td>
+                  );
+                return (
+                  <tr key={intrinsic.order}>
+                    <th scope="row">{intrinsic.order}</th>
+                    {cell(intrinsic)}
+                    {cell(extrinsic)}
+                  </tr>
+                );
+              })}
+          </tbody>
+        </table>
+      </section>
     </>
   );
 }

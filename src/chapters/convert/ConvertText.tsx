@@ -51,7 +51,10 @@ export function ConvertText() {
               {t(copied === snippet.library ? 'convert.code.copied' : 'convert.code.copy')}
             </button>
           </figcaption>
-          <pre>
+          <pre
+            // biome-ignore lint/a11y/noNoninteractiveTabindex: a long line scrolls, by keyboard too
+            tabIndex={0}
+          >
             <code>{snippet.code}</code>
           </pre>
         </figure>

@@ -53,8 +53,15 @@ export const texts = {
   'convert.refuse.empty': 'Paste something first: the box is empty.',
   'convert.refuse.notNumbers': '“{fragment}” is neither a number nor a word this box knows.',
   'convert.refuse.nonFinite': '“{fragment}” is not a finite number.',
-  'convert.refuse.wrongCount':
-    '{count} numbers do not make a rotation here: a form needs {expected} of them.',
+  'convert.refuse.wrongCount.quaternion': 'A quaternion is four numbers; here there are {count}.',
+  'convert.refuse.wrongCount.axisAngle':
+    'An axis and an angle are four numbers, three for the axis and one for the angle; here there are {count}.',
+  'convert.refuse.wrongCount.rotationVector':
+    'A rotation vector is three numbers; here there are {count}.',
+  'convert.refuse.wrongCount.matrix': 'A 3×3 matrix is nine numbers; here there are {count}.',
+  'convert.refuse.wrongCount.euler': 'Euler angles are three numbers; here there are {count}.',
+  'convert.refuse.wrongCount.any':
+    'Four numbers make a quaternion and nine a matrix; here there are {count}.',
   'convert.refuse.bareTriple':
     'Three numbers alone could be Euler angles or a rotation vector: write “euler XYZ …” with an order, or “rotvec …”.',
   'convert.refuse.ambiguousComma':

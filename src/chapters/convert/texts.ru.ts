@@ -57,8 +57,15 @@ export const texts: Translation<typeof en> = {
   'convert.refuse.empty': 'Сначала вставьте что-нибудь: поле пусто.',
   'convert.refuse.notNumbers': '«{fragment}» — не число и не знакомое этому полю слово.',
   'convert.refuse.nonFinite': '«{fragment}» — не конечное число.',
-  'convert.refuse.wrongCount':
-    'Из {count} чисел здесь поворот не составить: нужно столько чисел: {expected}.',
+  'convert.refuse.wrongCount.quaternion': 'Кватернион — это четыре числа, а здесь чисел: {count}.',
+  'convert.refuse.wrongCount.axisAngle':
+    'Ось и угол — это четыре числа, три для оси и одно для угла, а здесь чисел: {count}.',
+  'convert.refuse.wrongCount.rotationVector':
+    'Вектор поворота — это три числа, а здесь чисел: {count}.',
+  'convert.refuse.wrongCount.matrix': 'Матрица 3×3 — это девять чисел, а здесь чисел: {count}.',
+  'convert.refuse.wrongCount.euler': 'Углы Эйлера — это три числа, а здесь чисел: {count}.',
+  'convert.refuse.wrongCount.any':
+    'Четыре числа — это кватернион, девять — матрица, а здесь чисел: {count}.',
   'convert.refuse.bareTriple':
     'Три числа без пояснений могут быть и углами Эйлера, и вектором поворота: напишите «euler XYZ …» с порядком или «rotvec …».',
   'convert.refuse.ambiguousComma':

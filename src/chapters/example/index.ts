@@ -6,7 +6,12 @@ export default defineChapter({
   id: 'example',
   meta: {
     en: { title: 'Worked example', short: 'the article’s rotation, step by step', cite: '§7' },
-    ru: { title: 'Практический пример', short: 'поворот из статьи по шагам', cite: '§7' },
+    ru: {
+      title: 'Практический пример',
+      tab: 'Пример из статьи',
+      short: 'поворот из статьи по шагам',
+      cite: '§7',
+    },
   },
   texts: {
     en: () => import('./texts.en').then((m) => m.texts),

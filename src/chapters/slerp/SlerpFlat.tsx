@@ -4,7 +4,7 @@ import type { Vec3 } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { useLiveState } from '../../state/live';
 import { SLERP_COLORS } from './colors';
-import { slerpModel, slerpNow, timeOf } from './model';
+import { type SlerpModel, type SlerpNow, slerpModel, slerpNow, timeOf } from './model';
 import { type SlerpMethod, slerpState } from './state';
 
 /** Half-width of the drawing: the ball's radius 1 and room for the labels. */
@@ -31,6 +31,50 @@ const LABELS = {
   nlerp: 'slerp.label.nlerp',
   euler: 'slerp.label.euler',
 } as const;
+
+/** A point of the picture: an end (hollow) or a way's point at t (filled). */
+export interface FlatMark {
+  readonly key: 'q0' | 'q1' | SlerpMethod;
+  readonly at: FlatPoint;
+  readonly color: string;
+  readonly radius: number;
+  readonly hollow: boolean;
+}
+
+/**
+ * The ways' points, in drawing order, each smaller than the one before: at t = 0 and 1 they all
+ * sit on an end, and nlerp's sits on slerp's at t = 0.5 too; nested, every one of them shows.
+ */
+const WAY_RADII: readonly (readonly [SlerpMethod, number])[] = [
+  ['nlerp', 0.065],
+  ['short', 0.05],
+  ['long', 0.04],
+  ['euler', 0.03],
+];
+/** The ends are rings round the ways' points, drawn last: a ring hides nothing inside it. */
+const END_RADIUS = 0.08;
+
+/** The picture's points in drawing order: the ways' points, then the ends round them. */
+export function flatMarks(model: SlerpModel, now: SlerpNow): FlatMark[] {
+  const end = (key: 'q0' | 'q1', v: Vec3): FlatMark => ({
+    key,
+    at: at(v),
+    color: SLERP_COLORS[key],
+    radius: END_RADIUS,
+    hollow: true,
+  });
+  return [
+    ...WAY_RADII.map(([m, radius]) => ({
+      key: m,
+      at: at(now.ballAt[m]),
+      color: SLERP_COLORS[m],
+      radius,
+      hollow: false,
+    })),
+    end('q0', model.ball0),
+    end('q1', model.ball1),
+  ];
+}
 
 /**
  * The ball of rotations drawn flat, for a browser without WebGL: its rim as the starting camera
@@ -60,15 +104,15 @@ export function SlerpFlat() {
     placed.push({ ...spot, width });
     return spot;
   };
-  const mark = (v: Vec3, label: string, color: string, key: string, hollow = false) => {
-    const p = at(v);
+  const mark = ({ key, at: p, color, radius, hollow }: FlatMark) => {
+    const label = key === 'q0' ? 'q₀' : key === 'q1' ? 'q₁' : t(LABELS[key]);
     const spot = labelAt(p, label);
     return (
       <g key={key} data-testid={`slerp-flat-${key}`}>
         <circle
           cx={p.x}
           cy={-p.y}
-          r={0.035}
+          r={radius}
           fill={hollow ? 'none' : color}
           stroke={color}
           strokeWidth={0.012}
@@ -103,11 +147,7 @@ export function SlerpFlat() {
             />
           )),
         )}
-        {mark(model.ball0, 'q₀', SLERP_COLORS.q0, 'q0', true)}
-        {mark(model.ball1, 'q₁', SLERP_COLORS.q1, 'q1', true)}
-        {(['short', 'nlerp', 'euler', 'long'] as const).map((m) =>
-          mark(now.ballAt[m], t(LABELS[m]), SLERP_COLORS[m], m),
-        )}
+        {flatMarks(model, now).map(mark)}
       </svg>
       <figcaption className="hint">{t('slerp.flat.caption')}</figcaption>
     </figure>

@@ -143,6 +143,8 @@ export function SlerpScene() {
             label={t('slerp.label.nlerp')}
             color={SLERP_COLORS.nlerp}
             line={false}
+            // On slerp's path, and on slerp's point at t = 0, 0.5 and 1: a cage round that dot.
+            dot={{ radius: 0.085, wireframe: true }}
           />
           <RotationBall
             color={SLERP_COLORS.short}
