@@ -14,6 +14,7 @@ import {
 } from '../../src/chapters/sphere/model';
 import { spherePlanes } from '../../src/chapters/sphere/planes';
 import { DEFAULT_FIELD, sphereState } from '../../src/chapters/sphere/state';
+import { texAngle } from '../../src/components/tex';
 import {
   degToRad,
   derive,
@@ -228,6 +229,31 @@ describe('the 2+2 planes beside the 3-sphere', () => {
 });
 
 describe('the live formulas', () => {
+  it('print the product the 2+2 planes show: q x for left fibres, x q with −φ in (x, y) for right', () => {
+    const d = derive(CLIFFORD);
+    const left = planesFormula(spherePlanes(d, 'left'), CLIFFORD.phi);
+    expect(left).toContain(
+      'q\\,(x_{03} + x_{12}\\,i) &= e^{k\\varphi}x_{03} + e^{k\\varphi}x_{12}\\,i',
+    );
+    expect(left).toContain(`\\Delta_{xy} = ${texAngle(CLIFFORD.phi)}`);
+    // (x₀₃ + x₁₂ i) q: i e^{kφ} = e^{−kφ} i, so the (x, y) part turns the other way.
+    const right = planesFormula(spherePlanes(d, 'right'), CLIFFORD.phi);
+    expect(right).toContain(
+      '(x_{03} + x_{12}\\,i)\\,q &= x_{03}e^{k\\varphi} + x_{12}e^{-k\\varphi}\\,i',
+    );
+    expect(right).toContain(`\\Delta_{wz} &= ${texAngle(CLIFFORD.phi)}`);
+    expect(right).toContain(`\\Delta_{xy} = ${texAngle(-CLIFFORD.phi)}`);
+  });
+
+  it('write tan in the page’s language', () => {
+    const d = derive(CLIFFORD);
+    const sigmaQ = (tan: string) =>
+      projectionFormulas(d, sphereView(d), CLIFFORD.phi, { tan }).find((f) => f.id === 'q')?.tex;
+    expect(sigmaQ('tg')).toContain('\\operatorname{tg}\\tfrac{\\varphi}{2}');
+    expect(sigmaQ('tg')).not.toContain('\\tan');
+    expect(sigmaQ('tan')).toContain('\\operatorname{tan}\\tfrac{\\varphi}{2}');
+  });
+
   it(
     'never show NaN, whatever the state',
     () => {
@@ -236,7 +262,7 @@ describe('the live formulas', () => {
           const d = derive(s);
           const v = sphereView(d);
           const all = [
-            ...projectionFormulas(d, v, s.phi).map((f) => f.tex),
+            ...projectionFormulas(d, v, s.phi, { tan: 'tan' }).map((f) => f.tex),
             orbitFormula(v, { circle: 'circle,', line: 'line' }),
             planesFormula(spherePlanes(d), s.phi),
           ];

@@ -47,7 +47,7 @@ export function SphereText() {
         <Prose text={t('sphere.planes')} />
       </p>
       <div className="sphere-formulas">
-        {projectionFormulas(d, v, s.phi).map((f) => (
+        {projectionFormulas(d, v, s.phi, { tan: t('sphere.formula.tan') }).map((f) => (
           <Formula key={f.id} tex={f.tex} display />
         ))}
         <Formula
@@ -57,7 +57,7 @@ export function SphereText() {
           })}
           display
         />
-        <Formula tex={planesFormula(spherePlanes(d), s.phi)} display />
+        <Formula tex={planesFormula(spherePlanes(d, side), s.phi)} display />
       </div>
       {v.p === null && (
         <p className="degenerate" role="note">

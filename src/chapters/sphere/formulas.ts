@@ -21,9 +21,18 @@ const inQ = (body: string) => texColor(PALETTE.q, body);
 const inP = (body: string) => texColor(PALETTE.p, body);
 const inQp = (body: string) => texColor(PALETTE.product, body);
 
-/** σ(x) = vec x / (1 + x₀) for q, p and qp, and q's place on its line, tan(φ/2) n. */
-export function projectionFormulas(d: Derived, v: SphereView, phi: number): readonly SphereTex[] {
+/**
+ * σ(x) = vec x / (1 + x₀) for q, p and qp, and q's place on its line, tan(φ/2) n; `words.tan`
+ * names the tangent in the page's language (tan, tg).
+ */
+export function projectionFormulas(
+  d: Derived,
+  v: SphereView,
+  phi: number,
+  words: { readonly tan: string },
+): readonly SphereTex[] {
   const point = (p: typeof v.q) => (p ? texVec(p) : INFINITY);
+  const tan = `\\operatorname{${words.tan}}`;
   return [
     {
       id: 'sigma',
@@ -32,7 +41,7 @@ export function projectionFormulas(d: Derived, v: SphereView, phi: number): read
     {
       id: 'q',
       tex:
-        `\\begin{aligned}\\sigma(${inQ('q')}) &= \\tan\\tfrac{\\varphi}{2}\\,\\vec n = \\tan ${texAngle(phi / 2)}\\,${texVec(d.n)}\\\\` +
+        `\\begin{aligned}\\sigma(${inQ('q')}) &= ${tan}\\tfrac{\\varphi}{2}\\,\\vec n = ${tan} ${texAngle(phi / 2)}\\,${texVec(d.n)}\\\\` +
         `&= ${inQ(point(v.q))}\\end{aligned}`,
     },
     {
@@ -65,11 +74,18 @@ export function orbitFormula(
     : `\\begin{aligned}${head}&\\text{${words.line}}\\ \\parallel ${texVec(shape.direction)}\\end{aligned}`;
 }
 
-/** In q's frame (n = k): q x turns (w, z) and (x, y) by the same φ. */
+/**
+ * In q's frame (n = k): q x turns (w, z) and (x, y) by the same φ; x q turns (w, z) by φ and
+ * (x, y) by −φ, since i e^{kφ} = e^{−kφ} i. The product is the one `planes` shows.
+ */
 export function planesFormula(planes: SpherePlanes, phi: number): string {
   const turn = (x: number | null) => (x === null ? '\\text{—}' : texAngle(x));
+  const product =
+    planes.side === 'left'
+      ? 'q\\,(x_{03} + x_{12}\\,i) &= e^{k\\varphi}x_{03} + e^{k\\varphi}x_{12}\\,i'
+      : '(x_{03} + x_{12}\\,i)\\,q &= x_{03}e^{k\\varphi} + x_{12}e^{-k\\varphi}\\,i';
   return (
-    `\\begin{aligned}q\\,(x_{03} + x_{12}\\,i) &= e^{k\\varphi}x_{03} + e^{k\\varphi}x_{12}\\,i,\\quad \\varphi = ${texAngle(phi)}\\\\` +
+    `\\begin{aligned}${product},\\quad \\varphi = ${texAngle(phi)}\\\\` +
     `\\Delta_{wz} &= ${turn(planes.turn.wz)},\\quad \\Delta_{xy} = ${turn(planes.turn.xy)}\\end{aligned}`
   );
 }

@@ -31,6 +31,8 @@ export interface PlanePart {
 }
 
 export interface SpherePlanes {
+  /** Which product is shown: qp (left) or pq (right). */
+  readonly side: FibreSide;
   /** q, p and the product (qp on the left side, pq on the right) in each plane. */
   readonly parts: { readonly [P in PlaneId]: { q: PlanePart; p: PlanePart; qp: PlanePart } };
   /**
@@ -54,6 +56,7 @@ export function spherePlanes(d: Derived, side: FibreSide = 'left'): SpherePlanes
     ReturnType<typeof splitTwoPlusTwo>,
   ];
   return {
+    side,
     parts: {
       wz: { q: partOf(sq.wz), p: partOf(sp.wz), qp: partOf(sqp.wz) },
       xy: { q: partOf(sq.xy), p: partOf(sp.xy), qp: partOf(sqp.xy) },
