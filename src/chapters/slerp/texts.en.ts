@@ -3,7 +3,7 @@ import type { ChapterMetaKeys } from '../../i18n';
 /** The slerp chapter's English texts. Their keys are the chapter's message keys. */
 export const texts = {
   'chapter.slerp.alt':
-    'One of three pictures. The ball of rotations: a wire ball whose centre is “no rotation”, with the ends q₀ (green) and q₁ (blue) marked; the short slerp path from q₀ to q₁ as a solid red line with a red dot at t, the long way round as a faint red line with its own dot, the Euler-angle path as a violet line with a violet dot, and a yellow dot for nlerp, which runs on the short path. The 3-sphere, projected from −1: 1 at the origin inside a faint unit sphere, the points q₀, q₁ and −q₁, the short slerp arc (solid red) to whichever of q₁ and −q₁ is nearer q₀, the long arc (faint red) to the other, and the Euler-angle path in violet, each with its dot at t. The die: a die with dotted faces turned by the chosen way at t.',
+    'One of three pictures. The ball of rotations: a wire ball whose centre is the identity (no rotation), with the ends q₀ (green) and q₁ (blue) marked; the short slerp path from q₀ to q₁ as a solid red line with a red dot at t, the long way round as a faint red line with its own dot, the Euler-angle path as a violet line with a violet dot, and a yellow dot for nlerp, which runs on the short path. The 3-sphere in stereographic projection from −1: 1 at the origin inside a faint unit sphere, the points q₀, q₁ and −q₁, the short slerp arc (solid red) to whichever of q₁ and −q₁ is nearer q₀, the long arc (faint red) to the other, and the Euler-angle path in violet, each with its dot at t. The die: a die with dotted faces turned by the chosen way at t.',
   'slerp.label.short': 'slerp',
   'slerp.label.long': 'long way',
   'slerp.label.nlerp': 'nlerp',
@@ -28,7 +28,8 @@ export const texts = {
   'slerp.drag.legend': 'Dragging the die turns',
   'slerp.drag.hint.q0': 'drag to turn q₀',
   'slerp.drag.hint.q1': 'drag to turn q₁',
-  'slerp.drag.note': 'A drag shows that end: t goes to 0 for q₀ and to 1 for q₁.',
+  'slerp.drag.note':
+    'When you drag the die, it shows that end: t jumps to 0 for q₀ and to 1 for q₁.',
   'slerp.follow.legend': 'The die follows',
   'slerp.preset.legend': 'Try',
   'slerp.preset.small': 'A small turn',
@@ -37,7 +38,7 @@ export const texts = {
   'slerp.preset.opposite': 'q₁ = −q₀',
   'slerp.preset.same': 'q₀ = q₁',
   'slerp.flat.caption':
-    'The ball of rotations drawn flat, as the starting view sees it: slerp the short way (solid) and the long way (faint), the Euler blend (dotted), the ends q₀ and q₁ (rings), and each way’s point at t.',
+    'The ball of rotations drawn flat, as seen from the starting view: slerp the short way (solid) and the long way (faint), the Euler blend (dotted), the ends q₀ and q₁ (rings), and each way’s point at t.',
   'slerp.formula.perUnit': 'per unit of t',
   'slerp.formula.long': 'the long way:',
   'slerp.plot.title': 'Angular speed over t, degrees per unit of t',
@@ -46,14 +47,14 @@ export const texts = {
   'slerp.plot.short': 'slerp: {value}° now, the same for every t',
   'slerp.plot.nlerp': 'nlerp: {value}° now, from {min}° to {max}°',
   'slerp.plot.euler': 'Euler XYZ: {value}° now, from {min}° to {max}°',
-  'slerp.plot.long': 'slerp the long way (not plotted): {value}°, constant',
+  'slerp.plot.long': 'slerp the long way (not plotted): {value}°, the same for every t',
   'slerp.degenerate.same':
     'q₀ = q₁: there is nothing to interpolate. The short way is a single point, and nlerp and the Euler blend stand still with it. Only the long way moves: it goes half round the 3-sphere to −q₀, and the die makes a full turn of 360° about q₀’s axis, ending where it began.',
   'slerp.degenerate.opposite':
     'q₁ = −q₀: the same rotation with the opposite sign. The short path is a single point, since the libraries flip q₁ back to q₀; the long way goes half round the 3-sphere, and the die makes a full turn of 360° about q₀’s axis.',
   'slerp.degenerate.lock':
-    'An end is within 1° of Euler y = ±90° (gimbal lock): there x and z are not determined one by one, and the Euler blend can swing wildly.',
-  'slerp.readout.flipped': 'q₀ · q₁ < 0, so the short way goes to −q₁',
+    'An end is within 1° of Euler y = ±90° (gimbal lock): there x and z are not determined separately, only their sum or difference, and the Euler blend can swing wildly.',
+  'slerp.readout.flipped': 'q₀ · q₁ < 0 (the short way goes to −q₁)',
   'slerp.readout.yes': 'yes',
   'slerp.readout.no': 'no',
   'slerp.readout.shortTurn': 'rotation from q₀ to q₁, the short way (2Ω)',
@@ -65,7 +66,7 @@ export const texts = {
   'slerp.readout.euler0': 'Euler angles XYZ of q₀ (x, y, z)',
   'slerp.readout.euler1': 'Euler angles XYZ of q₁ (x, y, z)',
   'slerp.try':
-    'Press “Play t” and watch the dots run from q₀ to q₁ in the ball of rotations: red for slerp, yellow for nlerp, violet for the Euler angles. Then switch the picture to the die and let it follow each way in turn. Try the presets.',
+    'Press “Play t” and watch the dots run from q₀ to q₁ in the ball of rotations: red for slerp, yellow for nlerp, violet for the Euler angles. Then switch the picture to the die and, under “The die follows”, choose each way in turn. Try the presets too.',
   'slerp.predict':
     'Before you press “q₁ → −q₁”: −q₁ is the same rotation as q₁. Which of the paths will change?',
   'slerp.reveal': 'Show the answer',
@@ -80,9 +81,9 @@ export const texts = {
   'slerp.libraries':
     'three.js’s Quaternion.slerpQuaternions (and slerp) and gl-matrix’s quat.slerp take the short way: when q₀ · q₁ < 0 they flip q₁ to −q₁ first. Passing −q₁ yourself does not give the long way, as they flip it back; for the long way you have to write slerp without the flip. Mind the order of the components too: both store a quaternion as (x, y, z, w), with w last.',
   'slerp.nlerp':
-    'nlerp, the normalised blend ((1 − t) q₀ + t q₁′)/|…| of the components, stays on the same great circle as slerp, so its path in the ball is the same, but its pace is not: it is fastest in the middle and slowest at the ends, more so the wider the turn. It is cheap, and for small turns the difference is tiny.',
+    'nlerp normalises the linear blend of the components, ((1 − t) q₀ + t q₁′)/|…|, where q₁′ is whichever of ±q₁ is nearer q₀. It stays on the same great circle as slerp, so its path in the ball is the same, but its pace is not: it is fastest in the middle and slowest at the ends, more so the wider the turn. It is cheap, and for small turns the difference is tiny.',
   'slerp.euler':
-    'The Euler blend interpolates the three angles of three.js’s default order XYZ, the rotation Rx(x) Ry(y) Rz(z), one by one. It starts at q₀ and ends at q₁, but it takes a different and usually longer path, at a varying speed; near y = ±90° (gimbal lock) it can swing wildly.',
+    'The Euler blend interpolates each of the three Euler angles linearly and on its own, in three.js’s default order XYZ (the rotation Rx(x) Ry(y) Rz(z)). It starts at q₀ and ends at q₁, but it takes a different and usually longer path, at a varying speed; near y = ±90° (gimbal lock) it can swing wildly.',
 } as const;
 
 declare module '../../i18n' {
