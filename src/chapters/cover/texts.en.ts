@@ -62,7 +62,7 @@ export const texts = {
   'cover.answer':
     'Half way round, at q = −1. The die has turned 360° (2φ with φ = 180°) and looks exactly as it did, but q is −1, not 1. Only when φ reaches 360°, and the die has turned 720°, is q back at 1.',
   'cover.notice':
-    'q p q⁻¹ contains q twice, so q and −q turn every vertex of the die in the same way: R(q) = R(−q), entry by entry. Every rotation has two quaternions, opposite points of the 3-sphere. As q goes once round its circle, R(q) turns the die through two full turns.',
+    'q p q⁻¹ contains q twice, so q and −q turn every vertex of the die in the same way: R(q) = R(−q), entry by entry. Every rotation has two quaternions, opposite points of the 3-sphere. As q goes once round its circle, R(q) turns the die round twice.',
   'cover.why':
     'Since q = cos φ + n sin φ turns by 2φ, the rotations 0° and 360° belong to φ = 0 and φ = 180°: to 1 and −1. The quaternion remembers something that the rotation forgets: whether an even or an odd number of full turns has been made so far.',
   'cover.ball':

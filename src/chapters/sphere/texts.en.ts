@@ -47,7 +47,7 @@ export const texts = {
   'sphere.try':
     'Press “Play φ”. q runs out along its line and comes back from the other side, while qp runs round the white circle through p. Then change the number of fibres in the field and switch between left and right fibres.',
   'sphere.predict':
-    'Before you look closely: are any two of the coloured circles linked, like two links of a chain, or could you pull them apart? And the right fibres?',
+    'Before you look closely: is each coloured circle linked with every other, like two links of a chain, or could you pull two of them apart? And the right fibres?',
   'sphere.reveal': 'Show the answer',
   'sphere.answer':
     'Any two of them are linked, exactly once. The Gauss integral, shown among the numbers above, gives +1 for left fibres. Right fibres are linked too, but the other way round: −1. Together the circles of one field lie on one torus, and each of them winds once round it and once through its hole (Villarceau circles).',
