@@ -3,9 +3,10 @@ import { expectDebugHook } from './debug-hook';
 import { expect, gotoApp, settle, test } from './fixtures';
 
 /**
- * Labels never cover one another, an arrowhead or a handle (DESIGN.md, Architecture, "Views").
- * The boxes are read from the page as laid out (getBoundingClientRect of the labels shown), the
- * arrowheads and handles from the scene (their meshes' bounding spheres, projected).
+ * Labels never cover one another, an arrowhead, a handle or a point's dot (DESIGN.md,
+ * Architecture, "Views"). The boxes are read from the page as laid out (getBoundingClientRect of
+ * the labels shown), the arrowheads, handles and dots from the scene (their meshes' bounding
+ * spheres, projected).
  */
 
 interface Box {
@@ -45,7 +46,11 @@ async function overlaps(page: Page): Promise<string[]> {
     const hook = window.__qgDebug;
     return {
       boxes: hook?.labelBoxes() ?? [],
-      discs: [...(hook?.screenDiscs('arrowhead') ?? []), ...(hook?.screenDiscs('handle') ?? [])],
+      discs: [
+        ...(hook?.screenDiscs('arrowhead') ?? []),
+        ...(hook?.screenDiscs('handle') ?? []),
+        ...(hook?.screenDiscs('marker') ?? []),
+      ],
     };
   });
   expect(boxes.length, 'the figure shows labels').toBeGreaterThan(2);
@@ -77,11 +82,18 @@ const CASES: readonly { readonly name: string; readonly query: string }[] = [
   { name: 'rotation, compared', query: 'ch=rotation&show=compare' },
   { name: 'unit quaternions', query: 'ch=unit' },
   { name: 'unit quaternions with −q', query: 'ch=unit&neg=1' },
+  { name: 'the 3-sphere', query: 'ch=sphere' },
+  { name: 'the 3-sphere, right fibres', query: 'ch=sphere&rfib=1' },
+  { name: 'q and −q, the ball of rotations', query: 'ch=cover&cview=ball' },
+  { name: 'q and −q, the ball at 180°', query: 'ch=cover&cview=ball&phi=90' },
+  { name: 'slerp, the ball', query: 'ch=slerp' },
+  { name: 'slerp, the ball at t = 0.5', query: 'ch=slerp&phi=90' },
+  { name: 'slerp, on the 3-sphere', query: 'ch=slerp&sview=sphere' },
 ];
 
 for (const lang of ['en', 'ru'] as const) {
   for (const { name, query } of CASES) {
-    test(`no label covers another, an arrowhead or a handle: ${name} (${lang})`, async ({
+    test(`no label covers another, an arrowhead, a handle or a dot: ${name} (${lang})`, async ({
       page,
     }) => {
       await gotoApp(page, `?v=1&${query}&lang=${lang}`);

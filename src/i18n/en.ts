@@ -17,7 +17,7 @@ export const commonEn = {
   'app.noWebgl':
     'This browser could not start WebGL, so the 3D picture is not shown. The numbers and explanations below still follow every control.',
   'app.flatCaption':
-    'The same picture drawn flat, as the starting view sees it: the vector parts as arrows and, dashed, the whole path of the product’s tip.',
+    'The same picture drawn flat, as seen from the starting view: the vector parts as arrows and, dashed, the whole path of the product’s tip.',
   'app.flatMissing': 'Not drawn, because its vector part is zero: {list}.',
   'app.chapterError': 'This chapter failed to draw: {message}. The other chapters still work.',
   'app.retry': 'Try again',
