@@ -28,7 +28,7 @@ export interface DebugHook {
     pixelsPerUnit: number;
   } | null;
   /** The discs that the visible arrowheads or handles cover on screen, in page pixels. */
-  screenDiscs(kind: 'arrowhead' | 'handle'): { name: string; x: number; y: number; r: number }[];
+  screenDiscs(kind: 'arrowhead' | 'handle' | 'marker'): { name: string; x: number; y: number; r: number }[];
   /** The labels over the 3D view shown now, with their boxes in page pixels. */
   labelBoxes(): { text: string; x: number; y: number; width: number; height: number }[];
 }

@@ -20,19 +20,37 @@ const NOT_DECIMALS = [
  */
 const WRONG = { ru: /\d\.\d/, en: /(?<![\d.,])\d+,\d+(?![\d.,])/ } as const;
 
-/** What a reader sees of the chapter as text: prose, readouts, formulas (KaTeX's own glyphs) and labels, and the boxes' values and placeholders. */
+/**
+ * Code quoted as written (a constructor call, a snippet, the converter's paste box) keeps the
+ * programming language's decimal point in either language, so it is not read.
+ */
+const CODE = 'code, pre, [translate="no"]';
+
+/** What a reader sees of the chapter as text: prose, readouts, formulas (KaTeX's own glyphs) and labels, and the boxes' values and placeholders; not code. */
 async function shownText(page: Page): Promise<string[]> {
   const main = page.getByRole('main');
   // The text as rendered: KaTeX's TeX source (its MathML annotation) is not shown, so not read.
-  // biome-ignore lint/performance/useDomNodeTextContent: what is shown is what is checked
-  const text = await main.innerText();
+  // Code is hidden while the text is read, and shown again.
+  const text = await main.evaluate((el, code) => {
+    const hidden = [...el.querySelectorAll<HTMLElement>(code)].filter(
+      (c) => c.style.display !== 'none',
+    );
+    for (const c of hidden) c.style.display = 'none';
+    const shown = (el as HTMLElement).innerText;
+    for (const c of hidden) c.style.display = '';
+    return shown;
+  }, CODE);
   const boxes = await main
     .getByRole('textbox')
-    .evaluateAll((inputs) =>
-      inputs.flatMap((input) => [
-        (input as HTMLInputElement).value,
-        (input as HTMLInputElement).placeholder,
-      ]),
+    .evaluateAll(
+      (inputs, code) =>
+        inputs
+          .filter((input) => !input.matches(code))
+          .flatMap((input) => [
+            (input as HTMLInputElement).value,
+            (input as HTMLInputElement).placeholder,
+          ]),
+      CODE,
     );
   return [...text.split('\n'), ...boxes].map((line) =>
     NOT_DECIMALS.reduce((rest, pattern) => rest.replace(pattern, '∎'), line),

@@ -107,6 +107,8 @@ export function ConvertControls() {
           ref={box}
           id={`${id}-text`}
           className="convert-text"
+          // What is pasted is code: not to be translated, its decimal point kept.
+          translate="no"
           rows={3}
           spellCheck={false}
           value={draft ?? text}
@@ -160,7 +162,7 @@ export function ConvertControls() {
                 setPastedText(example.text);
               }}
             >
-              {example.text}
+              <code>{example.text}</code>
             </button>
           ))}
         </div>
