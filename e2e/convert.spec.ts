@@ -104,19 +104,16 @@ test('Euler angles in a named order agree with three.js’s Euler, and the table
   // Intrinsic Z, then Y′, then X″: three's Euler(x, y, z, 'ZYX').
   const three = new Quaternion().setFromEuler(new Euler(10 * DEG, 20 * DEG, 30 * DEG, 'ZYX'));
   expectSameRotation(await readQuat(page.getByTestId('readout-rotation')), wFirst(three));
-  const row = page.getByTestId('convert-euler').getByRole('row', { name: /^ZYX/ });
-  await expect(row.getByRole('cell').first()).toHaveText('30.00°, 20.00°, 10.00°');
+  const row = page.getByTestId('euler-ZYX-intrinsic');
+  await expect(row.getByRole('cell').first()).toHaveText(en['convert.frame.intrinsic']);
+  await expect(row.getByRole('cell').last()).toHaveText('30.0°, 20.0°, 10.0°');
 });
 
 test('at gimbal lock the table says so, and no angle is NaN', async ({ page }) => {
   await gotoApp(page, '?v=1&ch=convert&lang=en');
   await box(page).fill('euler ZYX intrinsic 30 90 10');
   await box(page).press('Enter');
-  const cell = page
-    .getByTestId('convert-euler')
-    .getByRole('row', { name: /^ZYX/ })
-    .getByRole('cell')
-    .first();
+  const cell = page.getByTestId('euler-ZYX-intrinsic').getByRole('cell').last();
   await expect(cell).toHaveAttribute('data-lock', 'true');
   await expect(cell).toContainText(en['convert.euler.lock']);
   await expect(page.locator('body')).not.toContainText('NaN');

@@ -27,8 +27,10 @@ export interface DebugHook {
     length: number;
     pixelsPerUnit: number;
   } | null;
-  /** The discs that the visible arrowheads or handles cover on screen, in page pixels. */
-  screenDiscs(kind: 'arrowhead' | 'handle' | 'marker'): { name: string; x: number; y: number; r: number }[];
+  /** The discs that the visible arrowheads, handles or dots cover on screen, in page pixels. */
+  screenDiscs(
+    kind: 'arrowhead' | 'handle' | 'marker',
+  ): { name: string; x: number; y: number; r: number }[];
   /** The labels over the 3D view shown now, with their boxes in page pixels. */
   labelBoxes(): { text: string; x: number; y: number; width: number; height: number }[];
 }

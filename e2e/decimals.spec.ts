@@ -36,6 +36,7 @@ async function shownText(page: Page): Promise<string[]> {
       (c) => c.style.display !== 'none',
     );
     for (const c of hidden) c.style.display = 'none';
+    // biome-ignore lint/performance/useDomNodeTextContent: what is shown is what is checked
     const shown = (el as HTMLElement).innerText;
     for (const c of hidden) c.style.display = '';
     return shown;

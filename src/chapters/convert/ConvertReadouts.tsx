@@ -2,7 +2,7 @@ import { useId } from 'react';
 import { formatNumber } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
-import type { Components, RotationInput } from '../../quaternion';
+import { type Components, EULER_ORDERS, type RotationInput } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { convertModel } from './model';
 import { useConvert } from './state';
@@ -96,6 +96,9 @@ export function ConvertReadouts() {
           </dd>
         </div>
       </dl>
+      <h3 className="convert-euler-title" id={`${id}-euler`}>
+        {t('convert.euler.caption')}
+      </h3>
       {/* A narrow panel scrolls the table in its own box, which the keyboard can reach. */}
       <section
         className="convert-euler-scroll"
@@ -103,40 +106,43 @@ export function ConvertReadouts() {
         // biome-ignore lint/a11y/noNoninteractiveTabindex: a scrolling region must take focus
         tabIndex={0}
       >
-        <table className="convert-euler" data-testid="convert-euler">
-          <caption id={`${id}-euler`}>{t('convert.euler.caption')}</caption>
+        <table
+          className="convert-euler"
+          data-testid="convert-euler"
+          aria-labelledby={`${id}-euler`}
+        >
           <thead>
             <tr>
               <th scope="col">{t('convert.euler.order')}</th>
-              <th scope="col">{t('convert.frame.intrinsic')}</th>
-              <th scope="col">{t('convert.frame.extrinsic')}</th>
+              <th scope="col">{t('convert.euler.axes')}</th>
+              <th scope="col">{t('convert.euler.angles')}</th>
             </tr>
           </thead>
-          <tbody>
-            {forms.euler
-              .filter((e) => e.frame === 'intrinsic')
-              .map((intrinsic) => {
-                const extrinsic = forms.euler.find(
-                  (e) => e.order === intrinsic.order && e.frame === 'extrinsic',
-                );
-                const cell = (e: typeof intrinsic | undefined) =>
-                  e && (
+          {/* One group of two rows an order: about the moving axes, then the fixed ones. */}
+          {EULER_ORDERS.map((order) => (
+            <tbody key={order}>
+              {(['intrinsic', 'extrinsic'] as const).map((frame, row) => {
+                const e = forms.euler.find((r) => r.order === order && r.frame === frame);
+                if (!e) return null;
+                return (
+                  <tr key={frame} data-testid={`euler-${order}-${frame}`}>
+                    {row === 0 && (
+                      <th scope="rowgroup" rowSpan={2}>
+                        {order}
+                      </th>
+                    )}
+                    <td>{t(`convert.frame.${frame}`)}</td>
                     <td className="mono" data-lock={e.lockedAngle !== null || undefined}>
-                      {e.degrees.map((d) => `${formatNumber(d, 2)}°`).join(', ')}
+                      {e.degrees.map((d) => `${formatNumber(d, 1)}°`).join(', ')}
                       {e.lockedAngle !== null && (
                         <span className="convert-lock">{t('convert.euler.lock')}</span>
                       )}
                     </td>
-                  );
-                return (
-                  <tr key={intrinsic.order}>
-                    <th scope="row">{intrinsic.order}</th>
-                    {cell(intrinsic)}
-                    {cell(extrinsic)}
                   </tr>
                 );
               })}
-          </tbody>
+            </tbody>
+          ))}
         </table>
       </section>
     </>

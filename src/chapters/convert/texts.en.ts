@@ -46,7 +46,9 @@ export const texts = {
   'convert.form.axisAngle': 'axis and angle',
   'convert.form.axisAngleValue': 'axis {axis}, angle {angle}°',
   'convert.form.matrix': 'matrix (rows)',
-  'convert.euler.caption': 'Euler angles in every order, degrees (first, second, third)',
+  'convert.euler.caption': 'Euler angles in every order, in degrees to 0.1° (first, second, third)',
+  'convert.euler.axes': 'axes',
+  'convert.euler.angles': 'angles',
   'convert.euler.order': 'order',
   'convert.euler.lock':
     'gimbal lock: the first and third angles are not determined one by one, and the third is set to 0',
