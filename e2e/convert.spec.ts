@@ -140,11 +140,16 @@ for (const lang of ['en', 'ru'] as const) {
       expect(await readQuat(page.getByTestId('readout-rotation'))).toEqual(before);
       expect(page.url()).toBe(url);
     }
-    // A matrix that is not a rotation names by how much.
+    // A matrix that is not a rotation says by how much, in the page's decimals: its first row
+    // has length² 1.21, so it is off by 0.21.
     await box(page, lang).fill('1.1 0 0 0 1 0 0 0 1');
     await box(page, lang).press('Enter');
-    await expect(page.getByRole('alert')).toContainText(
-      lang === 'en' ? 'not a rotation' : 'не матрица поворота',
+    const point = (text: string) => (lang === 'ru' ? text.replace('.', ',') : text);
+    await expect(page.getByRole('alert')).toHaveText(
+      translate(lang, 'convert.refuse.notOrthonormal', {
+        error: point('0.21'),
+        tolerance: point('0.002'),
+      }),
     );
     await expect(page.locator('body')).not.toContainText('NaN');
   });

@@ -97,14 +97,27 @@ describe('the converter’s refusals', () => {
       expect(result.reason.code, TEXTS[code]).toBe(code);
       for (const lang of ['en', 'ru'] as const) {
         const t = (key: MessageKey, vars?: Record<string, string>) => translate(lang, key, vars);
-        const text = refusalText(t, result.reason);
+        const text = refusalText(t, result.reason, lang);
         // A key with no text would come back as the key itself.
         expect(text, code).not.toMatch(/^convert\./);
         expect(text, code).not.toMatch(/[{}]|undefined|NaN/);
       }
-      expect(refusalText((k) => translate('ru', k), result.reason)).not.toBe(
-        refusalText((k) => translate('en', k), result.reason),
+      expect(refusalText((k) => translate('ru', k), result.reason, 'ru')).not.toBe(
+        refusalText((k) => translate('en', k), result.reason, 'en'),
       );
     }
+  });
+
+  it('writes its numbers as the page’s language does: a decimal comma and a minus in Russian', () => {
+    const say = (text: string, lang: 'en' | 'ru') => {
+      const result = parseRotation(text);
+      if (result.ok) throw new Error(`${text} was read`);
+      return refusalText((k, vars) => translate(lang, k, vars), result.reason, lang);
+    };
+    expect(say('1.1 0 0 0 1 0 0 0 1', 'ru')).toContain('0,21');
+    expect(say('1.1 0 0 0 1 0 0 0 1', 'ru')).toContain('0,002');
+    expect(say('1.1 0 0 0 1 0 0 0 1', 'en')).toContain('0.21');
+    expect(say('-1 0 0 0 1 0 0 0 1', 'ru')).toContain('\u22121,000');
+    expect(say('-1 0 0 0 1 0 0 0 1', 'en')).toContain('\u22121.000');
   });
 });

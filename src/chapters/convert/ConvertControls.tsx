@@ -1,8 +1,11 @@
 import { useId, useRef, useState } from 'react';
 import { ChoiceButtons } from '../../components/ChoiceButtons';
+import { formatNumber, withDecimalSeparator } from '../../components/format';
 import { useT } from '../../components/useT';
+import type { Lang } from '../../i18n';
 import { parseRotation, type RefusalReason } from '../../quaternion';
 import { resetView } from '../../scene/view';
+import { useStore } from '../../state/store';
 import { convertModel } from './model';
 import {
   MAX_TEXT,
@@ -34,6 +37,7 @@ const EXAMPLES: readonly { readonly id: string; readonly text: string }[] = [
 export function refusalText(
   t: (key: ConvertMessageKey, vars?: Record<string, string>) => string,
   reason: RefusalReason,
+  lang: Lang,
 ): string {
   switch (reason.code) {
     case 'notNumbers':
@@ -51,11 +55,13 @@ export function refusalText(
       });
     case 'notOrthonormal':
       return t('convert.refuse.notOrthonormal', {
-        error: reason.error.toPrecision(2),
-        tolerance: String(reason.tolerance),
+        error: withDecimalSeparator(reason.error.toPrecision(2), lang),
+        tolerance: withDecimalSeparator(String(reason.tolerance), lang),
       });
     case 'reflection':
-      return t('convert.refuse.reflection', { determinant: reason.determinant.toFixed(3) });
+      return t('convert.refuse.reflection', {
+        determinant: formatNumber(reason.determinant, 3, lang),
+      });
     default:
       return t(`convert.refuse.${reason.code}`);
   }
@@ -68,6 +74,7 @@ export function refusalText(
  */
 export function ConvertControls() {
   const t = useT();
+  const lang = useStore((s) => s.lang);
   const id = useId();
   const text = useConvert((s) => s.text);
   const order = useConvert((s) => s.order);
@@ -83,7 +90,7 @@ export function ConvertControls() {
     }
     const result = parseRotation(value);
     if (!result.ok) {
-      setError(refusalText(t, result.reason));
+      setError(refusalText(t, result.reason, lang));
       return;
     }
     setError(null);

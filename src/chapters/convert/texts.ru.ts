@@ -50,7 +50,8 @@ export const texts: Translation<typeof en> = {
   'convert.form.axisAngle': 'ось и угол',
   'convert.form.axisAngleValue': 'ось {axis}, угол {angle}°',
   'convert.form.matrix': 'матрица (по строкам)',
-  'convert.euler.caption': 'Углы Эйлера во всех порядках, в градусах с точностью до 0,1° (первый, второй, третий)',
+  'convert.euler.caption':
+    'Углы Эйлера во всех порядках, в градусах с точностью до 0,1° (первый, второй, третий)',
   'convert.euler.axes': 'оси',
   'convert.euler.angles': 'углы',
   'convert.euler.order': 'порядок',
