@@ -9,6 +9,7 @@ import { buildRegistry } from './buildRegistry';
 import complex from './complex';
 import convert from './convert';
 import cover from './cover';
+import euler from './euler';
 import example from './example';
 import frames from './frames';
 import left from './left';
@@ -38,6 +39,7 @@ export const CHAPTERS = [
   cover,
   slerp,
   convert,
+  euler,
 ] as const;
 
 type RegisteredId = (typeof CHAPTERS)[number]['id'];
