@@ -1,10 +1,12 @@
 import { convertState } from '../src/chapters/convert/state';
+import { eulerState } from '../src/chapters/euler/state';
 import { registry } from '../src/chapters/registry';
 import { slerpState } from '../src/chapters/slerp/state';
 import { formatQuat } from '../src/components/format';
 import {
   conj,
   degToRad,
+  fromEuler,
   fromPolar,
   interpolation,
   inv,
@@ -62,6 +64,14 @@ const BY_CHAPTER: Partial<Record<(typeof CHAPTER_IDS)[number], Readonly<Record<s
     'readout-long': way.paths.long(T),
     'readout-nlerp': way.paths.nlerp(T),
     'readout-euler': way.paths.euler(T),
+  },
+  // The Euler chapter's orientation, from its own three angles (their defaults here).
+  euler: {
+    'readout-rotation': fromEuler({
+      order: eulerState.defaults.order,
+      frame: eulerState.defaults.frame,
+      angles: [eulerState.defaults.a0, eulerState.defaults.a1, eulerState.defaults.a2],
+    }),
   },
 };
 

@@ -89,6 +89,9 @@ const CASES: readonly { readonly name: string; readonly query: string }[] = [
   { name: 'slerp, the ball', query: 'ch=slerp' },
   { name: 'slerp, the ball at t = 0.5', query: 'ch=slerp&phi=90' },
   { name: 'slerp, on the 3-sphere', query: 'ch=slerp&sview=sphere' },
+  { name: 'euler', query: 'ch=euler' },
+  { name: 'euler at the lock', query: 'ch=euler&eb=90' },
+  { name: 'euler ZXZ extrinsic at the lock', query: 'ch=euler&eorder=ZXZ&eframe=extrinsic&eb=0' },
 ];
 
 for (const lang of ['en', 'ru'] as const) {

@@ -217,6 +217,14 @@ const PHONE_LAYOUT: Record<
   },
   // The converter turns the die by what is pasted: its main control is a text box, not a slider.
   convert: { scene: true, slider: null },
+  // The middle angle, the one that brings the gimbal lock (ZYX: pitch).
+  euler: {
+    scene: true,
+    slider: en['euler.angle.second']
+      .replace('{symbol}', 'β')
+      .replace('{axis}', 'y')
+      .replace('{name}', en['euler.angle.pitch']),
+  },
 };
 
 test('the phone layout table names every chapter', () => {

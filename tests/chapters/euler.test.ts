@@ -218,7 +218,7 @@ describe('the gimbal rings', () => {
     const t = (key: MessageKey, vars?: Readonly<Record<string, string | number>>) =>
       translate('en', key, vars);
     expect(branchNote(t, model.reading)).toBe(
-      'Only α − γ = 17.19° is fixed by the orientation: the reading sets γ to 0 and puts it all in α.',
+      'Only α − γ = 17.2° is fixed by the orientation: the reading sets γ to 0 and puts it all in α.',
     );
     const ru = (key: MessageKey, vars?: Readonly<Record<string, string | number>>) =>
       translate('ru', key, vars);

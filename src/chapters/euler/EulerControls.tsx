@@ -5,13 +5,15 @@ import { PlayButton } from '../../components/PlayButton';
 import { SpeedControl } from '../../components/SpeedControl';
 import { ToggleList } from '../../components/ToggleList';
 import { useT } from '../../components/useT';
-import type { EulerOrder } from '../../quaternion';
+import type { EulerFrame, EulerOrder } from '../../quaternion';
 import { resetView } from '../../scene/view';
 import { prefersReducedMotion } from '../../state/motion';
 import { startSweep, stopSweep, subscribeSweep, sweeping } from '../../state/playhead';
 import { resetChoices } from '../../state/store';
 import { ANGLE_SYMBOLS, AXIS_COLORS } from './colors';
+import type { AxisLetter } from './model';
 import {
+  anglesOf,
   EULER_FRAMES,
   eulerState,
   lockAngle,
@@ -63,31 +65,45 @@ function toggleSweep(running: boolean): void {
   });
 }
 
-/** The slider of one angle, named by its place in the sequence and the axis it turns about. */
+/** The name of one angle: its place in the sequence and the axis it turns about. */
+export function angleLabel(
+  t: ReturnType<typeof useT>,
+  order: EulerOrder,
+  frame: EulerFrame,
+  index: 0 | 1 | 2,
+): string {
+  const named = order === 'ZYX' && frame === 'intrinsic';
+  return t(ORDINALS[index], {
+    symbol: ANGLE_SYMBOLS[index],
+    axis: (order[index] ?? 'x').toLowerCase(),
+    name: named ? t(AEROSPACE[index]) : '',
+  });
+}
+
+/** One angle as it is now: the sweep's middle angle while the sweep runs. */
+export function useAngle(index: 0 | 1 | 2): number {
+  return eulerState.useLive((s) => anglesOf(s)[index]);
+}
+
+/** Sets one angle from a control; moving the middle one stops its sweep. */
+export function chooseAngle(index: 0 | 1 | 2, rad: number): void {
+  if (index === 1) stopSweep();
+  setAngle(index, rad);
+}
+
+/** The slider of one angle, with its box to type a value. */
 function EulerAngle({ index }: { readonly index: 0 | 1 | 2 }) {
   const t = useT();
   const order = useEuler((s) => s.order);
   const frame = useEuler((s) => s.frame);
-  const value = eulerState.useLive((s) =>
-    index === 1 && s.sweep !== null ? sweptMiddle(s.order, s.sweep) : [s.a0, s.a1, s.a2][index],
-  );
-  const letter = order[index] as 'X' | 'Y' | 'Z';
-  const symbol = ANGLE_SYMBOLS[index];
-  const named = order === 'ZYX' && frame === 'intrinsic';
-  const label = t(ORDINALS[index], {
-    symbol,
-    axis: letter.toLowerCase(),
-    name: named ? t(AEROSPACE[index]) : '',
-  });
+  const value = useAngle(index);
+  const letter = order[index] as AxisLetter;
   return (
     <AngleSlider
-      value={value ?? 0}
-      onChange={(v) => {
-        if (index === 1) stopSweep();
-        setAngle(index, v);
-      }}
-      label={label}
-      symbol={symbol}
+      value={value}
+      onChange={(v) => chooseAngle(index, v)}
+      label={angleLabel(t, order, frame, index)}
+      symbol={ANGLE_SYMBOLS[index]}
       color={AXIS_COLORS[letter]}
     />
   );

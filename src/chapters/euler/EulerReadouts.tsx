@@ -8,7 +8,7 @@ import { eulerModel } from './model';
 import { eulerState } from './state';
 
 /** Three angles as the table shows them, or the reading's with its lock flagged. */
-const triple = (angles: readonly number[]) => angles.map((a) => formatAngle(a, 2)).join(', ');
+const triple = (angles: readonly number[]) => angles.map((a) => formatAngle(a, 1)).join(', ');
 
 /** What the reading back says at the lock: which angle was set to 0, and what the other carries. */
 export function branchNote(t: ReturnType<typeof useT>, reading: EulerReading): string | null {
@@ -18,7 +18,7 @@ export function branchNote(t: ReturnType<typeof useT>, reading: EulerReading): s
   const carrier = zeroed === 2 ? 0 : 2;
   return t('euler.lock.branch', {
     combination: `${ANGLE_SYMBOLS[0]} ${locked.sign === 1 ? '+' : '−'} ${ANGLE_SYMBOLS[2]}`,
-    value: formatAngle(locked.value, 2),
+    value: formatAngle(locked.value, 1),
     zeroed: ANGLE_SYMBOLS[zeroed],
     carrier: ANGLE_SYMBOLS[carrier],
   });
@@ -82,7 +82,7 @@ export function EulerReadouts() {
                 r && (
                   <td className="mono" data-lock={r.lockedAngle !== null || undefined}>
                     {triple(r.angles)}
-                    {r.lockedAngle !== null && ` (${t('euler.others.lock')})`}
+                    {r.lockedAngle !== null && ' *'}
                   </td>
                 );
               return (
@@ -95,6 +95,9 @@ export function EulerReadouts() {
             })}
         </tbody>
       </table>
+      {model.others.some((o) => o.reading.lockedAngle !== null) && (
+        <p className="hint">{t('euler.others.lock')}</p>
+      )}
       <p className="hint" data-testid="euler-slerp">
         {t('euler.slerp.note')}
       </p>

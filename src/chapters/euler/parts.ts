@@ -1,4 +1,5 @@
 import type { ChapterParts } from '../manifest';
+import { EulerCompact } from './EulerCompact';
 import { EulerControls } from './EulerControls';
 import { EulerReadouts } from './EulerReadouts';
 import { EulerScene } from './EulerScene';
@@ -11,6 +12,7 @@ export const parts: ChapterParts = {
   Scene: EulerScene,
   framing: eulerFraming,
   Controls: EulerControls,
+  Compact: EulerCompact,
   Readouts: EulerReadouts,
   Text: EulerText,
 };

@@ -28,7 +28,7 @@ export const texts = {
   'euler.sweep.play': 'Sweep β through the lock',
   'euler.sweep.pause': 'Stop the sweep of β',
   'euler.toLock': 'Set β to {value}: the lock',
-  'euler.readback': 'Read back from q ({order}, {frame})',
+  'euler.readback': 'The angles read back from q ({order}, {frame})',
   'euler.lock.branch':
     'Only {combination} = {value} is fixed by the orientation: the reading sets {zeroed} to 0 and puts it all in {carrier}.',
   'euler.lock.title': 'Gimbal lock.',
@@ -38,7 +38,8 @@ export const texts = {
     'Close to the lock ({distance} away): the outer and inner axes nearly line up, so a small turn of the object can take large changes of α and γ.',
   'euler.others.caption': 'The same orientation in other orders, degrees (first, second, third)',
   'euler.others.order': 'order',
-  'euler.others.lock': 'at the lock: the third angle is set to 0',
+  'euler.others.lock':
+    '* At the lock one angle is set to 0: the third for intrinsic orders, the first for extrinsic ones, which is the same turn.',
   'euler.slerp.note':
     'The quaternion has no such point: as β sweeps through the lock, q moves on at an even pace, and slerp from any orientation to any other turns steadily about one axis. Only the description by three angles breaks down there, not the rotation.',
   'euler.try':
