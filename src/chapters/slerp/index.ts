@@ -16,6 +16,7 @@ export default defineChapter({
     },
     ru: {
       title: 'Slerp: два пути',
+      tab: 'Slerp',
       short: 'рядом nlerp и углы Эйлера',
       cite: 'за пределами статьи',
     },
