@@ -323,6 +323,23 @@ export const commonEn = {
   'share.embedScale': 'Scale for projection',
   'url.unknownTheme': 'no such theme: use {list}',
   'url.unknownBg': 'the background can only be made transparent: bg=transparent',
+  // Copy as code (issue 15): the disclosure under a chapter's readouts and its snippet blocks.
+  'code.summary': 'Copy as code',
+  'code.library': 'Library',
+  'code.copy': 'Copy',
+  'code.copied': 'Copied',
+  'code.copyFailed':
+    'The browser does not allow copying here. The code is selected: copy it with Ctrl+C (⌘C on a Mac) or from the browser’s menu.',
+  'code.playing': 'While the angle plays, the numbers follow it; Copy takes the ones shown.',
+  'code.unavailable': 'These numbers cannot be written as code.',
+  'code.what.qp': 'The code computes the product q p with the current q and p.',
+  'code.what.qpRight':
+    'The code computes the product q p with the current q and p: p multiplies q from the right.',
+  'code.what.rotate':
+    'The code turns the vector part of p by q, as q p q⁻¹ does: by the rotation angle 2φ about n.',
+  'code.what.axisAngle':
+    'The code builds q from its axis n and the rotation angle 2φ; it gives the q shown above.',
+  'code.what.slerp': 'The code computes slerp(q₀, q₁, t) at the current t, the short way.',
 } as const;
 
 export type CommonKey = keyof typeof commonEn;

@@ -330,4 +330,19 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'share.embedScale': 'Увеличение для проектора',
   'url.unknownTheme': 'такой темы нет; возможны: {list}',
   'url.unknownBg': 'фон можно сделать только прозрачным: bg=transparent',
+  // Copy as code (issue 15): the disclosure under a chapter's readouts and its snippet blocks.
+  'code.summary': 'Скопировать как код',
+  'code.library': 'Библиотека',
+  'code.copy': 'Скопировать',
+  'code.copied': 'Скопировано',
+  'code.copyFailed':
+    'Браузер не разрешает копировать здесь. Код выделен: скопируйте его сочетанием Ctrl+C (⌘C на Mac) или через меню браузера.',
+  'code.playing': 'Пока угол меняется, числа идут за ним; копируются те, что видны сейчас.',
+  'code.unavailable': 'Эти числа нельзя записать в код.',
+  'code.what.qp': 'Код вычисляет произведение q p для текущих q и p.',
+  'code.what.qpRight': 'Код вычисляет произведение q p для текущих q и p: p умножает q справа.',
+  'code.what.rotate':
+    'Код поворачивает векторную часть p кватернионом q, как это делает q p q⁻¹: на угол поворота 2φ вокруг n.',
+  'code.what.axisAngle': 'Код строит q по оси n и углу поворота 2φ; получается тот же q, что выше.',
+  'code.what.slerp': 'Код вычисляет slerp(q₀, q₁, t) при текущем t — коротким путём.',
 };

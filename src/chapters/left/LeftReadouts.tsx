@@ -1,6 +1,8 @@
+import { CopyAsCode } from '../../components/CopyAsCode';
 import { formatAngle, formatNumber } from '../../components/format';
 import { Prose } from '../../components/Prose';
 import { QuatReadout } from '../../components/QuatReadout';
+import { productOperation } from '../../components/snippetOperations';
 import { useT } from '../../components/useT';
 import { leftDegeneracy } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
@@ -45,6 +47,7 @@ export function LeftReadouts() {
           />
         </p>
       )}
+      <CopyAsCode op={productOperation(d)} what="code.what.qp" />
     </>
   );
 }

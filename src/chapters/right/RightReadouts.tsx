@@ -1,6 +1,8 @@
+import { CopyAsCode } from '../../components/CopyAsCode';
 import { formatAngle, formatDegrees, formatNumber } from '../../components/format';
 import { Prose } from '../../components/Prose';
 import { QuatReadout } from '../../components/QuatReadout';
+import { productOperation } from '../../components/snippetOperations';
 import { useT } from '../../components/useT';
 import { rightDegeneracy } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
@@ -61,6 +63,7 @@ export function RightReadouts() {
           />
         </p>
       )}
+      <CopyAsCode op={productOperation(d)} what="code.what.qpRight" />
     </>
   );
 }

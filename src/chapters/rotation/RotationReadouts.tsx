@@ -1,6 +1,8 @@
+import { CopyAsCode } from '../../components/CopyAsCode';
 import { formatAngle, formatNumber } from '../../components/format';
 import { Prose } from '../../components/Prose';
 import { QuatReadout } from '../../components/QuatReadout';
+import { rotationOperation } from '../../components/snippetOperations';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
 import { selectDerived } from '../../state/derived';
@@ -97,6 +99,7 @@ export function RotationReadouts() {
           <Prose text={t('rotation.degenerate.qScalar')} />
         </p>
       )}
+      <CopyAsCode op={rotationOperation(d)} what="code.what.rotate" />
     </>
   );
 }

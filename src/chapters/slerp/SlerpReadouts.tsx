@@ -1,10 +1,11 @@
+import { CopyAsCode } from '../../components/CopyAsCode';
 import { formatDegrees, formatNumber } from '../../components/format';
 import { Prose } from '../../components/Prose';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import { useLiveState } from '../../state/live';
 import { SLERP_COLORS } from './colors';
-import { slerpModel, slerpNow, timeOf } from './model';
+import { slerpModel, slerpNow, slerpOperation, timeOf } from './model';
 import { useSlerp } from './state';
 
 /**
@@ -94,6 +95,7 @@ export function SlerpReadouts() {
           <Prose text={t('slerp.degenerate.lock')} />
         </p>
       )}
+      <CopyAsCode op={slerpOperation(model, time)} what="code.what.slerp" />
     </>
   );
 }

@@ -14,6 +14,7 @@ import {
   type Quat,
   rotationBallPoint,
   type SlerpSteps,
+  type SnippetOperation,
   slerpSteps,
   stereographic,
   toBallPoint,
@@ -179,6 +180,11 @@ export function slerpNow(model: SlerpModel, t: number): SlerpNow {
     longSteps: slerpSteps(way.q0, way.longEnd, t),
     turned: way.shortTurn * t,
   };
+}
+
+/** "Copy as code": slerp(q₀, q₁, t) the short way, the value the readout "short way" shows. */
+export function slerpOperation(model: SlerpModel, t: number): SnippetOperation {
+  return { kind: 'slerp', q: model.way.q0, p: model.way.q1, t };
 }
 
 /** The axis and quaternion angle of q, as (5.1) reads them (for a readout). */

@@ -1,6 +1,8 @@
+import { CopyAsCode } from '../../components/CopyAsCode';
 import { formatNumber } from '../../components/format';
 import { Prose } from '../../components/Prose';
 import { QuatReadout } from '../../components/QuatReadout';
+import { axisAngleOperation } from '../../components/snippetOperations';
 import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
 import { selectDerived } from '../../state/derived';
@@ -20,6 +22,7 @@ function plainVec(v: { x: number; y: number; z: number }): string {
 export function UnitReadouts() {
   const t = useT();
   const d = useLiveState(selectDerived);
+  const phi = useLiveState((s) => s.phi);
   const negate = useNegate();
   const v = unitView(d);
   const axis = v.ball.axis;
@@ -132,6 +135,7 @@ export function UnitReadouts() {
         )}
       </dl>
       {!negate && <p className="hint">{t('unit.readout.showNegHint')}</p>}
+      <CopyAsCode op={axisAngleOperation(d, phi)} what="code.what.axisAngle" />
     </>
   );
 }
