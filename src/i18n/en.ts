@@ -329,7 +329,7 @@ export const commonEn = {
   'code.copy': 'Copy',
   'code.copied': 'Copied',
   'code.copyFailed':
-    'The browser does not allow copying here. The code is selected: copy it with Ctrl+C (⌘C on a Mac) or from the browser’s menu.',
+    'The browser does not allow copying here. The code is selected: copy it with Ctrl+C (Cmd+C on a Mac) or from the browser’s menu.',
   'code.playing': 'While the angle plays, the numbers follow it; Copy takes the ones shown.',
   'code.unavailable': 'These numbers cannot be written as code.',
   'code.what.qp': 'The code computes the product q p with the current q and p.',
@@ -339,7 +339,8 @@ export const commonEn = {
     'The code turns the vector part of p by q, as q p q⁻¹ does: by the rotation angle 2φ about n.',
   'code.what.axisAngle':
     'The code builds q from its axis n and the rotation angle 2φ; it gives the q shown above.',
-  'code.what.slerp': 'The code computes slerp(q₀, q₁, t) at the current t, the short way.',
+  'code.what.slerp':
+    'The code computes slerp(q₀, q₁, t) at the current t, the short way; in it q₀ is q and q₁ is p.',
 } as const;
 
 export type CommonKey = keyof typeof commonEn;
