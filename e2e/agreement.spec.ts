@@ -1,14 +1,18 @@
+import { convertState } from '../src/chapters/convert/state';
+import { eulerState } from '../src/chapters/euler/state';
 import { registry } from '../src/chapters/registry';
 import { slerpState } from '../src/chapters/slerp/state';
 import { formatQuat } from '../src/components/format';
 import {
   conj,
   degToRad,
+  fromEuler,
   fromPolar,
   interpolation,
   inv,
   mul,
   neg,
+  parseRotation,
   type Quat,
   specialFrame,
   turnQuat,
@@ -47,7 +51,12 @@ const EXPECTED: Readonly<Record<string, Quat>> = {
 const ends = slerpState.defaults;
 const way = interpolation(fromPolar(ends.n0, ends.phi0), fromPolar(ends.n1, ends.phi1));
 const T = 40 / 180;
+/** The converter shows the rotation of its default text (three.js's constructor call). */
+const pasted = parseRotation(convertState.defaults.text);
+if (!pasted.ok) throw new Error('the converter’s default text is no rotation');
+
 const BY_CHAPTER: Partial<Record<(typeof CHAPTER_IDS)[number], Readonly<Record<string, Quat>>>> = {
+  convert: { 'readout-rotation': pasted.rotation },
   slerp: {
     'readout-q0': way.q0,
     'readout-q1': way.q1,
@@ -55,6 +64,14 @@ const BY_CHAPTER: Partial<Record<(typeof CHAPTER_IDS)[number], Readonly<Record<s
     'readout-long': way.paths.long(T),
     'readout-nlerp': way.paths.nlerp(T),
     'readout-euler': way.paths.euler(T),
+  },
+  // The Euler chapter's orientation, from its own three angles (their defaults here).
+  euler: {
+    'readout-rotation': fromEuler({
+      order: eulerState.defaults.order,
+      frame: eulerState.defaults.frame,
+      angles: [eulerState.defaults.a0, eulerState.defaults.a1, eulerState.defaults.a2],
+    }),
   },
 };
 
