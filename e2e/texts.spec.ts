@@ -6,15 +6,16 @@ const STATE = 'phi=40&n=-1,1,1&theta=60&m=1,2,3';
 
 /**
  * The words of the chapter panel as a reader sees them: the panel's text with every typeset
- * formula taken out, once KaTeX has typeset them all (no TeX source shown as code).
+ * formula and every piece of code taken out, once KaTeX has typeset them all (no formula shown
+ * as its fallback text).
  */
 async function panelWords(page: Page, name: string): Promise<string> {
   const panel = page.getByRole('complementary', { name });
   await expect(panel).toBeVisible();
-  await expect(panel.getByRole('code')).toHaveCount(0);
+  await expect(panel.getByTestId('formula-text')).toHaveCount(0);
   return panel.evaluate((el) => {
     const copy = el.cloneNode(true) as HTMLElement;
-    for (const math of copy.querySelectorAll('.katex, [role="tooltip"]')) math.remove();
+    for (const math of copy.querySelectorAll('.katex, [role="tooltip"], code, pre')) math.remove();
     return copy.textContent ?? '';
   });
 }
@@ -33,7 +34,7 @@ test('no chapter shows a bare “vec” in its words, in either language', async
       if (lang === 'ru') {
         const prose = await page.getByRole('region', { name: 'На что смотреть' }).evaluate((el) => {
           const copy = el.cloneNode(true) as HTMLElement;
-          for (const math of copy.querySelectorAll('.katex, .formula')) math.remove();
+          for (const math of copy.querySelectorAll('.katex, .formula, code, pre')) math.remove();
           return copy.textContent ?? '';
         });
         expect(prose.replace(/\((?:\d+(?:\.\d+)+[–-]?)+\)/g, ''), `ru ${id}`).not.toMatch(/\d\.\d/);
