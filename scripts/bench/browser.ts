@@ -170,6 +170,18 @@ export async function chapterIds(): Promise<string[]> {
 }
 
 /**
+ * The chapters whose manifest plays no angle (`plays: []`: the converter, the Euler chapter),
+ * which draw a frame only when something changes: there is no playing rate to measure.
+ */
+export async function stillChapterIds(): Promise<Set<string>> {
+  const file = resolve(ROOT, 'src/chapters/registry.ts');
+  const { CHAPTERS } = (await import(file)) as {
+    CHAPTERS?: readonly { id: string; plays?: readonly string[] }[];
+  };
+  return new Set((CHAPTERS ?? []).filter((c) => c.plays?.length === 0).map((c) => c.id));
+}
+
+/**
  * Runs a step's main and turns its outcome into the exit status bench.mjs expects:
  * 0 every budget met, 1 a budget missed, 2 could not measure.
  */

@@ -8,7 +8,8 @@
  * context, left to warm up for 3 s (shaders compiled, the dynamic resolution settled), then
  * requestAnimationFrame callbacks are counted in the page for 5 s; the pixel ratio the app drew
  * at is reported beside the rate. Chapters without a 3D scene (complex numbers, matrices, the
- * worked example) draw no WebGL frame and are listed as not measured. rAF alone could mislead (the loop may tick without drawing), so three's own frame
+ * worked example) draw no WebGL frame, and chapters that play no angle (the converter, the Euler
+ * chapter) draw one only on a change: both are listed as not measured. rAF alone could mislead (the loop may tick without drawing), so three's own frame
  * counter, renderer.info.render.frame via window.__qgDebug, is read before and after too: a
  * frame counts only if it was both a rAF tick and a render, so the budget uses the lower rate.
  * Everything is measured twice, with vsync (Chromium's default 60 Hz pacing) and uncapped
@@ -29,6 +30,7 @@ import {
   runStep,
   type Served,
   serve,
+  stillChapterIds,
   VIEWPORT,
 } from './browser';
 import { printTable, writeResults } from './harness';
@@ -129,7 +131,9 @@ async function measureAll(
 const drawn = (r: Rate | undefined) => (r ? Math.min(r.rafPerS, r.renderedPerS) : Number.NaN);
 
 async function main(): Promise<boolean> {
-  const chapters = await chapterIds();
+  const still = await stillChapterIds();
+  for (const id of still) console.log(`  ${id}: plays no angle, not measured`);
+  const chapters = (await chapterIds()).filter((id) => !still.has(id));
   const appDir = buildApp();
   const emptyDir = await buildEmptyCanvas();
   const sites: Served[] = [await serve(appDir), await serve(emptyDir)];
