@@ -71,3 +71,12 @@ export function formatQuat(q: Quat, digits = 4, lang = pageLang()): string {
   };
   return `${formatNumber(q.w, digits, lang)}${term(q.x, 'i')}${term(q.y, 'j')}${term(q.z, 'k')}`;
 }
+
+/**
+ * Numbers as a tuple, "(0.1234, −0.5000)": in Russian, where the comma is the decimal sign,
+ * they are parted by semicolons, "(0,1234; −0,5000)".
+ */
+export function formatTuple(values: readonly number[], digits = 4, lang = pageLang()): string {
+  const parts = values.map((v) => formatNumber(v, digits, lang));
+  return `(${parts.join(lang === 'ru' ? '; ' : ', ')})`;
+}

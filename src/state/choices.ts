@@ -4,7 +4,13 @@
  * the store adds to them. A chapter's own choices are its slice (./slices.ts).
  */
 import type { Lang, MessageKey } from '../i18n';
-import type { AngleRange, Vec3 } from '../quaternion';
+import type {
+  AngleRange,
+  ComponentOrder,
+  ProductConvention,
+  RotationSense,
+  Vec3,
+} from '../quaternion';
 import { type ChapterId, openingFrame, startChapter } from './chapters';
 import { DEFAULT_M, DEFAULT_N, DEFAULT_PHI, DEFAULT_SPEED, DEFAULT_THETA } from './defaults';
 
@@ -50,6 +56,15 @@ export const THEME_IDS = ['auto', 'dark', 'light'] as const;
 export type ThemeId = (typeof THEME_IDS)[number];
 export type ShownTheme = Exclude<ThemeId, 'auto'>;
 
+/**
+ * The conventions a reader reads quaternions in (DESIGN.md, item 14; quaternion/conventions.ts):
+ * the order the four numbers are written in, Hamilton's product or JPL's, and whether q turns
+ * the vector or the frame. Like the language they are the reader's: lock leaves them free.
+ */
+export const COMPONENT_ORDERS: readonly ComponentOrder[] = ['wxyz', 'xyzw'];
+export const PRODUCT_CONVENTIONS: readonly ProductConvention[] = ['hamilton', 'jpl'];
+export const ROTATION_SENSES: readonly RotationSense[] = ['active', 'passive'];
+
 /** The projection scale (`scale=`) enlarges text, labels and lines by at most this much. */
 export const MIN_SCALE = 1;
 export const MAX_SCALE = 2;
@@ -80,6 +95,12 @@ export interface Choices {
    * leave the scene's background out.
    */
   readonly transparent: boolean;
+  /** How the four numbers of a quaternion are written: `(w, x, y, z)` or `(x, y, z, w)`. */
+  readonly order: ComponentOrder;
+  /** Which product the readouts and formulas are written in: Hamilton's, or JPL's `a ⊗ b = ba`. */
+  readonly product: ProductConvention;
+  /** Whether q turns the vector (`q p q⁻¹`) or the frame (`q⁻¹ p q`). */
+  readonly sense: RotationSense;
   /** Text, labels and line widths are this many times their size (for projection), 1 to 2. */
   readonly scale: number;
   /** q = cos φ + n sin φ; n is kept as a unit vector. */
@@ -147,6 +168,9 @@ export function defaultChoices(lang: Lang, chapter: ChapterId = startChapter()):
     palette: 'default',
     theme: 'auto',
     transparent: false,
+    order: 'wxyz',
+    product: 'hamilton',
+    sense: 'active',
     scale: 1,
     n: DEFAULT_N,
     phi: DEFAULT_PHI,

@@ -178,6 +178,14 @@ export function setTheme(theme: ThemeId): void {
 }
 
 /**
+ * Chooses how quaternions are read (the conventions panel; `order=`, `product=`, `sense=` in the
+ * link). Like the language they are the reader's, so lock leaves them free.
+ */
+export function setConventions(patch: Partial<Pick<Choices, 'order' | 'product' | 'sense'>>): void {
+  set(patch);
+}
+
+/**
  * Opens a chapter, in the frame it opens in. An angle that plays and that the chapter has no control for is paused where
  * it has got to (nothing may go on where nothing can stop it).
  */
@@ -243,15 +251,19 @@ export function dismissUrlIssues(): void {
 }
 
 /**
- * Back to the default choices, keeping the language, the palette, the theme, the background, the
- * scale and the chapter (or the welcome).
+ * Back to the default choices, keeping the language, the palette, the theme, the conventions,
+ * the background, the scale and the chapter (or the welcome).
  */
 export function resetChoices(): void {
   const { lang, palette, theme, transparent, scale, chapter, welcome } = get();
+  const { order, product, sense } = get();
   const choices = {
     ...defaultChoices(lang, chapter),
     palette,
     theme,
+    order,
+    product,
+    sense,
     transparent,
     scale,
     welcome,

@@ -35,12 +35,15 @@ import {
   ANGLE_IDS,
   type AngleId,
   type Choices,
+  COMPONENT_ORDERS,
   DEFAULT_TOGGLES,
   defaultChoices,
   FRAME_IDS,
   MAX_SCALE,
   MIN_SCALE,
   PALETTE_IDS,
+  PRODUCT_CONVENTIONS,
+  ROTATION_SENSES,
   THEME_IDS,
   TOGGLE_IDS,
   type ToggleId,
@@ -130,6 +133,18 @@ const READERS: Readonly<Record<string, (raw: string) => Reading<Values>>> = {
     isOneOf(THEME_IDS, raw)
       ? ok({ theme: raw })
       : bad('url.unknownTheme', { list: THEME_IDS.join(', ') }),
+  order: (raw) =>
+    isOneOf(COMPONENT_ORDERS, raw)
+      ? ok({ order: raw })
+      : bad('url.notOneOf', { list: COMPONENT_ORDERS.join(', ') }),
+  product: (raw) =>
+    isOneOf(PRODUCT_CONVENTIONS, raw)
+      ? ok({ product: raw })
+      : bad('url.notOneOf', { list: PRODUCT_CONVENTIONS.join(', ') }),
+  sense: (raw) =>
+    isOneOf(ROTATION_SENSES, raw)
+      ? ok({ sense: raw })
+      : bad('url.notOneOf', { list: ROTATION_SENSES.join(', ') }),
   bg: (raw) => (raw === 'transparent' ? ok({ transparent: true }) : bad('url.unknownBg')),
   scale: set(
     (raw) => readRange(raw, MIN_SCALE, MAX_SCALE),
@@ -311,6 +326,9 @@ export function serializeUrl(c: Choices): string {
   params.set('lang', c.lang);
   if (c.palette !== 'default') params.set('palette', c.palette);
   if (c.theme !== 'auto') params.set('theme', c.theme);
+  if (c.order !== 'wxyz') params.set('order', c.order);
+  if (c.product !== 'hamilton') params.set('product', c.product);
+  if (c.sense !== 'active') params.set('sense', c.sense);
   if (c.transparent) params.set('bg', 'transparent');
   if (c.scale !== 1) params.set('scale', formatNumber(c.scale, 2));
   params.set('phi', formatAngle(c.phi, 4));

@@ -1,5 +1,5 @@
 import { useId } from 'react';
-import { formatNumber } from '../../components/format';
+import { formatNumber, formatTuple } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import { type Components, EULER_ORDERS, type RotationInput } from '../../quaternion';
@@ -7,8 +7,7 @@ import { PALETTE } from '../../scene/palette';
 import { convertModel } from './model';
 import { useConvert } from './state';
 
-const numbers = (values: readonly number[], digits = 4) =>
-  `(${values.map((v) => formatNumber(v, digits)).join(', ')})`;
+const numbers = (values: readonly number[], digits = 4) => formatTuple(values, digits);
 
 /** What the text was read as, in words. */
 function readAs(t: ReturnType<typeof useT>, input: RotationInput): string {
