@@ -12,6 +12,8 @@ import { registry } from './chapters/registry';
 import { useChapter } from './chapters/useChapter';
 import { ChapterNav } from './components/ChapterNav';
 import { ChapterPager } from './components/ChapterPager';
+import { ConventionNote } from './components/ConventionNote';
+import { ConventionsMenu } from './components/ConventionsMenu';
 import { EmbedOverlay } from './components/EmbedOverlay';
 import { ErrorBoundary } from './components/ErrorBoundary';
 import { FlatPlayer } from './components/FlatPlayer';
@@ -220,6 +222,7 @@ export function App() {
               <span aria-hidden="true">?</span>
               <span className="visually-hidden">{t('help.title')}</span>
             </button>
+            <ConventionsMenu />
             <PaletteSwitch />
             <ThemeSwitch />
             <LanguageSwitch />
@@ -303,6 +306,7 @@ export function App() {
                   <chapter.Controls />
                 </fieldset>
                 <section aria-label={t('app.readouts')} className="readout-section">
+                  <ConventionNote follows={chapter.follows} />
                   <chapter.Readouts />
                 </section>
                 {!embed && (

@@ -70,6 +70,12 @@ export interface ChapterManifest<Id extends string = string> {
   readonly frames?: ChapterFrames;
   /** The chapter's own choices, kept in the store and the link (its folder's state.ts). */
   readonly state?: AnySlice;
+  /**
+   * The reader's conventions that the chapter follows beyond the order of the numbers and the
+   * names of products (which every chapter follows): `product`, its formulas are written in
+   * JPL's product when that is chosen; `sense`, its picture turns the frame when passive is.
+   */
+  readonly follows?: readonly ('product' | 'sense')[];
   /** The reading path ends here: the article's recap (§8) follows this chapter's text. */
   readonly endsPath?: boolean;
 }

@@ -17,14 +17,24 @@ export function currentLatexPage(): LatexPage | null {
   const main = document.querySelector('main');
   const blocks = main ? collectLatexBlocks(main) : [];
   if (!blocks.some((b) => b.kind === 'formula')) return null;
-  const { lang, chapter, frame } = useStore.getState();
+  const { lang, chapter, frame, order, product, sense } = useStore.getState();
   const hasFrames = offeredFrames(chapter).length > 0;
+  const frameNote = hasFrames
+    ? translate(lang, 'latex.frameNote', { frame: translate(lang, FRAME_NAMES[frame]) })
+    : translate(lang, 'latex.noFrameNote');
+  // Conventions other than the default are said, as the page's header says them.
+  const conventions =
+    order !== 'wxyz' || product !== 'hamilton' || sense !== 'active'
+      ? ` ${translate(lang, 'conv.summary', {
+          order: translate(lang, `conv.order.short.${order}`),
+          product: translate(lang, `conv.product.short.${product}`),
+          sense: translate(lang, `conv.sense.short.${sense}`),
+        })}.`
+      : '';
   return {
     lang,
     title: translate(lang, `chapter.${chapter}.title` as MessageKey),
-    frameNote: hasFrames
-      ? translate(lang, 'latex.frameNote', { frame: translate(lang, FRAME_NAMES[frame]) })
-      : translate(lang, 'latex.noFrameNote'),
+    frameNote: `${frameNote}${conventions}`,
     link: currentLink(),
     blocks,
   };

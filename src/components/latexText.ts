@@ -54,6 +54,7 @@ const SYMBOLS: Readonly<Record<string, string>> = {
   Ω: '\\Omega',
   '−': '-',
   '×': '\\times',
+  '⊗': '\\otimes',
   '·': '\\cdot',
   '⋅': '\\cdot',
   '≈': '\\approx',

@@ -313,6 +313,38 @@ export const commonEn = {
     'Colours that people with red–green colour blindness can tell apart (Okabe–Ito); every object keeps its label.',
   'url.unknownPalette': 'no such palette',
   // Themes for slides (issue 12): the theme switch, the embed's theme, background and scale.
+  'conv.title': 'Conventions',
+  'conv.summary': 'Conventions: {order}, {product}, {sense}',
+  'conv.order.legend': 'Order of the four numbers',
+  'conv.order.wxyz': 'w first (w, x, y, z)',
+  'conv.order.xyzw': 'w last (x, y, z, w)',
+  'conv.order.short.wxyz': 'w first',
+  'conv.order.short.xyzw': 'w last',
+  'conv.order.hint':
+    'three.js, Unity, gl-matrix and SciPy store w last; Eigen’s constructor takes w first. Only how the numbers are written changes, never the quaternion.',
+  'conv.product.legend': 'Product',
+  'conv.product.hamilton': 'Hamilton: ij = k',
+  'conv.product.jpl': 'JPL: i ⊗ j = −k',
+  'conv.product.short.hamilton': 'Hamilton’s product',
+  'conv.product.short.jpl': 'JPL’s product',
+  'conv.product.hint':
+    'JPL’s a ⊗ b is Hamilton’s ba: the same numbers, written in the same order on paper, apply the rotations in the other order. Every library named here multiplies by Hamilton’s rule.',
+  'conv.sense.legend': 'Rotation',
+  'conv.sense.active': 'Active: the vector turns, q p q⁻¹',
+  'conv.sense.passive': 'Passive: the frame turns, q⁻¹ p q',
+  'conv.sense.short.active': 'active',
+  'conv.sense.short.passive': 'passive',
+  'conv.sense.hint':
+    'Every library named here rotates actively. Passive gives a vector’s coordinates in the frame that q turns: the active turn by q⁻¹.',
+  'conv.check.title': 'Check your library',
+  'conv.check.product':
+    'Multiply i by j in your library, i on the left (three.js: `i.multiply(j)`, gl-matrix: `quat.multiply(out, i, j)`). If you get the third line, it writes and multiplies quaternions as chosen here; if the −1 or the place of w differs, switch above.',
+  'conv.check.turn': 'Turn x = (1, 0, 0) by q = {q}, 90° about z: here it becomes {result}.',
+  'conv.note.jpl':
+    'JPL’s product: a product is named as JPL writes it, Hamilton’s qp is p ⊗ q. The numbers are the same.',
+  'conv.note.jplHamiltonFormulas': 'This chapter’s formulas and text use Hamilton’s product.',
+  'conv.note.passive':
+    'Passive: this chapter is drawn actively, the vector turns. The chapters on q p q⁻¹ and the converter turn the frame instead.',
   'theme.label': 'Theme',
   'theme.hint': 'Light for white slides and print; auto follows the system setting.',
   'theme.auto': 'Auto',

@@ -320,6 +320,39 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
     'Цвета, которые различают люди с красно-зелёной цветовой слепотой (палитра Окабе — Ито); подписи у всех объектов остаются.',
   'url.unknownPalette': 'нет такой палитры',
   // Themes for slides (issue 12): the theme switch, the embed's theme, background and scale.
+  'conv.title': 'Соглашения',
+  'conv.summary': 'Соглашения: {order}, {product}, {sense}',
+  'conv.order.legend': 'Порядок четырёх чисел',
+  'conv.order.wxyz': 'w первым (w, x, y, z)',
+  'conv.order.xyzw': 'w последним (x, y, z, w)',
+  'conv.order.short.wxyz': 'w первым',
+  'conv.order.short.xyzw': 'w последним',
+  'conv.order.hint':
+    'three.js, Unity, gl-matrix и SciPy хранят w последним, а конструктор Eigen принимает w первым. Меняется только запись чисел, но не сам кватернион.',
+  'conv.product.legend': 'Произведение',
+  'conv.product.hamilton': 'Гамильтона: ij = k',
+  'conv.product.jpl': 'JPL: i ⊗ j = −k',
+  'conv.product.short.hamilton': 'произведение Гамильтона',
+  'conv.product.short.jpl': 'произведение JPL',
+  'conv.product.hint':
+    'В JPL a ⊗ b — это ba по Гамильтону: те же числа, записанные на бумаге в том же порядке, применяют повороты в обратном порядке. Все названные здесь библиотеки умножают по Гамильтону.',
+  'conv.sense.legend': 'Поворот',
+  'conv.sense.active': 'Активный: поворачивается вектор, q p q⁻¹',
+  'conv.sense.passive': 'Пассивный: поворачивается система координат, q⁻¹ p q',
+  'conv.sense.short.active': 'активный поворот',
+  'conv.sense.short.passive': 'пассивный поворот',
+  'conv.sense.hint':
+    'Все названные здесь библиотеки поворачивают активно. Пассивный поворот даёт координаты вектора в системе, которую поворачивает q, — это активный поворот на q⁻¹.',
+  'conv.check.title': 'Проверьте свою библиотеку',
+  'conv.check.product':
+    'Умножьте в своей библиотеке i на j, i слева (three.js: `i.multiply(j)`, gl-matrix: `quat.multiply(out, i, j)`). Если получится третья строка, библиотека записывает и умножает кватернионы так, как выбрано здесь; если знак или место w другие, переключите выше.',
+  'conv.check.turn':
+    'Поверните x = (1, 0, 0) кватернионом q = {q}, на 90° вокруг z: здесь получится {result}.',
+  'conv.note.jpl':
+    'Произведение JPL: произведения подписаны так, как их пишут в JPL, — qp по Гамильтону это p ⊗ q. Числа те же.',
+  'conv.note.jplHamiltonFormulas': 'Формулы и текст этой главы используют произведение Гамильтона.',
+  'conv.note.passive':
+    'Пассивный поворот: эта глава нарисована для активного — поворачивается вектор. Систему координат поворачивают глава о q p q⁻¹ и конвертер.',
   'theme.label': 'Тема',
   'theme.hint': 'Светлая — для белых слайдов и печати; «авто» следует настройке системы.',
   'theme.auto': 'Авто',

@@ -105,3 +105,27 @@ export function unitProductIn(
 ): SignedUnit {
   return convention === 'hamilton' ? unitProduct(a, b) : unitProduct(b, a);
 }
+
+/**
+ * Whether q, read in `convention` and `sense`, turns vectors the other way from Hamilton's
+ * active `q v q⁻¹`: JPL's active `q ⊗ v ⊗ q⁻¹` and Hamilton's passive `q⁻¹ v q` both do; JPL's
+ * passive turns them as Hamilton's active does (the two swaps cancel).
+ */
+export function turnsInversely(convention: ProductConvention, sense: RotationSense): boolean {
+  return (convention === 'jpl') !== (sense === 'passive');
+}
+
+/**
+ * The quaternion that, in Hamilton's active reading (every library's), turns vectors as q does
+ * when read in `convention` and `sense`: q itself, or q⁻¹. For every v,
+ * `rotateVector(asHamiltonActive(q, c, s), v, 'active')` is `vec(sandwich(q, v, s, c))`.
+ * @throws RangeError when q is zero.
+ */
+export function asHamiltonActive(
+  q: Quat,
+  convention: ProductConvention,
+  sense: RotationSense,
+): Quat {
+  const qInv = inv(q);
+  return turnsInversely(convention, sense) ? qInv : q;
+}

@@ -1,4 +1,5 @@
-import { Quaternion } from 'three';
+import * as glMatrix from 'gl-matrix';
+import { Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { refusalText } from '../../src/chapters/convert/ConvertControls';
 import { convertModel } from '../../src/chapters/convert/model';
@@ -69,6 +70,51 @@ describe('the converter’s slice and link', () => {
       'scipy',
       'glsl',
     ]);
+  });
+});
+
+describe('the converter in the reader’s product and sense', () => {
+  const three = new Quaternion(0.1, 0.2, 0.3, 0.927).normalize();
+
+  it('draws the inverse turn under JPL or passive, and q itself when both', () => {
+    const slice = convertState.defaults;
+    const jpl = convertModel(slice, { product: 'jpl', sense: 'active' });
+    const passive = convertModel(slice, { product: 'hamilton', sense: 'passive' });
+    const both = convertModel(slice, { product: 'jpl', sense: 'passive' });
+    expect(jpl?.inverted).toBe(true);
+    expect(passive?.inverted).toBe(true);
+    expect(both?.inverted).toBe(false);
+    // The inverse from three.js itself: invert() conjugates a unit quaternion.
+    const inverse = three.clone().invert();
+    for (const model of [jpl, passive]) {
+      expect(model?.read.w).toBeCloseTo(three.w, 12);
+      expect(model?.rotation.w).toBeCloseTo(inverse.w, 12);
+      expect(model?.rotation.x).toBeCloseTo(inverse.x, 12);
+      expect(model?.rotation.y).toBeCloseTo(inverse.y, 12);
+      expect(model?.rotation.z).toBeCloseTo(inverse.z, 12);
+    }
+    expect(both?.rotation.x).toBeCloseTo(three.x, 12);
+  });
+
+  it('gives gl-matrix code that turns a vector as JPL’s q ⊗ v ⊗ q⁻¹ does (run against gl-matrix)', () => {
+    const model = convertModel(convertState.defaults, { product: 'jpl', sense: 'active' });
+    const snippet = model?.snippets.find((s) => s.library === 'gl-matrix');
+    if (!snippet) throw new Error('a gl-matrix snippet');
+    // Doubles, as the snippet's comment advises, so that gl-matrix agrees to 1e−12.
+    glMatrix.glMatrix.setMatrixArrayType(Array);
+    // The snippet builds the rotation from its axis and angle; run it with the real library.
+    const body = snippet.code.replace(
+      /^import \{([^}]*)\} from '([^']+)';$/gm,
+      (_l, names: string) => `const {${names}} = gl;`,
+    );
+    const built = new Function('gl', `${body}\nreturn ${snippet.result};`)(glMatrix) as number[];
+    const v = [0.3, -0.7, 0.2] as const;
+    const turned = glMatrix.vec3.transformQuat(glMatrix.vec3.create(), v, built);
+    // JPL's q ⊗ v ⊗ q⁻¹ is Hamilton's q⁻¹ v q: three.js's applyQuaternion by the inverse.
+    const want = new Vector3(...v).applyQuaternion(three.clone().invert());
+    expect(turned[0]).toBeCloseTo(want.x, 12);
+    expect(turned[1]).toBeCloseTo(want.y, 12);
+    expect(turned[2]).toBeCloseTo(want.z, 12);
   });
 });
 

@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
+  asHamiltonActive,
   type ComponentOrder,
   conj,
   fromComponents,
@@ -14,6 +15,7 @@ import {
   rotateVector,
   sandwich,
   toComponents,
+  turnsInversely,
   unitProductIn,
 } from '../../src/quaternion';
 import { anyQuat, nonZeroVec3, PROPERTY_RUNS, PROPERTY_TIMEOUT_MS, unitQuat } from '../arbitraries';
@@ -151,5 +153,47 @@ describe('active and passive rotation', () => {
     expect(() => rotateVector(quat(0, 0, 0, 0), { x: 1, y: 0, z: 0 }, 'passive')).toThrow(
       RangeError,
     );
+  });
+});
+
+describe('the Hamilton-active quaternion of a reading (asHamiltonActive)', () => {
+  it(
+    'turns every vector as the reading’s own sandwich does, in all four readings',
+    () => {
+      fc.assert(
+        fc.property(anyQuat, nonZeroVec3, (q, v) => {
+          for (const convention of ['hamilton', 'jpl'] as const)
+            for (const sense of ['active', 'passive'] as const) {
+              const got = rotateVector(asHamiltonActive(q, convention, sense), v, 'active');
+              // Independently: the reading's sandwich spelt out with the core's mul and inv.
+              const qInv = inv(q);
+              const pv = fromVector(v);
+              const [a, b] = sense === 'active' ? [q, qInv] : [qInv, q];
+              const want = convention === 'hamilton' ? mul(mul(a, pv), b) : mul(b, mul(pv, a));
+              const scale = Math.max(1, Math.hypot(v.x, v.y, v.z));
+              expect(Math.abs(got.x - want.x) / scale).toBeLessThan(1e-9);
+              expect(Math.abs(got.y - want.y) / scale).toBeLessThan(1e-9);
+              expect(Math.abs(got.z - want.z) / scale).toBeLessThan(1e-9);
+            }
+        }),
+        PROPERTY_RUNS,
+      );
+    },
+    PROPERTY_TIMEOUT_MS,
+  );
+
+  it('is q under Hamilton active and JPL passive, q⁻¹ under the other two', () => {
+    expect(turnsInversely('hamilton', 'active')).toBe(false);
+    expect(turnsInversely('jpl', 'passive')).toBe(false);
+    expect(turnsInversely('jpl', 'active')).toBe(true);
+    expect(turnsInversely('hamilton', 'passive')).toBe(true);
+    const q = quat(0.927, 0.1, 0.2, 0.3);
+    expect(asHamiltonActive(q, 'hamilton', 'active')).toBe(q);
+    const n = 0.927 ** 2 + 0.01 + 0.04 + 0.09;
+    const qi = asHamiltonActive(q, 'jpl', 'active');
+    expect([qi.w, qi.x, qi.y, qi.z].map((c) => c * n)).toEqual(
+      [0.927, -0.1, -0.2, -0.3].map((c) => expect.closeTo(c, 12)),
+    );
+    expect(() => asHamiltonActive(quat(0, 0, 0, 0), 'jpl', 'active')).toThrow(RangeError);
   });
 });

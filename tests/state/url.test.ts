@@ -105,6 +105,26 @@ describe('parseUrl', () => {
     expect(parseUrl('cell=i', DEFAULT_TOGGLES).issues[0]?.reason).toBe('url.notCell');
   });
 
+  it('reads the reader’s conventions, writes them only when not the default, and refuses others', () => {
+    const { values, issues } = parseUrl('order=xyzw&product=jpl&sense=passive', DEFAULT_TOGGLES);
+    expect(issues).toEqual([]);
+    expect(values).toMatchObject({ order: 'xyzw', product: 'jpl', sense: 'passive' });
+    const link = serializeUrl({ ...base, order: 'xyzw', product: 'jpl', sense: 'passive' });
+    expect(new URLSearchParams(link).get('order')).toBe('xyzw');
+    expect(new URLSearchParams(link).get('product')).toBe('jpl');
+    expect(new URLSearchParams(link).get('sense')).toBe('passive');
+    const plain = new URLSearchParams(serializeUrl(base));
+    expect(['order', 'product', 'sense'].filter((name) => plain.has(name))).toEqual([]);
+    const bad = parseUrl('order=wzyx&product=Hamilton&sense=both&phi=10', DEFAULT_TOGGLES);
+    expect(bad.issues.map((issue) => [issue.param, issue.reason])).toEqual([
+      ['order', 'url.notOneOf'],
+      ['product', 'url.notOneOf'],
+      ['sense', 'url.notOneOf'],
+    ]);
+    expect(bad.values.order).toBeUndefined();
+    expect(bad.values.phi).toBeCloseTo(degToRad(10), 12);
+  });
+
   it('uses the first of duplicated parameters and says so', () => {
     const { values, issues } = parseUrl('phi=10&phi=20', DEFAULT_TOGGLES);
     expect(values.phi).toBeCloseTo(degToRad(10), 12);

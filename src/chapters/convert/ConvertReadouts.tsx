@@ -4,8 +4,8 @@ import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import { type Components, EULER_ORDERS, type RotationInput } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
-import { convertModel } from './model';
-import { useConvert } from './state';
+import { useStore } from '../../state/store';
+import { useConvertModel } from './model';
 
 const numbers = (values: readonly number[], digits = 4) => formatTuple(values, digits);
 
@@ -37,9 +37,11 @@ function readAs(t: ReturnType<typeof useT>, input: RotationInput): string {
 export function ConvertReadouts() {
   const t = useT();
   const id = useId();
-  const slice = useConvert((s) => s);
-  const model = convertModel(slice);
+  const model = useConvertModel();
+  const jpl = useStore((s) => s.product === 'jpl');
+  const passive = useStore((s) => s.sense === 'passive');
   if (!model) return null;
+  const meaning = jpl && passive ? 'both' : jpl ? 'jpl' : passive ? 'passive' : null;
   const { input, forms } = model;
   const order = (c: Components, names: string) => `${names} = ${numbers(c)}`;
   return (
@@ -52,18 +54,36 @@ export function ConvertReadouts() {
           {t('convert.normalised', { norm: formatNumber(input.norm, 6) })}
         </p>
       )}
+      {meaning && (
+        <p className="degenerate" role="note" data-testid="convert-meaning">
+          {t(`convert.meaning.${meaning}`)}
+        </p>
+      )}
       <dl className="readouts">
-        <QuatReadout id="rotation" name="q" value={forms.quaternion} color={PALETTE.q} />
+        {model.inverted && (
+          <QuatReadout
+            id="read"
+            name={t('convert.form.read')}
+            value={model.read}
+            color={PALETTE.p}
+          />
+        )}
+        <QuatReadout
+          id="rotation"
+          name={model.inverted ? t('convert.form.hamilton') : 'q'}
+          value={forms.quaternion}
+          color={PALETTE.q}
+        />
         <div className="readout" data-testid="readout-wxyz">
-          <dt>{t('convert.form.wxyz')}</dt>
+          <dt>{t(model.inverted ? 'convert.form.wxyzInverse' : 'convert.form.wxyz')}</dt>
           <dd className="mono">{order(forms.components.wxyz, '(w, x, y, z)')}</dd>
         </div>
         <div className="readout" data-testid="readout-xyzw">
-          <dt>{t('convert.form.xyzw')}</dt>
+          <dt>{t(model.inverted ? 'convert.form.xyzwInverse' : 'convert.form.xyzw')}</dt>
           <dd className="mono">{order(forms.components.xyzw, '(x, y, z, w)')}</dd>
         </div>
         <div className="readout" data-testid="readout-negated">
-          <dt>{t('convert.form.negated')}</dt>
+          <dt>{t(model.inverted ? 'convert.form.negatedInverse' : 'convert.form.negated')}</dt>
           <dd className="mono">
             {order(forms.components.negatedWxyz, '(w, x, y, z)')}
             <br />

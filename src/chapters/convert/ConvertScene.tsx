@@ -10,9 +10,13 @@ import { convertState } from './state';
 
 const ORIGIN = { x: 0, y: 0, z: 0 };
 const IDENTITY = { w: 1, x: 0, y: 0, z: 0 };
-const modelOf = (s: AppState) => convertModel(convertState.of(s));
+/** The model in the reader's product and sense (the state carries both). */
+const modelOf = (s: AppState) => convertModel(convertState.of(s), s);
 
-/** The die turned by the pasted rotation (every vertex by the core's q v q⁻¹), and its axis. */
+/**
+ * The die turned by the pasted rotation as the reader reads it (every vertex by the core's
+ * q v q⁻¹, with q the model's Hamilton-active rotation), and its axis.
+ */
 export function ConvertScene() {
   const t = useT();
   const show = useStore((s) => s.show);

@@ -1,14 +1,12 @@
 import { CodeSnippetBlock } from '../../components/CodeSnippetBlock';
 import { Prose } from '../../components/Prose';
 import { useT } from '../../components/useT';
-import { convertModel } from './model';
-import { useConvert } from './state';
+import { useConvertModel } from './model';
 
 /** What the converter does and what to watch for; the rotation as code in six libraries. */
 export function ConvertText() {
   const t = useT();
-  const slice = useConvert((s) => s);
-  const model = convertModel(slice);
+  const model = useConvertModel();
   return (
     <div className="explanation">
       <p>

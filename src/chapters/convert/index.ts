@@ -28,4 +28,5 @@ export default defineChapter({
   parts: () => import('./parts').then((m) => m.parts),
   state: convertState,
   plays: [],
+  follows: ['product', 'sense'],
 });

@@ -4,24 +4,45 @@
  * constructor call from code), and every form of that rotation, with code for each library.
  */
 import {
+  asHamiltonActive,
   type CodeSnippet,
   codeSnippet,
   type ParsedRotation,
+  type ProductConvention,
   parseRotation,
   type Quat,
   type RotationForms,
   type RotationInput,
+  type RotationSense,
   rotationForms,
   SNIPPET_LIBRARIES,
   toAxisAngle,
+  turnsInversely,
 } from '../../quaternion';
 import { dieModel, type SolidModel } from '../../scene/solidModel';
-import { type ConvertSlice, readingOrder } from './state';
+import { useStore } from '../../state/store';
+import { type ConvertSlice, readingOrder, useConvert } from './state';
+
+/** The reader's product and sense, which say how the pasted numbers turn a vector. */
+export interface Reading {
+  readonly product: ProductConvention;
+  readonly sense: RotationSense;
+}
+
+const HAMILTON_ACTIVE: Reading = { product: 'hamilton', sense: 'active' };
 
 export interface ConvertModel {
   readonly input: RotationInput;
-  /** The rotation shown: for a quaternion, in the order chosen. */
+  /** The rotation as read: for four bare numbers, in the order chosen. */
+  readonly read: Quat;
+  /**
+   * The rotation shown, drawn and written in every form: how `read` turns a vector in the
+   * reader's product and sense, as Hamilton's active quaternion (every library's): `read`, or
+   * its inverse under JPL's product or the passive sense (asHamiltonActive).
+   */
   readonly rotation: Quat;
+  /** The rotation shown is the inverse of the one read (turnsInversely). */
+  readonly inverted: boolean;
   readonly forms: RotationForms;
   /** Four bare numbers: the reader may switch the order they are read in. */
   readonly orderOpen: boolean;
@@ -37,8 +58,11 @@ export function parsed(text: string): ParsedRotation {
 }
 
 /** The converter's model for the slice; null only for a text the slice would never keep. */
-export function convertModel(slice: ConvertSlice): ConvertModel | null {
-  const key = `${slice.order}\n${slice.text}`;
+export function convertModel(
+  slice: ConvertSlice,
+  reading: Reading = HAMILTON_ACTIVE,
+): ConvertModel | null {
+  const key = `${reading.product} ${reading.sense} ${slice.order}\n${slice.text}`;
   if (cache?.key === key) return cache.model;
   const result = parseRotation(slice.text);
   let model: ConvertModel | null = null;
@@ -48,14 +72,17 @@ export function convertModel(slice: ConvertSlice): ConvertModel | null {
     const open =
       input.kind === 'quaternion' &&
       (input.basis.code === 'ambiguous' || input.basis.code === 'identity');
-    const rotation =
+    const read =
       input.kind === 'quaternion' && open
         ? input.readings[readingOrder(slice.order, input.order)]
         : result.rotation;
+    const rotation = asHamiltonActive(read, reading.product, reading.sense);
     const { axis, angle } = toAxisAngle(rotation);
     model = {
       input,
+      read,
       rotation,
+      inverted: turnsInversely(reading.product, reading.sense),
       orderOpen: open,
       forms: rotationForms(rotation),
       snippets: SNIPPET_LIBRARIES.map((library) =>
@@ -68,3 +95,11 @@ export function convertModel(slice: ConvertSlice): ConvertModel | null {
 }
 
 export const DIE: SolidModel = dieModel(0.5);
+
+/** The converter's model in the reader's product and sense; renders again when either changes. */
+export function useConvertModel(): ConvertModel | null {
+  const slice = useConvert((s) => s);
+  const product = useStore((s) => s.product);
+  const sense = useStore((s) => s.sense);
+  return convertModel(slice, { product, sense });
+}

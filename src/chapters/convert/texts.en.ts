@@ -40,6 +40,17 @@ export const texts = {
   'convert.frame.intrinsic': 'intrinsic',
   'convert.frame.extrinsic': 'extrinsic',
   'convert.normalised': 'The numbers had length {norm}; they were scaled to a unit quaternion.',
+  'convert.form.read': 'q as read',
+  'convert.form.hamilton': 'q⁻¹: this turn as every library takes it (Hamilton, active)',
+  'convert.meaning.jpl':
+    'Read in JPL’s product, these numbers turn a vector by q ⊗ v ⊗ q⁻¹, which is Hamilton’s q⁻¹ v q: the same axis, the opposite angle. The die, the matrix, the Euler angles and the code show that turn; a library, which multiplies by Hamilton’s rule, needs q⁻¹ = (−x, −y, −z, w) for it.',
+  'convert.meaning.passive':
+    'Read passively, these numbers turn the frame, and a vector’s coordinates in the turned frame are q⁻¹ v q: the active turn by q⁻¹, about the same axis by the opposite angle. The die, the matrix, the Euler angles and the code show that map of coordinates; a library needs q⁻¹ = (−x, −y, −z, w) for it.',
+  'convert.meaning.both':
+    'JPL’s product and the passive sense together turn a vector as Hamilton’s active q v q⁻¹ does: q ⊗ v ⊗ q⁻¹ read passively is q⁻¹ ⊗ v ⊗ q, Hamilton’s q v q⁻¹. The two swaps cancel, and the forms below are those of q itself.',
+  'convert.form.wxyzInverse': 'q⁻¹, w first',
+  'convert.form.xyzwInverse': 'q⁻¹, w last',
+  'convert.form.negatedInverse': '−q⁻¹, the same rotation',
   'convert.form.wxyz': 'q, w first',
   'convert.form.xyzw': 'q, w last',
   'convert.form.negated': '−q, the same rotation',
