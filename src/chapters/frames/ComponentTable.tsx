@@ -3,10 +3,12 @@ import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
+import { useStore } from '../../state/store';
 import { type ComponentRow, componentRows, isZero } from './model';
 import { useFrameStep } from './state';
 
-const KEYS = ['w', 'x', 'y', 'z'] as const;
+/** The columns in the reader's order of the four numbers. */
+const KEYS = { wxyz: ['w', 'x', 'y', 'z'], xyzw: ['x', 'y', 'z', 'w'] } as const;
 const COLORS = { q: PALETTE.q, p: PALETTE.p, qp: PALETTE.product } as const;
 const NAMES = { q: 'object.q', p: 'object.p', qp: 'object.qp' } as const;
 
@@ -19,7 +21,7 @@ export function ComponentTable() {
 }
 
 /**
- * w, x, y and z of q, p and qp in a partial frame. A zero is boxed, ticked and named for
+ * w, x, y and z of q, p and qp in a partial frame, in the reader's order. A zero is boxed, ticked and named for
  * screen readers, so it is never told by colour alone; `data-value` keeps the exact number.
  */
 export function ComponentTableView({
@@ -30,6 +32,7 @@ export function ComponentTableView({
   readonly made: number;
 }) {
   const t = useT();
+  const keys = KEYS[useStore((s) => s.order)];
   return (
     <div className="frames-table-wrap">
       <table className="frames-table">
@@ -37,7 +40,7 @@ export function ComponentTableView({
         <thead>
           <tr>
             <th scope="col">{t('frames.tableName')}</th>
-            {KEYS.map((k) => (
+            {keys.map((k) => (
               <th key={k} scope="col" className="mono">
                 {k}
               </th>
@@ -51,7 +54,7 @@ export function ComponentTableView({
                 <span className="swatch" style={{ background: COLORS[id] }} aria-hidden="true" />{' '}
                 {t(NAMES[id])}
               </th>
-              {KEYS.map((k) => {
+              {keys.map((k) => {
                 const zero = isZero(value[k]);
                 return (
                   <td
