@@ -1,3 +1,4 @@
+import { jplProduct } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
 import { add, vectorPart, ZERO3 } from '../../quaternion';
 import { AxisLine } from '../../scene/AxisLine';
@@ -10,9 +11,13 @@ import { BASIS_ROTATION, termsOf, turnedBasis } from './model';
 import { useAlgebra } from './state';
 import { TipMarker } from './TipMarker';
 
-/** (5.2): the three vector terms of uv laid head to tail, and their sum vec(uv) from the origin. */
+/**
+ * (5.2): the three vector terms of uv laid head to tail, and their sum vec(uv) from the origin
+ * (named vec(v ⊗ u) under JPL's product).
+ */
 function ProductArrows() {
   const t = useT();
+  const jpl = useStore((st) => st.product === 'jpl');
   return (
     <>
       <ArrowFrom
@@ -48,16 +53,20 @@ function ProductArrows() {
       />
       <ArrowFrom
         color={PALETTE.product}
-        label={t('algebra.scene.uv')}
+        label={jpl ? `vec(${jplProduct('u', 'v')})` : t('algebra.scene.uv')}
         pick={(d) => ({ from: ZERO3, vector: vectorPart(termsOf(d).sum) })}
       />
     </>
   );
 }
 
-/** (4.1.7–4.1.10): i, j, k turned towards i′, j′, k′, with the computed product i′j′ on k′. */
+/**
+ * (4.1.7–4.1.10): i, j, k turned towards i′, j′, k′, with the computed product i′j′ on k′
+ * (named j′ ⊗ i′ under JPL's product).
+ */
 function BasisArrows() {
   const t = useT();
+  const jpl = useStore((st) => st.product === 'jpl');
   return (
     <>
       <AxisLine
@@ -82,7 +91,7 @@ function BasisArrows() {
       />
       <TipMarker
         color={PALETTE.product}
-        label="i′j′"
+        label={jpl ? 'j′ ⊗ i′' : 'i′j′'}
         pick={(a) => vectorPart(turnedBasis(a.turn).product)}
       />
     </>

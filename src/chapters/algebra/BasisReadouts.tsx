@@ -1,19 +1,27 @@
 import { Formula } from '../../components/Formula';
 import { formatDegrees, formatNumber } from '../../components/format';
+import { Prose } from '../../components/Prose';
 import { formatSci, texSci } from '../../components/scientificNotation';
 import { useT } from '../../components/useT';
 import { ROTATED_BASIS, vectorPart } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
+import { useStore } from '../../state/store';
 import { ALGEBRA_COLORS as C } from './colors';
 import { texImaginary } from './formulas';
 import { ARTICLE_CHECK, BASIS_ROTATION, turnedBasis } from './model';
 import { useAlgebra } from './state';
 
-/** The article's i′, j′, k′, the live check i′j′ = k′ (4.1.10), and the rotation behind them. */
+/**
+ * The article's i′, j′, k′, the live check i′j′ = k′ (4.1.10), and the rotation behind them.
+ * Under JPL's product the same numbers, Hamilton's i′j′, are named j′ ⊗ i′ (JPL's i′ ⊗ j′ is −k′).
+ */
 export function BasisReadouts() {
   const t = useT();
+  const jpl = useStore((s) => s.product === 'jpl');
+  const ij = jpl ? String.raw`j' \otimes i'` : "i'j'";
   const turn = useAlgebra((s) => s.turn);
   const turned = turnedBasis(turn);
+  const turnedVars = { percent: Math.round(turn * 100), distance: formatSci(turned.distance) };
   const { i, j, k } = ROTATED_BASIS;
   return (
     <div className="algebra-formulas">
@@ -23,15 +31,15 @@ export function BasisReadouts() {
       <Formula
         display
         cite="4.1.10"
-        tex={`i'j' = ${texImaginary(vectorPart(ARTICLE_CHECK.product), PALETTE.product, 6)}`}
+        tex={`${ij} = ${texImaginary(vectorPart(ARTICLE_CHECK.product), PALETTE.product, 6)}`}
       />
       <p
         className="algebra-check"
         data-testid="algebra-basis-distance"
         data-value={ARTICLE_CHECK.distance}
       >
-        {t('algebra.basis.distance')}{' '}
-        <Formula tex={`|i'j' - k'| = ${texSci(ARTICLE_CHECK.distance)}`} />
+        {jpl ? <Prose text={t('algebra.basis.distanceJpl')} /> : t('algebra.basis.distance')}{' '}
+        <Formula tex={`|${ij} - k'| = ${texSci(ARTICLE_CHECK.distance)}`} />
       </p>
       <p className="hint">{t('algebra.basis.rounding')}</p>
       <p>
@@ -41,10 +49,11 @@ export function BasisReadouts() {
         })}
       </p>
       <p className="hint" data-testid="algebra-turned-distance" data-value={turned.distance}>
-        {t('algebra.basis.turned', {
-          percent: Math.round(turn * 100),
-          distance: formatSci(turned.distance),
-        })}
+        {jpl ? (
+          <Prose text={t('algebra.basis.turnedJpl', turnedVars)} />
+        ) : (
+          t('algebra.basis.turned', turnedVars)
+        )}
       </p>
     </div>
   );

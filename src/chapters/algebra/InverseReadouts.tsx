@@ -6,12 +6,17 @@ import { useT } from '../../components/useT';
 import { PALETTE } from '../../scene/palette';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
+import { useStore } from '../../state/store';
 import { inverseCheck } from './model';
 import { useAlgebra } from './state';
 
-/** (5.3)–(5.6) for a = s·q: the conjugate, the norm, the inverse, and a a⁻¹ = 1. */
+/**
+ * (5.3)–(5.6) for a = s·q: the conjugate, the norm, the inverse, and a a⁻¹ = 1. They hold in
+ * either order of the factors, so in JPL's product too, where they are written with ⊗.
+ */
 export function InverseReadouts() {
   const t = useT();
+  const times = useStore((st) => (st.product === 'jpl' ? ' \\otimes ' : '\\,'));
   const d = useLiveState(selectDerived);
   const s = useAlgebra((st) => st.scale);
   const { a, conjugate, normSquared, inverse, product, miss } = inverseCheck(d.q, s);
@@ -26,7 +31,7 @@ export function InverseReadouts() {
         <Formula
           display
           cite="5.4"
-          tex={`a\\,\\bar a = |a|^2 = ${green(texNumber(normSquared))}`}
+          tex={`a${times}\\bar a = |a|^2 = ${green(texNumber(normSquared))}`}
         />
         <Formula
           display
@@ -36,7 +41,7 @@ export function InverseReadouts() {
         <Formula
           display
           cite="5.6"
-          tex={`\\begin{aligned} a\\,a^{-1} &= 1 \\\\ &= ${texColor(PALETTE.product, texQuat(product))} \\end{aligned}`}
+          tex={`\\begin{aligned} a${times}a^{-1} &= 1 \\\\ &= ${texColor(PALETTE.product, texQuat(product))} \\end{aligned}`}
         />
       </div>
       <p className="algebra-check" data-testid="algebra-inverse-check" data-value={miss}>

@@ -1,6 +1,6 @@
 import { useId } from 'react';
 import { useT } from '../../components/useT';
-import { BASIS_UNITS, type BasisUnit, unitProduct } from '../../quaternion';
+import { BASIS_UNITS, type BasisUnit, unitProductIn } from '../../quaternion';
 import { useStore } from '../../state/store';
 import { setAlgebra, useAlgebra } from './state';
 import { formatSignedUnit, formatUnitProduct, signRule } from './unitText';
@@ -30,13 +30,17 @@ function UnitPicker({ which, legend }: { which: 'row' | 'column'; legend: string
 
 /**
  * The multiplication table (4.1): pick the left factor (row) and the right factor (column)
- * with the two radio groups, or click a cell. Every entry is read from the core's product.
+ * with the two radio groups, or click a cell. Every entry is read from the core's product, in
+ * the reader's convention: Hamilton's row · column, or JPL's row ⊗ column (Hamilton's
+ * column · row), whose caption then says so on screen.
  */
 export function UnitTable() {
   const t = useT();
   const row = useAlgebra((s) => s.row);
   const column = useAlgebra((s) => s.column);
-  const product = unitProduct(row, column);
+  const convention = useStore((s) => s.product);
+  const jpl = convention === 'jpl';
+  const product = unitProductIn(row, column, convention);
   const pick = (r: BasisUnit, c: BasisUnit) => setAlgebra({ row: r, column: c });
   const locked = useStore((s) => s.locked);
   return (
@@ -46,11 +50,15 @@ export function UnitTable() {
         <UnitPicker which="column" legend={t('algebra.table.column')} />
       </div>
       <table className="algebra-table">
-        <caption className="visually-hidden">{t('algebra.table.caption')}</caption>
+        {jpl ? (
+          <caption className="algebra-table-caption">{t('algebra.table.captionJpl')}</caption>
+        ) : (
+          <caption className="visually-hidden">{t('algebra.table.caption')}</caption>
+        )}
         <thead>
           <tr>
             <th scope="col" aria-label={t('algebra.table.corner')}>
-              ×
+              {jpl ? '⊗' : '×'}
             </th>
             {BASIS_UNITS.map((c) => (
               <th key={c} scope="col" className={c === column ? 'algebra-picked' : undefined}>
@@ -66,7 +74,7 @@ export function UnitTable() {
                 {r}
               </th>
               {BASIS_UNITS.map((c) => {
-                const cell = unitProduct(r, c);
+                const cell = unitProductIn(r, c, convention);
                 const picked = r === row && c === column;
                 return (
                   <td key={c} className={cell.sign < 0 ? 'algebra-negative' : undefined}>
@@ -75,7 +83,7 @@ export function UnitTable() {
                       tabIndex={-1}
                       aria-pressed={picked}
                       disabled={locked}
-                      aria-label={formatUnitProduct(r, c)}
+                      aria-label={formatUnitProduct(r, c, convention)}
                       onClick={() => pick(r, c)}
                     >
                       {formatSignedUnit(cell)}
@@ -94,14 +102,14 @@ export function UnitTable() {
           data-sign={product.sign}
           data-unit={product.unit}
         >
-          {formatUnitProduct(row, column)}
+          {formatUnitProduct(row, column, convention)}
         </p>
         <p className="hint">
-          {t(signRule(row, column))}{' '}
+          {t(signRule(row, column, convention))}{' '}
           {row !== column &&
             row !== '1' &&
             column !== '1' &&
-            t('algebra.rule.swapped', { swapped: formatUnitProduct(column, row) })}
+            t('algebra.rule.swapped', { swapped: formatUnitProduct(column, row, convention) })}
         </p>
       </div>
     </div>

@@ -9,8 +9,17 @@ import { vectorPart } from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { selectDerived } from '../../state/derived';
 import { useLiveState } from '../../state/live';
-import { texColumn, texComplexEntry, texComplexMatrix, texRealMatrix } from './formulas';
-import { matrixForms } from './model';
+import { useStore } from '../../state/store';
+import {
+  texColumn,
+  texComplexEntry,
+  texComplexMatrix,
+  texNamedComponents,
+  texRealAction,
+  texRealForm,
+  texRealMatrix,
+} from './formulas';
+import { inOrder, matrixForms } from './model';
 
 const { q: G, p: B, product: R } = PALETTE;
 
@@ -62,13 +71,28 @@ function Section({ title, children }: { title: string; children: ReactNode }) {
   );
 }
 
-/** The three matrix forms of the current q, live, and the products that agree with qp. */
+/** TeX names of the products and the sandwich: Hamilton's, or as JPL writes the same numbers. */
+const NAMES = {
+  hamilton: { qp: 'q\\,p', sandwich: 'q\\,p\\,q^{-1}' },
+  jpl: { qp: 'p \\otimes q', sandwich: 'q^{-1} \\otimes p \\otimes q' },
+} as const;
+
+/**
+ * The three matrix forms of the current q, live, and the products that agree with qp. The 4×4
+ * matrices act on the components in the reader's order (rows and columns w-last for xyzw);
+ * under JPL's product the same numbers are named as JPL writes them, and a note says that
+ * JPL's q ⊗ p is [p][q].
+ */
 export function MatricesFigure() {
   const t = useT();
   const d = useLiveState(selectDerived);
   const phi = useLiveState((s) => s.phi);
   const f = matrixForms(d, phi);
   const narrow = usePhoneLayout();
+  const order = useStore((s) => s.order);
+  const jpl = useStore((s) => s.product === 'jpl');
+  const names = NAMES[jpl ? 'jpl' : 'hamilton'];
+  const real = (m: Parameters<typeof inOrder>[0]) => inOrder(m, order);
   const check = (id: string, tex: string, value: number) => (
     <p className="matrices-check" data-testid={`matrices-diff-${id}`} data-value={value}>
       {t('matrices.largestDifference')} <Formula tex={`${tex} = ${texSci(value)}`} />
@@ -96,18 +120,18 @@ export function MatricesFigure() {
         </div>
         {check('rotation', '\\max_{ij} |M_{ij} - R_{ij}|', f.rotationDifference)}
         <p>
-          <Prose text={t('matrices.applyIntro')} />
+          <Prose text={t(jpl ? 'matrices.applyIntroJpl' : 'matrices.applyIntro')} />
         </p>
         <Formula
           display
           wrap
           cite="6.24"
-          tex={`M\\,${texColumn(vectorPart(d.p), B)} = ${texColumn(f.rotatedP, R)},\\qquad \\allowbreak \\operatorname{vec}(q\\,p\\,q^{-1}) = ${texColumn(f.conjugatedP, R)}`}
+          tex={`M\\,${texColumn(vectorPart(d.p), B)} = ${texColumn(f.rotatedP, R)},\\qquad \\allowbreak \\operatorname{vec}(${names.sandwich}) = ${texColumn(f.conjugatedP, R)}`}
         />
-        {check('apply', '|M \\vec p - \\operatorname{vec}(q\\,p\\,q^{-1})|', f.applyDifference)}
+        {check('apply', `|M \\vec p - \\operatorname{vec}(${names.sandwich})|`, f.applyDifference)}
       </Section>
       <Section title={t('matrices.section.complex')}>
-        <Formula display wrap cite="6.4–6.5" tex={COMPLEX_FORM} />
+        <Formula display wrap cite="6.4–6.5" tex={texNamedComponents(COMPLEX_FORM, order)} />
         <Formula
           display
           wrap
@@ -115,23 +139,48 @@ export function MatricesFigure() {
         />
       </Section>
       <Section title={t('matrices.section.real')}>
-        <Formula display wrap cite="6.6" tex={REAL_FORM} />
-        <Formula display wrap tex={`q = ${texRealMatrix(f.realQ, G)}`} />
+        {order === 'wxyz' ? (
+          <Formula display wrap cite="6.6" tex={REAL_FORM} />
+        ) : (
+          <>
+            <Formula display wrap cite="6.6" tex={`q = ${texRealForm(order)}`} />
+            <Formula display wrap tex={texRealAction(order, names.qp)} />
+            <p className="hint" data-testid="matrices-order-note">
+              {t('matrices.orderNote')}
+            </p>
+          </>
+        )}
+        <Formula display wrap tex={`q = ${texRealMatrix(real(f.realQ), G)}`} />
       </Section>
       <Section title={t('matrices.section.product')}>
-        <p>{t('matrices.productIntro')}</p>
+        {jpl ? (
+          <>
+            <p>
+              <Prose text={t('matrices.productIntroJpl')} />
+            </p>
+            <p className="hint" data-testid="matrices-jpl-note">
+              <Prose text={t('matrices.jplNote')} />
+            </p>
+          </>
+        ) : (
+          <p>{t('matrices.productIntro')}</p>
+        )}
         <Formula
           display
           wrap
-          tex={`q\\,p = ${texRealMatrix(f.realQ, G, 3)} \\allowbreak ${texRealMatrix(f.realP, B, 3)} = ${texRealMatrix(f.realProduct, R, 3)}`}
+          tex={`${names.qp} = ${texRealMatrix(real(f.realQ), G, 3)} \\allowbreak ${texRealMatrix(real(f.realP), B, 3)} = ${texRealMatrix(real(f.realProduct), R, 3)}`}
         />
-        {check('real', '\\max_{ij}\\,\\big|[q][p] - [q\\,p]\\big|_{ij}', f.realDifference)}
+        {check('real', `\\max_{ij}\\,\\big|[q][p] - [${names.qp}]\\big|_{ij}`, f.realDifference)}
         <Formula
           display
           wrap
-          tex={`q\\,p = ${texComplexMatrix(f.complexQ, G)} \\allowbreak ${texComplexMatrix(f.complexP, B)} = ${texComplexMatrix(f.complexProduct, R)}`}
+          tex={`${names.qp} = ${texComplexMatrix(f.complexQ, G)} \\allowbreak ${texComplexMatrix(f.complexP, B)} = ${texComplexMatrix(f.complexProduct, R)}`}
         />
-        {check('complex', '\\max_{ij}\\,\\big|[q][p] - [q\\,p]\\big|_{ij}', f.complexDifference)}
+        {check(
+          'complex',
+          `\\max_{ij}\\,\\big|[q][p] - [${names.qp}]\\big|_{ij}`,
+          f.complexDifference,
+        )}
       </Section>
     </section>
   );

@@ -1,10 +1,15 @@
 import { useState } from 'react';
 import { Prose } from '../../components/Prose';
 import { useT } from '../../components/useT';
+import { useStore } from '../../state/store';
 
-/** What to try, what to notice and why; with a predict-then-reveal prompt. */
+/**
+ * What to try, what to notice and why; with a predict-then-reveal prompt. What to notice names
+ * the column of the 4×4 form that is q itself, which moves to the end w-last.
+ */
 export function MatricesText() {
   const t = useT();
+  const wLast = useStore((s) => s.order === 'xyzw');
   const [revealed, setRevealed] = useState(false);
   return (
     <div className="explanation">
@@ -26,7 +31,7 @@ export function MatricesText() {
         )}
       </div>
       <p>
-        <Prose text={t('matrices.notice')} />
+        <Prose text={t(wLast ? 'matrices.noticeWLast' : 'matrices.notice')} />
       </p>
       <p>
         <Prose text={t('matrices.why')} />

@@ -7,6 +7,7 @@ import {
   axisAngleMatrix,
   type Complex,
   type ComplexMatrix2,
+  type ComponentOrder,
   type Derived,
   detComplex2,
   length,
@@ -91,4 +92,28 @@ export function matrixForms(d: Derived, phi: number): MatrixForms {
   };
   cache.set(d, forms);
   return forms;
+}
+
+/** The positions, w-first (w = 0, x = 1, y = 2, z = 3), of the components in each order. */
+const ORDER_INDICES: Readonly<
+  Record<ComponentOrder, readonly [0 | 1 | 2 | 3, 0 | 1 | 2 | 3, 0 | 1 | 2 | 3, 0 | 1 | 2 | 3]>
+> = {
+  wxyz: [0, 1, 2, 3],
+  xyzw: [1, 2, 3, 0],
+};
+
+/**
+ * A 4×4 matrix that acts on components w-first, with its rows and columns rewritten in `order`:
+ * entry (r, c) is m's entry for the components that `order` puts at r and c. For xyzw this is
+ * P m Pᵀ with P the permutation (w, x, y, z) → (x, y, z, w), so that it takes p's components
+ * w-last to (m p)'s w-last, and products of such matrices keep their meaning.
+ */
+export function inOrder(m: Matrix4, order: ComponentOrder): Matrix4 {
+  if (order === 'wxyz') return m;
+  const at = ORDER_INDICES[order];
+  const row = (r: 0 | 1 | 2 | 3) => {
+    const source = m[at[r]];
+    return [source[at[0]], source[at[1]], source[at[2]], source[at[3]]] as const;
+  };
+  return [row(0), row(1), row(2), row(3)];
 }
