@@ -16,4 +16,5 @@ export default defineChapter({
   parts: () => import('./parts').then((m) => m.parts),
   state: algebraState,
   flat: { product: 'qp', traces: ['left'] },
+  follows: ['product'],
 });

@@ -17,4 +17,5 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.matrices.alt',
   parts: () => import('./parts').then((m) => m.parts),
+  follows: ['product'],
 });
