@@ -3,16 +3,21 @@
  * the code then gives the very numbers on screen (tests/components/snippetOperations.test.ts
  * runs the three.js code and compares).
  */
-import { type Derived, type SnippetOperation, vectorPart } from '../quaternion';
+import { type Derived, type RotationSense, type SnippetOperation, vectorPart } from '../quaternion';
 
 /** The product q p (the left and right chapters: q acts on p, p acts on q; both show q p). */
 export function productOperation(d: Derived): SnippetOperation {
   return { kind: 'product', q: d.q, p: d.p };
 }
 
-/** The vector part of p turned by q: the vector part of q p q⁻¹ (its scalar part stays p₀). */
-export function rotationOperation(d: Derived): SnippetOperation {
-  return { kind: 'rotate', q: d.q, v: vectorPart(d.p) };
+/**
+ * The vector part of p turned by q: active, the vector part of q p q⁻¹; passive, that of
+ * q⁻¹ p q, p's coordinates in the frame q turns (either way its scalar part stays p₀).
+ */
+export function rotationOperation(d: Derived, sense: RotationSense = 'active'): SnippetOperation {
+  return sense === 'passive'
+    ? { kind: 'rotate', q: d.q, v: vectorPart(d.p), sense }
+    : { kind: 'rotate', q: d.q, v: vectorPart(d.p) };
 }
 
 /**

@@ -12,7 +12,7 @@ import { ScalarBar } from '../../scene/ScalarBar';
 import { TraceLine } from '../../scene/TraceLine';
 import { useStore } from '../../state/store';
 import { ROTATION_COLORS } from './colors';
-import { asConjStep, cylinderFor, shownInStep } from './model';
+import { cylinderFor, shownInStep, stepIn, turnedAxes } from './model';
 import { rotationState, useConjStep } from './state';
 import {
   CIRCLE_CAPACITY,
@@ -25,16 +25,35 @@ import {
 } from './traces';
 
 /**
- * q p q⁻¹ (DESIGN.md geometry 4): the arrow sweeps a cone about n and its tip runs on a circle
- * of the cylinder about n. In two steps, p → p q⁻¹ (right action of q⁻¹, the perpendicular
- * part turned by +φ) and p q⁻¹ → q (p q⁻¹) (left action of q, another +φ), each a move along
- * the cylinder with its own trace.
+ * The frame turned by q, for the passive sense: x′, y′, z′ = R(q) e_x, R(q) e_y, R(q) e_z,
+ * turning by 2φ about n while p stays put. q⁻¹ p q lists p's components along them.
+ */
+function TurnedFrame() {
+  return (
+    <>
+      <Arrow color={ROTATION_COLORS.xPrime} label="x′" pick={(d) => turnedAxes(d).x} />
+      <Arrow color={ROTATION_COLORS.yPrime} label="y′" pick={(d) => turnedAxes(d).y} />
+      <Arrow color={ROTATION_COLORS.zPrime} label="z′" pick={(d) => turnedAxes(d).z} />
+    </>
+  );
+}
+
+/**
+ * Active, q p q⁻¹ (DESIGN.md geometry 4): the arrow sweeps a cone about n and its tip runs on a
+ * circle of the cylinder about n. In two steps, p → p q⁻¹ (right action of q⁻¹, the
+ * perpendicular part turned by +φ) and p q⁻¹ → q (p q⁻¹) (left action of q, another +φ), each a
+ * move along the cylinder with its own trace. Passive, q⁻¹ p q: the frame turns and p stays;
+ * the comparison draws the active turns q⁻¹ p q (by −2φ) and q p q⁻¹ (by +2φ).
  */
 export function RotationScene() {
   const t = useT();
   const show = useStore((s) => s.show);
-  const step = asConjStep(useConjStep());
+  const passive = useStore((s) => s.sense === 'passive');
+  const step = stepIn(useConjStep(), passive ? 'passive' : 'active');
   const shown = shownInStep(step);
+  // Passive: no cone, cylinder or traces (p does not move); the q p q⁻¹ arrow only to compare.
+  const active = !passive;
+  const result = active || show.compare;
   return (
     <FrameGroup pick={chosenFrame} axes={show.axes}>
       <AxisLine
@@ -48,41 +67,45 @@ export function RotationScene() {
       />
       <Cylinder
         color={PALETTE.cylinder}
-        visible={show.cylinder}
+        visible={active && show.cylinder}
         // The store's current step (a closure over the rendered one would lag by a change).
-        pick={(d) => cylinderFor(d, asConjStep(rotationState.get().step))}
+        pick={(d, s) => cylinderFor(d, stepIn(rotationState.get().step, s.sense))}
         ringAt={(d, s) =>
-          dot(vectorPart(asConjStep(rotationState.of(s).step) === 1 ? d.pqInv : d.qpqInv), d.n)
+          dot(vectorPart(stepIn(rotationState.of(s).step, s.sense) === 1 ? d.pqInv : d.qpqInv), d.n)
         }
       />
-      <Cone color={ROTATION_COLORS.cone} visible={show.cone && shown.qpqInv} pick={(d) => d.cone} />
+      <Cone
+        color={ROTATION_COLORS.cone}
+        visible={active && show.cone && shown.qpqInv}
+        pick={(d) => d.cone}
+      />
       <TraceLine
         capacity={WHOLE_CIRCLE_SAMPLES}
         color={PALETTE.path}
         width={1.5}
         opacity={0.6}
-        visible={show.path && shown.qpqInv}
+        visible={active && show.path && shown.qpqInv}
         fill={fillWholeCircle}
       />
       <TraceLine
         capacity={CIRCLE_CAPACITY}
         color={PALETTE.trace}
         width={3}
-        visible={show.trace && step === 0}
+        visible={active && show.trace && step === 0}
         fill={(points, d, s) => fillCircleTrace(points, d, s.phiTrace)}
       />
       <TraceLine
         capacity={STEP_CAPACITY}
         color={ROTATION_COLORS.stepOneTrace}
         width={3}
-        visible={show.trace && step >= 1}
+        visible={active && show.trace && step >= 1}
         fill={(points, d, s) => fillStepOne(points, d, s.phi)}
       />
       <TraceLine
         capacity={STEP_CAPACITY}
         color={PALETTE.trace}
         width={3}
-        visible={show.trace && step === 2}
+        visible={active && show.trace && step === 2}
         fill={(points, d, s) => fillStepTwo(points, d, s.phi)}
       />
       <Arrow color={PALETTE.q} label={t('object.q')} pick={(d) => vectorPart(d.q)} />
@@ -96,16 +119,21 @@ export function RotationScene() {
       <Arrow
         color={ROTATION_COLORS.qpqInv}
         label={t('rotation.label.qpqInv')}
-        visible={shown.qpqInv}
+        visible={shown.qpqInv && result}
         pick={(d) => vectorPart(d.qpqInv)}
       />
+      {passive && <TurnedFrame />}
       <ScalarBar color={PALETTE.p} pick={(d) => d.p} />
       <ScalarBar color={ROTATION_COLORS.pqInv} visible={shown.pqInv} pick={(d) => d.pqInv} />
-      <ScalarBar color={ROTATION_COLORS.qpqInv} visible={shown.qpqInv} pick={(d) => d.qpqInv} />
+      <ScalarBar
+        color={ROTATION_COLORS.qpqInv}
+        visible={shown.qpqInv && result}
+        pick={(d) => d.qpqInv}
+      />
       <Arrow
         color={ROTATION_COLORS.qInvP}
         label={t('rotation.label.qInvP')}
-        visible={show.compare}
+        visible={active && show.compare}
         pick={(d) => vectorPart(d.qInvP)}
       />
       <Arrow

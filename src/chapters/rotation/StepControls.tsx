@@ -1,4 +1,5 @@
 import { useT } from '../../components/useT';
+import { useStore } from '../../state/store';
 import { asConjStep, type ConjStep } from './model';
 import { setConjStep, useConjStep } from './state';
 
@@ -18,11 +19,20 @@ const STEPS: readonly ConjStep[] = [0, 1, 2];
 
 /**
  * q p q⁻¹ at once, or as p → p q⁻¹ → q (p q⁻¹): one button per stage (pressed = shown), and
- * back/next buttons. Plain buttons, so Tab, Enter and Space work; the status line is live.
+ * back/next buttons. Plain buttons, so Tab, Enter and Space work; the status line is live. In
+ * the passive sense the frame turns at once, and a line says so instead.
  */
 export function StepControls() {
   const t = useT();
   const step = asConjStep(useConjStep());
+  const passive = useStore((s) => s.sense === 'passive');
+  if (passive) {
+    return (
+      <p className="hint" data-testid="rotation-steps-passive">
+        {t('rotation.passive.steps')}
+      </p>
+    );
+  }
   return (
     <fieldset className="rotation-steps">
       <legend className="control-label">{t('rotation.steps.legend')}</legend>

@@ -1,14 +1,9 @@
 import { formatDegrees, formatNumber } from '../../components/format';
 import { useT } from '../../components/useT';
+import { useStore } from '../../state/store';
 import { ROTATION_COLORS } from './colors';
 import { type RotationRow, type RotationView, type RowId, TURN_IN_PHI } from './model';
-
-const NAMES: { readonly [K in Exclude<RowId, 'p'>]: string } = {
-  pqInv: 'p q⁻¹',
-  qpqInv: 'q p q⁻¹',
-  qInvP: 'q⁻¹ p',
-  qInvPq: 'q⁻¹ p q',
-};
+import { productName } from './names';
 
 function expected(id: RowId): string {
   const k = TURN_IN_PHI[id];
@@ -25,10 +20,12 @@ interface TurnTableProps {
 
 /**
  * A measured proof of the chapter's claims: how far each product has turned the part of p
- * perpendicular to n, and where its height along n and its scalar part went.
+ * perpendicular to n, and where its height along n and its scalar part went. Each product is
+ * named in the reader's product convention.
  */
 export function TurnTable({ view, rows }: TurnTableProps) {
   const t = useT();
+  const jpl = useStore((s) => s.product === 'jpl');
   const line = (row: RotationRow, name: string, color: string | undefined) => (
     <tr key={row.id} data-testid={`turn-${row.id}`} data-turn={row.turn ?? ''}>
       <th scope="row" style={color ? { color } : undefined}>
@@ -52,7 +49,7 @@ export function TurnTable({ view, rows }: TurnTableProps) {
       </thead>
       <tbody>
         {line(view.rows.p, t('rotation.table.start'), undefined)}
-        {rows.map((id) => line(view.rows[id], NAMES[id], ROTATION_COLORS[id]))}
+        {rows.map((id) => line(view.rows[id], productName(id, jpl), ROTATION_COLORS[id]))}
       </tbody>
     </table>
   );

@@ -18,4 +18,8 @@ export const ROTATION_COLORS = {
   cone: PALETTE.product,
   /** The trace of the first step, tinted like p q⁻¹; the second step's is the usual trace. */
   stepOneTrace: PALETTE.stepOneTrace,
+  /** The frame turned by q (the passive sense): x′, y′, z′ in the turned-basis colours. */
+  xPrime: PALETTE.iPrime,
+  yPrime: PALETTE.jPrime,
+  zPrime: PALETTE.kPrime,
 } as const;

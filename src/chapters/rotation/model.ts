@@ -12,6 +12,11 @@ import {
   length,
   perpendicularTurn,
   type Quat,
+  type RotationSense,
+  rotate,
+  turnQuat,
+  type Vec3,
+  vec3,
   vectorPart,
 } from '../../quaternion';
 
@@ -41,6 +46,8 @@ export interface RotationView {
   readonly rows: { readonly [K in RowId]: RotationRow };
   /** (6.25)–(6.29) in q's special frame. */
   readonly frame: FrameConjugation;
+  /** q⁻¹ p q in the same frame: |p₀₃| e^{kθ₀₃} + j p₂ e^{k 2φ} (the passive sense). */
+  readonly framePassive: Quat;
   /** vec p has (almost) no part perpendicular to n: the cone is a line and nothing moves. */
   readonly onAxis: boolean;
   /** vec p = 0 (p = ±1): nothing to rotate. */
@@ -82,6 +89,7 @@ export function rotationView(d: Derived, phi: number): RotationView {
       qInvPq: row('qInvPq'),
     },
     frame: conjugationInFrame(d.qFrame.rotation, phi, d.p),
+    framePassive: turnQuat(d.qFrame.rotation, d.qInvPq),
     onAxis: length(vp) >= TINY && d.cone.radius < TINY,
     pScalar: length(vp) < TINY,
     qScalar: length(vectorPart(d.q)) < TINY,
@@ -125,4 +133,52 @@ export function shownInStep(step: ConjStep): { readonly pqInv: boolean; readonly
 export function cylinderFor(d: Derived, step: ConjStep): CylinderShape {
   if (step !== 0) return d.leftCylinder;
   return { axis: d.n, radius: d.cone.radius, halfHeight: Math.abs(d.cone.height) + 0.3 };
+}
+
+/**
+ * The sandwich the chapter leads with in the reader's sense: active q p q⁻¹ turns p by 2φ about
+ * n; passive q⁻¹ p q gives p's coordinates in the frame turned by q (DESIGN.md, item 14).
+ */
+export function leadRow(sense: RotationSense): 'qpqInv' | 'qInvPq' {
+  return sense === 'passive' ? 'qInvPq' : 'qpqInv';
+}
+
+/** The value of leadRow(sense): q p q⁻¹ (active) or q⁻¹ p q (passive). */
+export function leadProduct(d: Derived, sense: RotationSense): Quat {
+  return d[leadRow(sense)];
+}
+
+/**
+ * The passive sense has no two steps: the frame turns by q at once, so the step shown is 0
+ * whatever the link says; the active sense shows the step chosen.
+ */
+export function stepIn(step: number, sense: RotationSense): ConjStep {
+  return sense === 'passive' ? 0 : asConjStep(step);
+}
+
+/** The x, y and z axes turned by q: x′ = R(q) e_x, y′ = R(q) e_y, z′ = R(q) e_z. */
+export interface TurnedAxes {
+  readonly x: Vec3;
+  readonly y: Vec3;
+  readonly z: Vec3;
+}
+
+const axesCache = new WeakMap<Derived, TurnedAxes>();
+
+/** The frame that q turns (the passive picture): each world axis turned by 2φ about n. */
+export function turnedAxes(d: Derived): TurnedAxes {
+  const cached = axesCache.get(d);
+  if (cached) return cached;
+  const axes = {
+    x: rotate(d.q, vec3(1, 0, 0)),
+    y: rotate(d.q, vec3(0, 1, 0)),
+    z: rotate(d.q, vec3(0, 0, 1)),
+  };
+  axesCache.set(d, axes);
+  return axes;
+}
+
+/** The coordinates of v in the turned frame: its components along x′, y′ and z′. */
+export function coordinatesIn(axes: TurnedAxes, v: Vec3): Vec3 {
+  return vec3(dot(v, axes.x), dot(v, axes.y), dot(v, axes.z));
 }
