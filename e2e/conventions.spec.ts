@@ -1,3 +1,4 @@
+import AxeBuilder from '@axe-core/playwright';
 import * as glMatrix from 'gl-matrix';
 import { Quaternion, Vector3 } from 'three';
 import { allMessages } from '../tests/messages';
@@ -135,3 +136,22 @@ test('a convention the link misspells is named in its notice, and the rest appli
   await expect(page.getByTestId('readout-qp')).toHaveAttribute('data-order', 'xyzw');
   await expect(page.getByTestId('readout-qp').locator('dt')).toHaveText('qp');
 });
+
+for (const theme of ['dark', 'light'] as const) {
+  test(`axe finds nothing serious in the open conventions panel (${theme}, ru)`, async ({
+    page,
+  }) => {
+    await gotoApp(page, `?v=1&ch=convert&lang=ru&theme=${theme}&product=jpl&sense=passive`);
+    await conventionsButton(page, 'ru').click();
+    await expect(panel(page)).toBeVisible();
+    const results = await new AxeBuilder({ page })
+      .include('.conventions-menu')
+      .include('.readout-section')
+      .withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'])
+      .analyze();
+    const serious = results.violations
+      .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+      .map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+    expect(serious).toEqual([]);
+  });
+}

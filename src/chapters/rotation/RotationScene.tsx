@@ -13,6 +13,7 @@ import { TraceLine } from '../../scene/TraceLine';
 import { useStore } from '../../state/store';
 import { ROTATION_COLORS } from './colors';
 import { cylinderFor, shownInStep, stepIn, turnedAxes } from './model';
+import { productName } from './names';
 import { rotationState, useConjStep } from './state';
 import {
   CIRCLE_CAPACITY,
@@ -49,6 +50,10 @@ export function RotationScene() {
   const t = useT();
   const show = useStore((s) => s.show);
   const passive = useStore((s) => s.sense === 'passive');
+  const jpl = useStore((s) => s.product === 'jpl');
+  // Each product labelled as the readouts name it: in JPL's way under JPL's product.
+  const name = (id: 'pqInv' | 'qpqInv' | 'qInvP' | 'qInvPq') =>
+    jpl ? productName(id, true) : t(`rotation.label.${id}`);
   const step = stepIn(useConjStep(), passive ? 'passive' : 'active');
   const shown = shownInStep(step);
   // Passive: no cone, cylinder or traces (p does not move); the q p q⁻¹ arrow only to compare.
@@ -112,13 +117,13 @@ export function RotationScene() {
       <Arrow color={PALETTE.p} label={t('object.p')} pick={(d) => vectorPart(d.p)} />
       <Arrow
         color={ROTATION_COLORS.pqInv}
-        label={t('rotation.label.pqInv')}
+        label={name('pqInv')}
         visible={shown.pqInv}
         pick={(d) => vectorPart(d.pqInv)}
       />
       <Arrow
         color={ROTATION_COLORS.qpqInv}
-        label={t('rotation.label.qpqInv')}
+        label={name('qpqInv')}
         visible={shown.qpqInv && result}
         pick={(d) => vectorPart(d.qpqInv)}
       />
@@ -132,13 +137,13 @@ export function RotationScene() {
       />
       <Arrow
         color={ROTATION_COLORS.qInvP}
-        label={t('rotation.label.qInvP')}
+        label={name('qInvP')}
         visible={active && show.compare}
         pick={(d) => vectorPart(d.qInvP)}
       />
       <Arrow
         color={ROTATION_COLORS.qInvPq}
-        label={t('rotation.label.qInvPq')}
+        label={name('qInvPq')}
         visible={show.compare}
         pick={(d) => vectorPart(d.qInvPq)}
       />

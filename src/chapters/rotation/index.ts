@@ -21,4 +21,5 @@ export default defineChapter({
   parts: () => import('./parts').then((m) => m.parts),
   state: rotationState,
   flat: { product: 'qpq⁻¹', traces: ['conjugation'] },
+  follows: ['sense'],
 });
