@@ -155,3 +155,29 @@ for (const theme of ['dark', 'light'] as const) {
     expect(serious).toEqual([]);
   });
 }
+
+test.describe('on a phone', () => {
+  test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+
+  for (const query of [
+    'ch=rotation&lang=ru&sense=passive&product=jpl&order=xyzw',
+    'ch=convert&lang=ru&sense=passive&order=xyzw',
+  ])
+    test(`the panel fits the screen, a tap opens and closes it, nothing overflows: ${query}`, async ({
+      page,
+    }) => {
+      await gotoApp(page, `?v=1&${query}`);
+      await conventionsButton(page, 'ru').tap();
+      await expect(panel(page)).toBeVisible();
+      const box = await panel(page).boundingBox();
+      expect(box?.x ?? -1).toBeGreaterThanOrEqual(0);
+      expect((box?.x ?? 0) + (box?.width ?? 1e9)).toBeLessThanOrEqual(390);
+      expect((box?.y ?? 0) + (box?.height ?? 1e9)).toBeLessThanOrEqual(844);
+      const overflow = await page.evaluate(
+        () => document.documentElement.scrollWidth - window.innerWidth,
+      );
+      expect(overflow).toBeLessThanOrEqual(0);
+      await conventionsButton(page, 'ru').tap();
+      await expect(panel(page)).toBeHidden();
+    });
+});

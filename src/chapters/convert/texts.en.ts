@@ -99,8 +99,6 @@ export const texts = {
   'convert.code.title': 'The same rotation in code',
   'convert.code.hint':
     'Each snippet builds this rotation from its axis and angle, with a comment on the library’s pitfall. The three.js and gl-matrix ones are run against the real libraries in the tests.',
-  'convert.code.copy': 'Copy',
-  'convert.code.copied': 'Copied',
 } as const;
 
 export type ConvertMessageKey = keyof typeof texts;

@@ -106,6 +106,4 @@ export const texts: Translation<typeof en> = {
   'convert.code.title': 'Тот же поворот в коде',
   'convert.code.hint':
     'Каждый фрагмент строит этот поворот по оси и углу, с комментарием о подвохе своей библиотеки. Фрагменты для three.js и gl-matrix в тестах выполняются настоящими библиотеками.',
-  'convert.code.copy': 'Скопировать',
-  'convert.code.copied': 'Скопировано',
 };

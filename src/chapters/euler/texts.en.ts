@@ -45,7 +45,7 @@ export const texts = {
   'euler.try':
     'Drag the three angles and watch each ring turn the rings inside it. Then press “Set β to 90°” (0° in a classical order such as ZXZ), or sweep β through it, and watch the outer and inner rings fall into one plane.',
   'euler.rings':
-    'Each ring is drawn square to the axis it turns about, and carries the rings inside it. In an intrinsic order the outer ring makes the first turn, about an axis of the world; the middle ring turns about its axis as the outer ring left it; the inner ring holds the die. The orientation is their product, `q = q₁(α) q₂(β) q₃(γ)`.',
+    'Each ring is drawn square to the axis it turns about, and carries the rings inside it. In an intrinsic order the outer ring makes the first turn, about an axis of the world; the middle ring turns about its axis as the outer ring left it; the inner ring holds the die. The orientation is their product, $q = q_1(\\alpha)\\, q_2(\\beta)\\, q_3(\\gamma)$.',
   'euler.why':
     'At the lock the middle turn has swung the inner ring’s axis onto the outer ring’s axis. Two of the three rings then do the same job and only α + γ or α − γ matters: read back from q, one of them has to be chosen, and the reading sets γ to 0, as three.js does. Close to the lock the reading is still defined, but a small turn of the object can swing α and γ by a lot.',
   'euler.orders':
