@@ -1,4 +1,4 @@
-import { useEffect, useRef } from 'react';
+import { useEffect, useRef, useState } from 'react';
 import {
   basisQuat,
   type ComponentOrder,
@@ -67,6 +67,8 @@ export function ConventionsMenu() {
   const convention = useStore((s) => s.product);
   const sense = useStore((s) => s.sense);
   const menu = useRef<HTMLDetailsElement>(null);
+  // Closed, the panel is not built: nothing of it costs the first frame.
+  const [open, setOpen] = useState(false);
   useEffect(() => {
     const onPointer = (event: PointerEvent) => {
       const details = menu.current;
@@ -88,6 +90,7 @@ export function ConventionsMenu() {
     <details
       ref={menu}
       className="conventions-menu"
+      onToggle={(event) => setOpen((event.currentTarget as HTMLDetailsElement).open)}
       onKeyDown={(event) => {
         if (event.key !== 'Escape' || !menu.current?.open) return;
         event.stopPropagation();
@@ -102,62 +105,64 @@ export function ConventionsMenu() {
         </span>
         <span className="visually-hidden">{summary}</span>
       </summary>
-      <div className="conventions-panel" data-testid="conventions-panel">
-        <h2>{t('conv.title')}</h2>
-        <ChoiceButtons
-          legend={t('conv.order.legend')}
-          choices={COMPONENT_ORDERS}
-          chosen={order}
-          onChoose={(o) => setConventions({ order: o })}
-          label={(o) => t(`conv.order.${o}`)}
-        >
-          <p className="hint">{t('conv.order.hint')}</p>
-        </ChoiceButtons>
-        <ChoiceButtons
-          legend={t('conv.product.legend')}
-          choices={PRODUCT_CONVENTIONS}
-          chosen={convention}
-          onChoose={(c) => setConventions({ product: c })}
-          label={(c) => t(`conv.product.${c}`)}
-        >
-          <p className="hint">{t('conv.product.hint')}</p>
-        </ChoiceButtons>
-        <ChoiceButtons
-          legend={t('conv.sense.legend')}
-          choices={ROTATION_SENSES}
-          chosen={sense}
-          onChoose={(s) => setConventions({ sense: s })}
-          label={(s) => t(`conv.sense.${s}`)}
-        >
-          <p className="hint">{t('conv.sense.hint')}</p>
-        </ChoiceButtons>
-        <section className="conventions-check" aria-labelledby="conventions-check-title">
-          <h3 id="conventions-check-title">{t('conv.check.title')}</h3>
-          <dl className="mono" data-testid="conventions-check">
-            <div>
-              <dt>i</dt>
-              <dd>{`${names} = ${tuple(check.i)}`}</dd>
-            </div>
-            <div>
-              <dt>j</dt>
-              <dd>{`${names} = ${tuple(check.j)}`}</dd>
-            </div>
-            <div data-testid="conventions-ij">
-              <dt>{`i${dot}j = ${check.ijName}`}</dt>
-              <dd>{`${names} = ${tuple(check.ij)}`}</dd>
-            </div>
-          </dl>
-          <p className="hint">
-            <Prose text={t('conv.check.product')} />
-          </p>
-          <p className="hint" data-testid="conventions-turn">
-            {t('conv.check.turn', {
-              q: `${names} = ${formatTuple(check.q, 4)}`,
-              result: formatTuple(check.turned, 0),
-            })}
-          </p>
-        </section>
-      </div>
+      {open && (
+        <div className="conventions-panel" data-testid="conventions-panel">
+          <h2>{t('conv.title')}</h2>
+          <ChoiceButtons
+            legend={t('conv.order.legend')}
+            choices={COMPONENT_ORDERS}
+            chosen={order}
+            onChoose={(o) => setConventions({ order: o })}
+            label={(o) => t(`conv.order.${o}`)}
+          >
+            <p className="hint">{t('conv.order.hint')}</p>
+          </ChoiceButtons>
+          <ChoiceButtons
+            legend={t('conv.product.legend')}
+            choices={PRODUCT_CONVENTIONS}
+            chosen={convention}
+            onChoose={(c) => setConventions({ product: c })}
+            label={(c) => t(`conv.product.${c}`)}
+          >
+            <p className="hint">{t('conv.product.hint')}</p>
+          </ChoiceButtons>
+          <ChoiceButtons
+            legend={t('conv.sense.legend')}
+            choices={ROTATION_SENSES}
+            chosen={sense}
+            onChoose={(s) => setConventions({ sense: s })}
+            label={(s) => t(`conv.sense.${s}`)}
+          >
+            <p className="hint">{t('conv.sense.hint')}</p>
+          </ChoiceButtons>
+          <section className="conventions-check" aria-labelledby="conventions-check-title">
+            <h3 id="conventions-check-title">{t('conv.check.title')}</h3>
+            <dl className="mono" data-testid="conventions-check">
+              <div>
+                <dt>i</dt>
+                <dd>{`${names} = ${tuple(check.i)}`}</dd>
+              </div>
+              <div>
+                <dt>j</dt>
+                <dd>{`${names} = ${tuple(check.j)}`}</dd>
+              </div>
+              <div data-testid="conventions-ij">
+                <dt>{`i${dot}j = ${check.ijName}`}</dt>
+                <dd>{`${names} = ${tuple(check.ij)}`}</dd>
+              </div>
+            </dl>
+            <p className="hint">
+              <Prose text={t('conv.check.product')} />
+            </p>
+            <p className="hint" data-testid="conventions-turn">
+              {t('conv.check.turn', {
+                q: `${names} = ${formatTuple(check.q, 4)}`,
+                result: formatTuple(check.turned, 0),
+              })}
+            </p>
+          </section>
+        </div>
+      )}
     </details>
   );
 }
