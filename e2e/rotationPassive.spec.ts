@@ -43,6 +43,11 @@ async function tipOf(page: Page, label: string): Promise<Vec3> {
 test('passive: the readout is q⁻¹ p q, the axes turn by 2φ and p stays put', async ({ page }) => {
   await gotoApp(page, STATE);
   await expectDebugHook(page);
+  // The scene's text alternative says what it now shows: the frame turning, p staying.
+  const { texts } = await import('../src/chapters/rotation/texts.en');
+  await expect(page.getByRole('img', { name: texts['chapter.rotation.altPassive'] })).toHaveCount(
+    1,
+  );
   const readout = page.getByTestId('readout-qInvPq');
   await expect(readout.locator('dt')).toHaveText('q⁻¹ p q (p in the frame turned by q)');
   await expectQuat(readout, passive(40));

@@ -127,6 +127,11 @@ export function App() {
   const embed = useStore((s) => s.embed);
   const embedControls = useStore((s) => s.embedControls);
   const locked = useStore((s) => s.locked);
+  const passive = useStore((s) => s.sense === 'passive');
+  // The scene's text alternative says what it shows: a chapter that follows the passive sense
+  // draws the frame turning.
+  const sceneAlt = (c: NonNullable<typeof chapter>) =>
+    passive && c.sceneAltPassive ? c.sceneAltPassive : c.sceneAlt;
   const presenting = usePresenter((s) => s.active);
   const palette = useStore((s) => s.palette);
   const theme = useShownTheme();
@@ -183,7 +188,7 @@ export function App() {
       chapter={{
         flat: registry.flat(chapterId),
         FlatScene: chapter?.FlatScene,
-        alt: chapter ? t(chapter.sceneAlt) : t('app.loading'),
+        alt: chapter ? t(sceneAlt(chapter)) : t('app.loading'),
         planes: !chapter?.Figure,
       }}
     />
@@ -254,7 +259,7 @@ export function App() {
               {webgl && chapterOpened && (
                 <Suspense fallback={<p className="hint scene-loading">{t('app.loading')}</p>}>
                   <SceneCanvas
-                    label={chapter ? t(chapter.sceneAlt) : t('app.loading')}
+                    label={chapter ? t(sceneAlt(chapter)) : t('app.loading')}
                     fallback={<NoWebGL markReady={false} />}
                     chapter={Scene ? chapter?.id : undefined}
                     framing={chapter?.framing}

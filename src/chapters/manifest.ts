@@ -53,6 +53,8 @@ export interface ChapterManifest<Id extends string = string> {
   readonly texts: TextSource;
   /** The text alternative of the figure: what it shows. */
   readonly sceneAlt: MessageKey;
+  /** The text alternative under the passive sense, for a chapter that `follows` it. */
+  readonly sceneAltPassive?: MessageKey;
   /** The angle that Space plays and the arrow keys step (φ unless the chapter says otherwise). */
   readonly mainAngle?: AngleId;
   /**

@@ -78,9 +78,9 @@ describe('the converter in the reader’s product and sense', () => {
 
   it('draws the inverse turn under JPL or passive, and q itself when both', () => {
     const slice = convertState.defaults;
-    const jpl = convertModel(slice, { product: 'jpl', sense: 'active' });
-    const passive = convertModel(slice, { product: 'hamilton', sense: 'passive' });
-    const both = convertModel(slice, { product: 'jpl', sense: 'passive' });
+    const jpl = convertModel(slice, { order: 'wxyz', product: 'jpl', sense: 'active' });
+    const passive = convertModel(slice, { order: 'wxyz', product: 'hamilton', sense: 'passive' });
+    const both = convertModel(slice, { order: 'wxyz', product: 'jpl', sense: 'passive' });
     expect(jpl?.inverted).toBe(true);
     expect(passive?.inverted).toBe(true);
     expect(both?.inverted).toBe(false);
@@ -96,8 +96,31 @@ describe('the converter in the reader’s product and sense', () => {
     expect(both?.rotation.x).toBeCloseTo(three.x, 12);
   });
 
+  it('reads four bare numbers in the reader’s order, unless the reader switched them below', () => {
+    const bare = { text: '0.1 0.2 0.3 0.927', order: 'auto' as const };
+    const norm = Math.hypot(0.1, 0.2, 0.3, 0.927);
+    const hamilton = { product: 'hamilton', sense: 'active' } as const;
+    expect(convertModel(bare, { ...hamilton, order: 'wxyz' })?.read.w).toBeCloseTo(0.1 / norm, 12);
+    expect(convertModel(bare, { ...hamilton, order: 'xyzw' })?.read.w).toBeCloseTo(
+      0.927 / norm,
+      12,
+    );
+    const switched = { ...bare, order: 'wxyz' as const };
+    expect(convertModel(switched, { ...hamilton, order: 'xyzw' })?.read.w).toBeCloseTo(
+      0.1 / norm,
+      12,
+    );
+    // A constructor call names its order, whatever the reader's.
+    const call = convertModel(convertState.defaults, { ...hamilton, order: 'wxyz' });
+    expect(call?.read.w).toBeCloseTo(0.927 / norm, 12);
+  });
+
   it('gives gl-matrix code that turns a vector as JPL’s q ⊗ v ⊗ q⁻¹ does (run against gl-matrix)', () => {
-    const model = convertModel(convertState.defaults, { product: 'jpl', sense: 'active' });
+    const model = convertModel(convertState.defaults, {
+      order: 'wxyz',
+      product: 'jpl',
+      sense: 'active',
+    });
     const snippet = model?.snippets.find((s) => s.library === 'gl-matrix');
     if (!snippet) throw new Error('a gl-matrix snippet');
     // Doubles, as the snippet's comment advises, so that gl-matrix agrees to 1e−12.

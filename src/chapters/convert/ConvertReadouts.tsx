@@ -2,19 +2,27 @@ import { useId } from 'react';
 import { formatNumber, formatTuple } from '../../components/format';
 import { QuatReadout } from '../../components/QuatReadout';
 import { useT } from '../../components/useT';
-import { type Components, EULER_ORDERS, type RotationInput } from '../../quaternion';
+import {
+  type ComponentOrder,
+  type Components,
+  EULER_ORDERS,
+  type RotationInput,
+} from '../../quaternion';
 import { PALETTE } from '../../scene/palette';
 import { useStore } from '../../state/store';
 import { useConvertModel } from './model';
+import { readingOrder, useConvert } from './state';
 
 const numbers = (values: readonly number[], digits = 4) => formatTuple(values, digits);
 
 /** What the text was read as, in words. */
-function readAs(t: ReturnType<typeof useT>, input: RotationInput): string {
+function readAs(t: ReturnType<typeof useT>, input: RotationInput, order: ComponentOrder): string {
   switch (input.kind) {
     case 'quaternion': {
       const basis = input.basis;
       if (basis.code === 'library') return t(`convert.readAs.library.${basis.library}`);
+      if (basis.code === 'ambiguous')
+        return t('convert.readAs.quaternion.ambiguous', { order: t(`conv.order.short.${order}`) });
       return t(`convert.readAs.quaternion.${basis.code}`);
     }
     case 'axisAngle':
@@ -39,6 +47,8 @@ export function ConvertReadouts() {
   const id = useId();
   const model = useConvertModel();
   const jpl = useStore((s) => s.product === 'jpl');
+  const readerOrder = useStore((s) => s.order);
+  const chosenOrder = useConvert((s) => s.order);
   const passive = useStore((s) => s.sense === 'passive');
   if (!model) return null;
   const meaning = jpl && passive ? 'both' : jpl ? 'jpl' : passive ? 'passive' : null;
@@ -47,7 +57,7 @@ export function ConvertReadouts() {
   return (
     <>
       <p className="convert-read-as" data-testid="convert-read-as">
-        {readAs(t, input)}
+        {readAs(t, input, readingOrder(chosenOrder, readerOrder))}
       </p>
       {input.kind === 'quaternion' && Math.abs(input.norm - 1) > 1e-9 && (
         <p className="hint" data-testid="convert-norm">

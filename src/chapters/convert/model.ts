@@ -6,6 +6,7 @@
 import {
   asHamiltonActive,
   type CodeSnippet,
+  type ComponentOrder,
   codeSnippet,
   type ParsedRotation,
   type ProductConvention,
@@ -23,13 +24,17 @@ import { dieModel, type SolidModel } from '../../scene/solidModel';
 import { useStore } from '../../state/store';
 import { type ConvertSlice, readingOrder, useConvert } from './state';
 
-/** The reader's product and sense, which say how the pasted numbers turn a vector. */
+/**
+ * The reader's conventions: the order four bare numbers are read in when nothing says it, and
+ * the product and sense, which say how the pasted numbers turn a vector.
+ */
 export interface Reading {
+  readonly order: ComponentOrder;
   readonly product: ProductConvention;
   readonly sense: RotationSense;
 }
 
-const HAMILTON_ACTIVE: Reading = { product: 'hamilton', sense: 'active' };
+const DEFAULT_READING: Reading = { order: 'wxyz', product: 'hamilton', sense: 'active' };
 
 export interface ConvertModel {
   readonly input: RotationInput;
@@ -60,9 +65,9 @@ export function parsed(text: string): ParsedRotation {
 /** The converter's model for the slice; null only for a text the slice would never keep. */
 export function convertModel(
   slice: ConvertSlice,
-  reading: Reading = HAMILTON_ACTIVE,
+  reading: Reading = DEFAULT_READING,
 ): ConvertModel | null {
-  const key = `${reading.product} ${reading.sense} ${slice.order}\n${slice.text}`;
+  const key = `${reading.order} ${reading.product} ${reading.sense} ${slice.order}\n${slice.text}`;
   if (cache?.key === key) return cache.model;
   const result = parseRotation(slice.text);
   let model: ConvertModel | null = null;
@@ -74,7 +79,13 @@ export function convertModel(
       (input.basis.code === 'ambiguous' || input.basis.code === 'identity');
     const read =
       input.kind === 'quaternion' && open
-        ? input.readings[readingOrder(slice.order, input.order)]
+        ? input.readings[
+            readingOrder(
+              slice.order,
+              // Nothing in the numbers says their order: they are read in the reader's.
+              input.basis.code === 'ambiguous' ? reading.order : input.order,
+            )
+          ]
         : result.rotation;
     const rotation = asHamiltonActive(read, reading.product, reading.sense);
     const { axis, angle } = toAxisAngle(rotation);
@@ -99,7 +110,8 @@ export const DIE: SolidModel = dieModel(0.5);
 /** The converter's model in the reader's product and sense; renders again when either changes. */
 export function useConvertModel(): ConvertModel | null {
   const slice = useConvert((s) => s);
+  const order = useStore((s) => s.order);
   const product = useStore((s) => s.product);
   const sense = useStore((s) => s.sense);
-  return convertModel(slice, { product, sense });
+  return convertModel(slice, { order, product, sense });
 }

@@ -17,6 +17,7 @@ export default defineChapter({
     ru: () => import('./texts.ru').then((m) => m.texts),
   },
   sceneAlt: 'chapter.rotation.alt',
+  sceneAltPassive: 'chapter.rotation.altPassive',
   frames: { offered: ['world', 'q'], opensIn: 'world' },
   parts: () => import('./parts').then((m) => m.parts),
   state: rotationState,

@@ -4,6 +4,8 @@ import type { ChapterMetaKeys } from '../../i18n';
 export const texts = {
   'chapter.rotation.alt':
     'Arrows from the origin: q (green), p (blue) and q p q⁻¹ (red). q p q⁻¹ sweeps a translucent cone about the axis n of q, and its tip runs on a circle of the cylinder about n. In the two-step mode an orange arrow p q⁻¹ shows the halfway point; the comparison adds q⁻¹ p and q⁻¹ p q.',
+  'chapter.rotation.altPassive':
+    'Arrows from the origin: q (green) and p (blue), which stays put, and the frame turned by q: three arrows x′, y′, z′ that turn by 2φ about the axis n of q as φ changes. p’s coordinates in that frame are q⁻¹ p q; the comparison adds the active turns q⁻¹ p q and q p q⁻¹ as arrows.',
   'rotation.label.qpqInv': 'q p q⁻¹',
   'rotation.label.pqInv': 'p q⁻¹',
   'rotation.label.qInvP': 'q⁻¹ p',
