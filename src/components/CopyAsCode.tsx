@@ -53,8 +53,15 @@ export function CopyAsCode({ op, what }: CopyAsCodeProps) {
 function OpenPanel(props: CopyAsCodeProps) {
   const library = useCodeLibrary((s) => s.library);
   const playing = useStore((s) => s.playing.phi || s.playing.theta);
+  const jpl = useStore((s) => s.product === 'jpl');
   return (
-    <CopyAsCodePanel {...props} library={library} onChoose={chooseCodeLibrary} playing={playing} />
+    <CopyAsCodePanel
+      {...props}
+      library={library}
+      onChoose={chooseCodeLibrary}
+      playing={playing}
+      jpl={jpl}
+    />
   );
 }
 
@@ -63,10 +70,16 @@ interface CopyAsCodePanelProps extends CopyAsCodeProps {
   readonly onChoose: (library: SnippetLibrary) => void;
   /** An angle plays: the numbers move, and the panel says which ones Copy takes. */
   readonly playing: boolean;
+  /**
+   * The reader reads JPL's product: every library multiplies by Hamilton's rule, so the panel
+   * says how the code's product or turn is written in JPL.
+   */
+  readonly jpl?: boolean;
 }
 
 /** The open disclosure's content: the library, what the code computes, the code. */
-export function CopyAsCodePanel({ op, what, library, onChoose, playing }: CopyAsCodePanelProps) {
+export function CopyAsCodePanel(props: CopyAsCodePanelProps) {
+  const { op, what, library, onChoose, playing, jpl } = props;
   const t = useT();
   const snippet = snippetOrNull(library, op);
   return (
@@ -80,6 +93,17 @@ export function CopyAsCodePanel({ op, what, library, onChoose, playing }: CopyAs
         className="copy-as-code-libraries"
       />
       <p className="hint">{t(what)}</p>
+      {jpl && (op.kind === 'product' || op.kind === 'rotate') && (
+        <p className="hint" data-testid="code-jpl">
+          {t(
+            op.kind === 'product'
+              ? 'code.jpl.product'
+              : op.sense === 'passive'
+                ? 'code.jpl.rotatePassive'
+                : 'code.jpl.rotate',
+          )}
+        </p>
+      )}
       {playing && <p className="hint">{t('code.playing')}</p>}
       {snippet ? (
         <CodeSnippetBlock snippet={snippet} />

@@ -332,19 +332,19 @@ export const commonEn = {
   'conv.sense.legend': 'Rotation',
   'conv.sense.active': 'Active: the vector turns, q p q⁻¹',
   'conv.sense.passive': 'Passive: the frame turns, q⁻¹ p q',
-  'conv.sense.short.active': 'active',
-  'conv.sense.short.passive': 'passive',
+  'conv.sense.short.active': 'active rotation',
+  'conv.sense.short.passive': 'passive rotation',
   'conv.sense.hint':
     'Every library named here rotates actively. Passive gives a vector’s coordinates in the frame that q turns: the active turn by q⁻¹.',
   'conv.check.title': 'Check your library',
   'conv.check.product':
-    'Multiply i by j in your library, i on the left (three.js: `i.multiply(j)`, gl-matrix: `quat.multiply(out, i, j)`). If you get the third line, it writes and multiplies quaternions as chosen here; if the −1 or the place of w differs, switch above.',
+    'Multiply i by j in your library, i on the left (three.js: `i.multiply(j)`, gl-matrix: `quat.multiply(out, i, j)`). If you get the third line, it writes and multiplies quaternions as chosen here; if the sign or the place of w differs, change the choices above.',
   'conv.check.turn': 'Turn x = (1, 0, 0) by q = {q}, 90° about z: here it becomes {result}.',
   'conv.note.jpl':
-    'JPL’s product: a product is named as JPL writes it, Hamilton’s qp is p ⊗ q. The numbers are the same.',
+    'JPL’s product: products are named as JPL writes them, so Hamilton’s qp is p ⊗ q. The numbers are the same.',
   'conv.note.jplHamiltonFormulas': 'This chapter’s formulas and text use Hamilton’s product.',
   'conv.note.passive':
-    'Passive: this chapter is drawn actively, the vector turns. The chapters on q p q⁻¹ and the converter turn the frame instead.',
+    'Passive: this chapter is drawn actively, the vector turns. The chapter on q p q⁻¹ and the converter turn the frame instead.',
   'theme.label': 'Theme',
   'theme.hint': 'Light for white slides and print; auto follows the system setting.',
   'theme.auto': 'Auto',
@@ -364,6 +364,12 @@ export const commonEn = {
     'The browser does not allow copying here. The code is selected: copy it with Ctrl+C (Cmd+C on a Mac) or from the browser’s menu.',
   'code.playing': 'While the angle plays, the numbers follow it; Copy takes the ones shown.',
   'code.unavailable': 'These numbers cannot be written as code.',
+  'code.jpl.product':
+    'JPL writes this product p ⊗ q. Every library here multiplies by Hamilton’s rule, so the code computes q p.',
+  'code.jpl.rotate':
+    'JPL writes this turn q⁻¹ ⊗ p ⊗ q. Every library here multiplies by Hamilton’s rule, so the code turns by q as q p q⁻¹ does.',
+  'code.jpl.rotatePassive':
+    'JPL writes this turn q ⊗ p ⊗ q⁻¹. Every library here multiplies by Hamilton’s rule, so the code turns by q⁻¹ as q⁻¹ p q does.',
   'code.what.qp': 'The code computes the product q p with the current q and p.',
   'code.what.qpRight':
     'The code computes the product q p with the current q and p: p multiplies q from the right.',

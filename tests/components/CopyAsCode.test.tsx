@@ -23,7 +23,12 @@ const text = (html: string) =>
     .replace(/&quot;/g, '"')
     .replace(/&amp;/g, '&');
 
-const panel = (operation: SnippetOperation, library: SnippetLibrary, playing = false) =>
+const panel = (
+  operation: SnippetOperation,
+  library: SnippetLibrary,
+  playing = false,
+  jpl = false,
+) =>
   renderToStaticMarkup(
     <CopyAsCodePanel
       op={operation}
@@ -31,6 +36,7 @@ const panel = (operation: SnippetOperation, library: SnippetLibrary, playing = f
       library={library}
       onChoose={() => {}}
       playing={playing}
+      jpl={jpl}
     />,
   );
 
@@ -48,6 +54,16 @@ describe('Copy as code', () => {
     expect(text(html)).toContain('quat.fromValues(0.5, 0.5, 0.5, 0.5)');
     expect(text(html)).toContain('The code computes the product q p');
     expect(text(html)).not.toContain('While the angle plays');
+  });
+
+  it('says under JPL how the Hamilton code’s product and turn are written there', () => {
+    expect(text(panel(op, 'three'))).not.toContain('JPL');
+    expect(text(panel(op, 'three', false, true))).toContain('JPL writes this product p ⊗ q');
+    const turn: SnippetOperation = { kind: 'rotate', q: op.q, v: vec3(1, 0, 0) };
+    expect(text(panel(turn, 'three', false, true))).toContain('JPL writes this turn q⁻¹ ⊗ p ⊗ q');
+    expect(text(panel({ ...turn, sense: 'passive' }, 'three', false, true))).toContain(
+      'JPL writes this turn q ⊗ p ⊗ q⁻¹',
+    );
   });
 
   it('says which numbers Copy takes while an angle plays', () => {

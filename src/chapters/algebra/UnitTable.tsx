@@ -51,7 +51,11 @@ export function UnitTable() {
       </div>
       <table className="algebra-table">
         {jpl ? (
-          <caption className="algebra-table-caption">{t('algebra.table.captionJpl')}</caption>
+          <caption className="algebra-table-caption">
+            {t('algebra.table.captionJpl')}
+            {/* Heard, not shown: the table is narrow, and its corner already shows ⊗. */}
+            <span className="visually-hidden">{` ${t('algebra.table.captionJplHow')}`}</span>
+          </caption>
         ) : (
           <caption className="visually-hidden">{t('algebra.table.caption')}</caption>
         )}

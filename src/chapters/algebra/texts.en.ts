@@ -13,6 +13,7 @@ export const texts = {
   'algebra.table.caption': 'Multiplication table of 1, i, j, k: the row times the column',
   'algebra.table.corner': 'row times column',
   'algebra.table.captionJpl': 'JPL’s table',
+  'algebra.table.captionJplHow': 'of 1, i, j, k: the row ⊗ the column',
   'algebra.rule.one': '1 changes nothing, on either side.',
   'algebra.rule.square': 'Each of i, j, k squares to −1 (4.1.1).',
   'algebra.rule.cyclic':

@@ -14,6 +14,7 @@ export const texts: Translation<typeof en> = {
   'algebra.table.caption': 'Таблица умножения 1, i, j, k: строка, умноженная на столбец',
   'algebra.table.corner': 'строка на столбец',
   'algebra.table.captionJpl': 'Таблица JPL',
+  'algebra.table.captionJplHow': 'для 1, i, j, k: строка ⊗ столбец',
   'algebra.rule.one': '1 ничего не меняет, с какой стороны ни умножай.',
   'algebra.rule.square': 'Каждая из единиц i, j, k в квадрате даёт −1 (4.1.1).',
   'algebra.rule.cyclic':
@@ -39,7 +40,7 @@ export const texts: Translation<typeof en> = {
   'algebra.readout.uv': 'uv, сумма пяти слагаемых',
   'algebra.readout.uvJpl': '{product}, сумма пяти слагаемых',
   'algebra.jplNote':
-    'В произведении JPL $i \\otimes j = -k$, а $u \\otimes v$ — это произведение Гамильтона vu. Поэтому те же четыре числа, гамильтоново произведение uv, в JPL — это $v \\otimes u$, а $u \\otimes v$ в JPL — произведение Гамильтона с переставленными множителями. Они различаются только знаком [[cross|векторного произведения]] [u, v]; остальные четыре слагаемых те же.',
+    'В произведении JPL $i \\otimes j = -k$, а $u \\otimes v$ — это произведение Гамильтона vu. Поэтому те же четыре числа, произведение Гамильтона uv, в JPL — это $v \\otimes u$, а $u \\otimes v$ в JPL — произведение Гамильтона с переставленными множителями. Они различаются только знаком [[cross|векторного произведения]] [u, v]; остальные четыре слагаемых те же.',
   'algebra.scalarTerms': 'Скалярная часть: два числа.',
   'algebra.vectorTerms': 'Векторная часть: три стрелки, на рисунке — одна за другой.',
   'algebra.basis.distance': 'Расстояние от вычисленного i′j′ до k′:',

@@ -30,7 +30,7 @@ export const texts = {
   'convert.readAs.quaternion.identity':
     'Read as the identity: with the ±1 as w, these numbers are “no rotation”, which is what code prints before anything turns. Read the other way they are a half turn.',
   'convert.readAs.quaternion.ambiguous':
-    'Four bare numbers: nothing says which one is w. They are read {order}, as the conventions panel says; switch the order below to see the other reading.',
+    'Four bare numbers: nothing says which one is w. They are read {order}, as chosen in the conventions panel or by the switch below; switch the order to see the other reading.',
   'convert.readAs.axisAngle': 'Read as an axis and an angle.',
   'convert.readAs.rotationVector':
     'Read as a rotation vector: its direction is the axis and its length the angle, in radians.',
