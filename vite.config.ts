@@ -1,12 +1,13 @@
 import react from '@vitejs/plugin-react';
 import { defineConfig } from 'vitest/config';
+import { chapterPreload } from './build/chapterPreload.ts';
 import { contentSecurityPolicy, serviceWorker } from './build/offline.ts';
 import { singleFileCopy } from './build/singleFile.ts';
 
 // `base: './'` makes every asset URL relative, so `dist/` works from any sub-path.
 export default defineConfig({
   base: './',
-  plugins: [react(), contentSecurityPolicy(), serviceWorker(), singleFileCopy()],
+  plugins: [react(), contentSecurityPolicy(), chapterPreload(), serviceWorker(), singleFileCopy()],
   build: {
     target: 'es2022',
     sourcemap: false,

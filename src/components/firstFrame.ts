@@ -1,10 +1,13 @@
 /**
  * Waiting for the page's first frame: <html data-ready="true">, set by the 3D scene after its
  * first visible frame, by a 2D chapter once painted, or by the no-WebGL figure. Work that can
- * wait (loading and running KaTeX, about 150 ms of the main thread) waits for it, so that the
- * figure is drawn first; after FIRST_FRAME_WAIT_MS it goes ahead anyway.
+ * wait (loading and running KaTeX, about 150 ms of the main thread and 75 KiB of the network)
+ * waits for it, so that the figure is drawn first; after FIRST_FRAME_WAIT_MS it goes ahead
+ * anyway. That is for a frame that never comes: on a slow phone the first frame may come
+ * 2–3 s after the first formula is shown, and KaTeX must not take the network and the
+ * processor from it then.
  */
-export const FIRST_FRAME_WAIT_MS = 1500;
+export const FIRST_FRAME_WAIT_MS = 10_000;
 
 let drawn: Promise<void> | null = null;
 
