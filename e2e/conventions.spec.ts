@@ -159,6 +159,24 @@ for (const theme of ['dark', 'light'] as const) {
 test.describe('on a phone', () => {
   test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
 
+  test('the header keeps one row in English: the conventions are in the panel instead', async ({
+    page,
+  }) => {
+    await gotoApp(page, '?v=1&ch=left&lang=en');
+    const header = page.getByRole('banner');
+    await expect(header.locator('summary')).toHaveCount(1); // Share's only
+    const share = await header.getByText(en['share.menu'], { exact: true }).boundingBox();
+    const english = await header.getByRole('button', { name: 'English' }).boundingBox();
+    expect(Math.abs((share?.y ?? 0) - (english?.y ?? 1e9))).toBeLessThan(4);
+    await page.getByRole('button', { name: en['app.showControls'] }).tap();
+    await expect(conventionsButton(page)).toContainText(
+      en['conv.summary']
+        .replace('{order}', en['conv.order.short.wxyz'])
+        .replace('{product}', en['conv.product.short.hamilton'])
+        .replace('{sense}', en['conv.sense.short.active']),
+    );
+  });
+
   for (const query of [
     'ch=rotation&lang=ru&sense=passive&product=jpl&order=xyzw',
     'ch=convert&lang=ru&sense=passive&order=xyzw',
@@ -167,12 +185,13 @@ test.describe('on a phone', () => {
       page,
     }) => {
       await gotoApp(page, `?v=1&${query}`);
+      await page.getByRole('button', { name: ru['app.showControls'] }).tap();
+      await conventionsButton(page, 'ru').scrollIntoViewIfNeeded();
       await conventionsButton(page, 'ru').tap();
       await expect(panel(page)).toBeVisible();
       const box = await panel(page).boundingBox();
       expect(box?.x ?? -1).toBeGreaterThanOrEqual(0);
       expect((box?.x ?? 0) + (box?.width ?? 1e9)).toBeLessThanOrEqual(390);
-      expect((box?.y ?? 0) + (box?.height ?? 1e9)).toBeLessThanOrEqual(844);
       const overflow = await page.evaluate(
         () => document.documentElement.scrollWidth - window.innerWidth,
       );

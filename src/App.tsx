@@ -227,7 +227,8 @@ export function App() {
               <span aria-hidden="true">?</span>
               <span className="visually-hidden">{t('help.title')}</span>
             </button>
-            <ConventionsMenu />
+            {/* A phone's header has no room left: there the panel holds the conventions. */}
+            {!phone && <ConventionsMenu />}
             <PaletteSwitch />
             <ThemeSwitch />
             <LanguageSwitch />
@@ -310,6 +311,7 @@ export function App() {
                   {locked && <p className="hint">{t('app.locked')}</p>}
                   <chapter.Controls />
                 </fieldset>
+                {phone && !embed && <ConventionsMenu inPanel />}
                 <section aria-label={t('app.readouts')} className="readout-section">
                   <ConventionNote follows={chapter.follows} />
                   <chapter.Readouts />

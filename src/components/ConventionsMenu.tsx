@@ -58,10 +58,11 @@ export function conventionChecks(
 /**
  * The reader's conventions (DESIGN.md, item 14): the order of the four numbers, Hamilton's
  * product or JPL's, active or passive, with two checks a reader can run in their own library:
- * i times j, and x turned 90° about z. A disclosure in the header; Escape or a click outside
- * closes it.
+ * i times j, and x turned 90° about z. A disclosure in the header, or on a phone, whose header
+ * is full, above the chapter's readouts (`inPanel`), where its summary is in words. Escape
+ * or a click outside closes it.
  */
-export function ConventionsMenu() {
+export function ConventionsMenu({ inPanel = false }: { readonly inPanel?: boolean }) {
   const t = useT();
   const order = useStore((s) => s.order);
   const convention = useStore((s) => s.product);
@@ -89,7 +90,7 @@ export function ConventionsMenu() {
   return (
     <details
       ref={menu}
-      className="conventions-menu"
+      className={inPanel ? 'conventions-menu in-panel' : 'conventions-menu'}
       onToggle={(event) => setOpen((event.currentTarget as HTMLDetailsElement).open)}
       onKeyDown={(event) => {
         if (event.key !== 'Escape' || !menu.current?.open) return;
@@ -99,9 +100,9 @@ export function ConventionsMenu() {
       }}
     >
       <summary title={summary}>
-        <span aria-hidden="true" className="mono conventions-glyph">
-          <span className="conventions-order">{`${order} · `}</span>
-          {convention === 'jpl' ? 'ij=−k' : 'ij=k'}
+        {inPanel && <span aria-hidden="true">{summary}</span>}
+        <span aria-hidden="true" className="mono conventions-glyph" hidden={inPanel}>
+          {`${order} · ${convention === 'jpl' ? 'ij=−k' : 'ij=k'}`}
         </span>
         <span className="visually-hidden">{summary}</span>
       </summary>
