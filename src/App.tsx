@@ -54,8 +54,14 @@ const PlanesFigure = lazy(() =>
   })),
 );
 
-/** Starts loading a chapter's code before it is chosen; a failure is said when it is shown. */
-const preload = (id: ChapterId) => void registry.load(id).catch(() => {});
+/**
+ * Starts loading a chapter's code (its scene too, where WebGL can start) before it is chosen; a
+ * failure is said when it is shown.
+ */
+const preload = (id: ChapterId) => {
+  registry.load(id).catch(() => {});
+  if (webglAvailable()) registry.loadScene(id).catch(() => {});
+};
 
 /**
  * What the figure shows when WebGL cannot start: a message, the same picture drawn flat in
@@ -123,7 +129,9 @@ const SceneCanvas = lazy(() =>
 export function App() {
   const t = useT();
   const chapterId = useStore((s) => s.chapter);
-  const { chapter, error: loadError } = useChapter(registry, chapterId);
+  // Asked before three.js is loaded: without WebGL it is never loaded, and logs nothing.
+  const [webgl] = useState(webglAvailable);
+  const { chapter, scene, error: loadError } = useChapter(registry, chapterId, webgl);
   const embed = useStore((s) => s.embed);
   const embedControls = useStore((s) => s.embedControls);
   const locked = useStore((s) => s.locked);
@@ -180,9 +188,9 @@ export function App() {
     document.title = pageTitle;
   }, [pageTitle]);
 
-  const Scene = chapter?.Scene;
-  // Asked before three.js is loaded: without WebGL it is never loaded, and logs nothing.
-  const [webgl] = useState(webglAvailable);
+  const Scene = scene?.Scene;
+  // Known from the manifest, before the scene's code has come: the page's layout waits for none.
+  const hasScene = chapter?.scene !== undefined;
   const noWebgl = (
     <NoWebGL
       chapter={{
@@ -195,12 +203,12 @@ export function App() {
   );
   // A chapter without a 3D scene is ready as soon as it has painted.
   useEffect(() => {
-    if (!chapter || Scene) return;
+    if (!chapter || hasScene) return;
     const id = requestAnimationFrame(() => {
       document.documentElement.dataset.ready = 'true';
     });
     return () => cancelAnimationFrame(id);
-  }, [chapter, Scene]);
+  }, [chapter, hasScene]);
 
   const showPanel = !embed || embedControls;
   // On a phone, beside the figure: the chapter's own compact control, or its main angle.
@@ -249,10 +257,10 @@ export function App() {
         hidden={welcome}
       >
         <section
-          className={chapter?.Figure && Scene ? 'figure split' : 'figure'}
+          className={chapter?.Figure && hasScene ? 'figure split' : 'figure'}
           aria-labelledby="chapter-title"
         >
-          <div className="scene-slot" hidden={!Scene}>
+          <div className="scene-slot" hidden={!hasScene}>
             {/* Without WebGL (asked first) the flat picture takes the canvas's place; a canvas
                 that fails to start all the same throws, and this boundary keeps the page. */}
             {!webgl && noWebgl}
@@ -263,7 +271,7 @@ export function App() {
                     label={chapter ? t(sceneAlt(chapter)) : t('app.loading')}
                     fallback={<NoWebGL markReady={false} />}
                     chapter={Scene ? chapter?.id : undefined}
-                    framing={chapter?.framing}
+                    framing={scene?.framing}
                   >
                     <ErrorBoundary key={chapter?.id} fallback={() => null}>
                       {Scene && <Scene />}

@@ -23,13 +23,20 @@ if (import.meta.env.VITE_QG_DEBUG === '1') installDebugHook();
 startUrlSync();
 openLecture();
 startHostApi();
+// The page's own texts in its language, asked before the chapter's: the page is drawn once they
+// have come, and the chapter's panel when its own have (useChapter).
+const language = loadLanguage(useStore.getState().lang);
 // The linked chapter's code starts loading now, while React sets the page up, rather than
 // after its first render. A failure is said by the chapter's own slot (useChapter).
-registry.load(useStore.getState().chapter).catch(() => {});
-// So does the 3D canvas's (three.js and react-three-fiber), which every chapter's page mounts;
-// the welcome page has none. App.tsx loads it again, and reports a failure, when it renders.
-if (!(useStore.getState().welcome && !useStore.getState().embed) && webglAvailable())
+const { chapter, welcome, embed } = useStore.getState();
+registry.load(chapter).catch(() => {});
+// So do its 3D scene and the canvas's (three.js and react-three-fiber), which every chapter's
+// page mounts; the welcome page has none. App.tsx loads them again, and reports a failure, when
+// it renders.
+if (!(welcome && !embed) && webglAvailable()) {
+  registry.loadScene(chapter).catch(() => {});
   import('./scene/SceneCanvas').catch(() => {});
+}
 registerOffline(() => usePageStatus.setState({ updateReady: true }));
 
 const root = document.getElementById('root');
@@ -42,4 +49,4 @@ const render = () =>
   );
 // The page's first language is drawn with its own texts, not English first. If they cannot be
 // loaded, the page still starts: every text falls back to English.
-loadLanguage(useStore.getState().lang).then(render, render);
+language.then(render, render);

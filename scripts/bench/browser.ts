@@ -136,19 +136,40 @@ export async function newContext(browser: Browser): Promise<BrowserContext> {
   return context;
 }
 
+/** In the page: resolves once <html data-ready="true"> is set (at once if it is). */
+function whenReady(): Promise<void> {
+  return new Promise((resolve) => {
+    const root = document.documentElement;
+    if (root.dataset.ready === 'true') return resolve();
+    const observer = new MutationObserver(() => {
+      if (root.dataset.ready !== 'true') return;
+      observer.disconnect();
+      resolve();
+    });
+    observer.observe(root, { attributes: true, attributeFilter: ['data-ready'] });
+  });
+}
+
 /**
  * Opens `url` and waits for <html data-ready="true"> (the first WebGL frame is drawn).
  * A page error makes the figures meaningless, so it is raised rather than measured around.
+ * The wait is one function evaluated in the page, which the page itself wakes: Playwright's
+ * `waitForFunction` would first install its selector engine in the page and then poll every
+ * frame, ~200 ms of the main thread at a 4× slower CPU, in the middle of the load it measures.
  */
 export async function openReady(page: Page, url: string, timeoutMs = 30_000): Promise<void> {
   const errors: string[] = [];
   page.on('pageerror', (error) => errors.push(error.message));
+  const started = Date.now();
   await page.goto(url, { waitUntil: 'load', timeout: timeoutMs });
-  try {
-    await page.waitForFunction(() => document.documentElement.dataset.ready === 'true', null, {
-      timeout: timeoutMs,
-    });
-  } catch {
+  let timer: NodeJS.Timeout | undefined;
+  const timedOut = new Promise<'timeout'>((resolve) => {
+    timer = setTimeout(() => resolve('timeout'), Math.max(0, timeoutMs - (Date.now() - started)));
+  });
+  const outcome = await Promise.race([page.evaluate(whenReady), timedOut]).finally(() =>
+    clearTimeout(timer),
+  );
+  if (outcome === 'timeout') {
     throw new CannotMeasure(`${url} never became ready; page errors: ${errors.join('; ') || '–'}`);
   }
   if (errors.length > 0) throw new CannotMeasure(`${url}: page errors: ${errors.join('; ')}`);

@@ -4,7 +4,7 @@ import { addMessages, LANGS, loadTexts, type MessageKey } from '../i18n';
 import { type ChapterId, installChapters } from '../state/chapters';
 import { useStore } from '../state/store';
 import { SHARED_PARAMS } from '../state/url';
-import type { Chapter, ChapterManifest } from './manifest';
+import type { Chapter, ChapterManifest, ChapterScene } from './manifest';
 
 export interface RegistryOptions<Id extends string> {
   /** The chapter a link without `ch=` opens (after the welcome page): the first, unless named. */
@@ -39,6 +39,13 @@ export interface Registry {
   load(id: ChapterId): Promise<Chapter>;
   /** The chapter, if its code and texts have loaded. */
   loaded(id: ChapterId): Chapter | undefined;
+  /**
+   * Loads a chapter's 3D scene (once), apart from its panel; undefined for a chapter that has
+   * none. Only where WebGL can start: it brings three.js.
+   */
+  loadScene(id: ChapterId): Promise<ChapterScene | undefined>;
+  /** The chapter's 3D scene, if it has loaded. */
+  loadedScene(id: ChapterId): ChapterScene | undefined;
   /** The 2D figure shown without WebGL for a chapter that has none of its own. */
   loadPlanesFigure(): Promise<ComponentType | undefined>;
   /** How the chapter's 3D scene is drawn flat without WebGL (undefined: it is not). */
@@ -124,6 +131,22 @@ export function buildRegistry<const M extends readonly ChapterManifest[]>(
     }
     return promise;
   };
+  const scenes = new Map<string, ChapterScene>();
+  const loadingScenes = new Map<string, Promise<ChapterScene | undefined>>();
+  const loadScene = (id: ChapterId): Promise<ChapterScene | undefined> => {
+    const source = manifest(id).scene;
+    if (!source) return Promise.resolve(undefined);
+    let promise = loadingScenes.get(id);
+    if (!promise) {
+      promise = source().then((scene) => {
+        scenes.set(id, scene);
+        return scene;
+      });
+      promise.catch(() => loadingScenes.delete(id));
+      loadingScenes.set(id, promise);
+    }
+    return promise;
+  };
   return {
     list,
     ids,
@@ -141,6 +164,8 @@ export function buildRegistry<const M extends readonly ChapterManifest[]>(
     pathEnd: ends[0]?.id as ChapterId | undefined,
     load,
     loaded: (id) => loaded.get(id),
+    loadScene,
+    loadedScene: (id) => scenes.get(id),
     loadPlanesFigure: () =>
       options.planesFigure === undefined
         ? Promise.resolve(undefined)

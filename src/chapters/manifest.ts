@@ -11,13 +11,23 @@ import type { ChapterFrames, ChapterId } from '../state/chapters';
 import type { AnySlice } from '../state/slices';
 import type { AngleId } from '../state/store';
 
-/** The heavy parts of a chapter, loaded with its code the first time it is shown. */
-export interface ChapterParts {
-  /** The 3D scene, drawn inside the page's one canvas (absent for 2D chapters). */
-  readonly Scene?: ComponentType;
+/**
+ * A chapter's 3D scene, loaded apart from its panel (`ChapterManifest.scene`): it needs three.js
+ * and react-three-fiber, most of the page's code, and the panel does not wait for them.
+ */
+export interface ChapterScene {
+  /** Drawn inside the page's one canvas. */
+  readonly Scene: ComponentType;
   /** What the scene's view must show, from which its camera is placed (scene/framing.ts). */
   readonly framing?: ChapterFraming;
-  /** A DOM or SVG figure: beside the 3D scene, or alone when there is no Scene. */
+}
+
+/**
+ * The panel's parts of a chapter (and its DOM or SVG figure), loaded the first time it is shown.
+ * Nothing here may import three.js: the build fails if it does (build/chapterPreload.ts).
+ */
+export interface ChapterParts {
+  /** A DOM or SVG figure: beside the 3D scene, or alone when the chapter has none. */
   readonly Figure?: ComponentType;
   readonly Controls: ComponentType;
   /**
@@ -63,6 +73,8 @@ export interface ChapterManifest<Id extends string = string> {
    */
   readonly plays?: readonly AngleId[];
   readonly parts: () => Promise<ChapterParts>;
+  /** Its 3D scene (its folder's scene.ts); absent for a 2D chapter. */
+  readonly scene?: () => Promise<ChapterScene>;
   /** The 3D picture drawn flat for a browser without WebGL (chapters with a scene). */
   readonly flat?: FlatSceneSpec;
   /**
@@ -89,5 +101,5 @@ export function defineChapter<const Id extends string>(
   return manifest;
 }
 
-/** A chapter whose code has loaded: its manifest and its parts. */
+/** A chapter whose panel has loaded: its manifest and its parts (its scene loads apart). */
 export type Chapter = ChapterManifest<ChapterId> & ChapterParts;

@@ -89,7 +89,8 @@ export function SceneCanvas({ children, label, fallback, chapter, framing }: Sce
       <Player />
       <AdaptiveResolution playing={playing} />
       {WITH_DEBUG_HOOK && <DebugHook />}
-      <ReadyMarker />
+      {/* The page is ready once the chapter's scene is drawn, not an empty canvas before it. */}
+      {chapter !== undefined && <ReadyMarker />}
       <LabelLayer />
       {children}
     </Canvas>

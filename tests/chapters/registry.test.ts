@@ -64,6 +64,11 @@ describe('the registry', () => {
   });
 });
 
+/** The 3D scene of a made-up chapter. */
+function Spin() {
+  return null;
+}
+
 describe('a twelfth chapter, added by one folder and one line', () => {
   const withFixture = buildRegistry([...CHAPTERS, fixture], { start: 'left' });
 
@@ -82,6 +87,26 @@ describe('a twelfth chapter, added by one folder and one line', () => {
     const chapter = await withFixture.load(fixtureId);
     expect(chapter.Controls).toBeTypeOf('function');
     expect(translate('en', 'fixture.alt' as MessageKey)).toBe('The fixture’s arrows.');
+  });
+
+  it('loads its 3D scene apart from its panel, and has none to load without one', async () => {
+    expect(await withFixture.loadScene(fixtureId)).toBeUndefined();
+    expect(withFixture.loadedScene(fixtureId)).toBeUndefined();
+    const spinning = defineChapter({
+      ...fixture,
+      id: 'spinning',
+      state: undefined,
+      scene: () => Promise.resolve({ Scene: Spin }),
+    });
+    const both = buildRegistry([fixture, spinning], { start: 'fixture' });
+    const spinId = 'spinning' as ChapterId;
+    expect(both.loadedScene(spinId)).toBeUndefined();
+    const loading = both.loadScene(spinId);
+    // Asked twice, it is loaded once.
+    expect(both.loadScene(spinId)).toBe(loading);
+    expect((await loading)?.Scene).toBe(Spin);
+    expect(both.loadedScene(spinId)?.Scene).toBe(Spin);
+    expect(both.loaded(spinId)).toBeUndefined();
   });
 
   it('is read from a link and written to one, with its own parameter', () => {

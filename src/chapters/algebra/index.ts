@@ -14,6 +14,7 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.algebra.alt',
   parts: () => import('./parts').then((m) => m.parts),
+  scene: () => import('./scene').then((m) => m.scene),
   state: algebraState,
   flat: { product: 'qp', traces: ['left'] },
   follows: ['product'],

@@ -1,16 +1,12 @@
 import type { ChapterParts } from '../manifest';
 import { AlgebraControls } from './AlgebraControls';
 import { AlgebraReadouts } from './AlgebraReadouts';
-import { AlgebraScene } from './AlgebraScene';
 import { AlgebraText } from './AlgebraText';
-import { algebraFraming } from './framing';
 import { UnitTable } from './UnitTable';
 import './algebra.css';
 
 /** The algebra chapter's figure, controls, readouts and text: loaded the first time it is shown. */
 export const parts: ChapterParts = {
-  Scene: AlgebraScene,
-  framing: algebraFraming,
   Figure: UnitTable,
   Controls: AlgebraControls,
   Readouts: AlgebraReadouts,

@@ -26,6 +26,7 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.convert.alt',
   parts: () => import('./parts').then((m) => m.parts),
+  scene: () => import('./scene').then((m) => m.scene),
   state: convertState,
   plays: [],
   follows: ['product', 'sense'],

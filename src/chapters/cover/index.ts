@@ -27,6 +27,7 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.cover.alt',
   parts: () => import('./parts').then((m) => m.parts),
+  scene: () => import('./scene').then((m) => m.scene),
   state: coverState,
   plays: ['phi'],
   flat: { product: 'qpq⁻¹', traces: ['conjugation'] },

@@ -28,6 +28,7 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.euler.alt',
   parts: () => import('./parts').then((m) => m.parts),
+  scene: () => import('./scene').then((m) => m.scene),
   state: eulerState,
   plays: [],
 });

@@ -27,6 +27,7 @@ export default defineChapter({
   sceneAlt: 'chapter.frames.alt',
   frames: { offered: ['world', 'q', 'p'], opensIn: 'world' },
   parts: () => import('./parts').then((m) => m.parts),
+  scene: () => import('./scene').then((m) => m.scene),
   state: framesState,
   flat: { product: 'qp', traces: ['left'] },
 });

@@ -26,5 +26,6 @@ export default defineChapter({
   // It opens in the q-frame, where (6.18) is seen directly: both planes of qp turn by φ.
   frames: { offered: ['world', 'q', 'p'], opensIn: 'q' },
   parts: () => import('./parts').then((m) => m.parts),
+  scene: () => import('./scene').then((m) => m.scene),
   flat: { product: 'qp', traces: ['left'] },
 });

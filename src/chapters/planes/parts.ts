@@ -1,16 +1,12 @@
 import type { ChapterParts } from '../manifest';
-import { planesFraming } from './framing';
 import { PlanesControls } from './PlanesControls';
 import { PlanesFigure } from './PlanesFigure';
 import { PlanesReadouts } from './PlanesReadouts';
-import { PlanesScene } from './PlanesScene';
 import { PlanesText } from './PlanesText';
 import './planes.css';
 
 /** The planes chapter's figure, controls, readouts and text: loaded the first time it is shown. */
 export const parts: ChapterParts = {
-  Scene: PlanesScene,
-  framing: planesFraming,
   Figure: PlanesFigure,
   Controls: PlanesControls,
   Readouts: PlanesReadouts,

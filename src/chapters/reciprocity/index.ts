@@ -18,5 +18,6 @@ export default defineChapter({
   sceneAlt: 'chapter.reciprocity.alt',
   frames: { offered: ['world', 'q', 'p'], opensIn: 'world' },
   parts: () => import('./parts').then((m) => m.parts),
+  scene: () => import('./scene').then((m) => m.scene),
   flat: { product: 'qp', traces: ['left', 'right'] },
 });

@@ -14,5 +14,6 @@ export default defineChapter({
   sceneAlt: 'chapter.right.alt',
   frames: { offered: ['world', 'q', 'p'], opensIn: 'world' },
   parts: () => import('./parts').then((m) => m.parts),
+  scene: () => import('./scene').then((m) => m.scene),
   flat: { product: 'qp', traces: ['right'] },
 });

@@ -20,6 +20,7 @@ export default defineChapter({
   sceneAltPassive: 'chapter.rotation.altPassive',
   frames: { offered: ['world', 'q'], opensIn: 'world' },
   parts: () => import('./parts').then((m) => m.parts),
+  scene: () => import('./scene').then((m) => m.scene),
   state: rotationState,
   flat: { product: 'qpq⁻¹', traces: ['conjugation'] },
   follows: ['sense'],

@@ -27,6 +27,7 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.slerp.alt',
   parts: () => import('./parts').then((m) => m.parts),
+  scene: () => import('./scene').then((m) => m.scene),
   state: slerpState,
   plays: ['phi'],
 });

@@ -26,6 +26,7 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.sphere.alt',
   parts: () => import('./parts').then((m) => m.parts),
+  scene: () => import('./scene').then((m) => m.scene),
   state: sphereState,
   flat: { product: 'qp', traces: ['left'] },
 });

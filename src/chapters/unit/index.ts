@@ -22,6 +22,7 @@ export default defineChapter({
   },
   sceneAlt: 'chapter.unit.alt',
   parts: () => import('./parts').then((m) => m.parts),
+  scene: () => import('./scene').then((m) => m.scene),
   state: unitState,
   flat: { product: 'qp', traces: ['left'] },
 });

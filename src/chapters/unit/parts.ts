@@ -1,16 +1,12 @@
 import type { ChapterParts } from '../manifest';
-import { unitFraming } from './framing';
 import { UnitControls } from './UnitControls';
 import { UnitFigure } from './UnitFigure';
 import { UnitReadouts } from './UnitReadouts';
-import { UnitScene } from './UnitScene';
 import { UnitText } from './UnitText';
 import './unit.css';
 
 /** The unit chapter's figure, controls, readouts and text: loaded the first time it is shown. */
 export const parts: ChapterParts = {
-  Scene: UnitScene,
-  framing: unitFraming,
   Figure: UnitFigure,
   Controls: UnitControls,
   Readouts: UnitReadouts,
