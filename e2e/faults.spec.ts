@@ -232,6 +232,25 @@ test.describe('a chunk that fails to load', () => {
     await expect(page.getByRole('status').filter({ hasText: 'could not be loaded' })).toBeHidden();
   });
 
+  test('a part that keeps failing: a reload is offered, and it brings the same view back', async ({
+    page,
+  }) => {
+    let failing = true;
+    await failChunk(page, 'SceneCanvas', () => failing);
+    await page.goto('./?v=1&ch=left&lang=en&phi=40');
+    const notice = page.getByRole('status').filter({ hasText: 'could not be loaded' });
+    await expect(notice).toHaveText('Part of the page could not be loaded; retrying.');
+    await expect(notice.getByRole('button')).toHaveCount(0);
+    // Tried at once, after 1 s and after 2 s more: then the reload is offered.
+    await expect(notice).toContainText('still could not be loaded', { timeout: 10_000 });
+    failing = false;
+    await notice.getByRole('button', { name: 'Reload' }).click();
+    await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+    await expect(page).toHaveURL(/[?&]phi=40(&|$)/);
+    await expect(page.getByRole('slider', { name: 'Quaternion angle φ of q' })).toHaveValue('40');
+    await expect(notice).toBeHidden();
+  });
+
   test('a chapter: its place says so, and the chapter opens by itself once it loads', async ({
     page,
   }) => {

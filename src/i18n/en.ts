@@ -148,6 +148,8 @@ export const commonEn = {
   'app.dismiss': 'Dismiss',
   // Parts of the page loaded later (KaTeX, the 3D scene, a chapter) that failed and are retried
   'app.retrying': 'Part of the page could not be loaded; retrying.',
+  'app.retryingStuck':
+    'Part of the page still could not be loaded. Reloading may help: the link keeps this view.',
   // The welcome page, which a link without ch= opens before the first chapter.
   'welcome.name': 'Welcome page',
   'welcome.title': 'Quaternion multiplication, made visible',

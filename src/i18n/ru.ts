@@ -147,6 +147,8 @@ export const commonRu: { readonly [K in CommonKey]: string } = {
   'app.dismiss': 'Закрыть',
   // Parts of the page loaded later (KaTeX, the 3D scene, a chapter) that failed and are retried
   'app.retrying': 'Часть страницы не удалось загрузить; пробуем ещё раз.',
+  'app.retryingStuck':
+    'Часть страницы так и не загрузилась. Может помочь перезагрузка: ссылка сохранит этот вид.',
   // Начальная страница: её открывает ссылка без ch=, перед первой главой.
   'welcome.name': 'Начальная страница',
   'welcome.title': 'Умножение кватернионов наглядно',

@@ -9,6 +9,12 @@ import { usePageStatus } from './status';
 /** The first wait after a failure, ms; each further failure doubles it, up to RETRY_MAX_MS. */
 export const RETRY_FIRST_MS = 1000;
 export const RETRY_MAX_MS = 30_000;
+/**
+ * After this many failures in a row the page offers a reload as well. Some browsers keep a
+ * dynamic import that failed as failed, so importing it again never fetches it again; a reload
+ * does, and the link keeps the view.
+ */
+export const RELOAD_OFFERED_AFTER = 3;
 
 export interface Retrying<T> {
   /** The first load that succeeds. It never rejects. */
@@ -21,6 +27,8 @@ const toError = (error: unknown) => (error instanceof Error ? error : new Error(
 
 const countFailing = (by: 1 | -1) =>
   usePageStatus.setState((s) => ({ retrying: Math.max(0, s.retrying + by) }));
+const countStuck = (by: 1 | -1) =>
+  usePageStatus.setState((s) => ({ stuck: Math.max(0, s.stuck + by) }));
 
 /**
  * Calls `load` until it succeeds. After a failure it waits RETRY_FIRST_MS, then twice as long
@@ -34,8 +42,13 @@ export function loadRetrying<T>(
 ): Retrying<T> {
   let stopped = false;
   let failing = false;
+  let failures = 0;
   let cancelWait = () => {};
   const setFailing = (on: boolean) => {
+    if (!on) {
+      if (failures >= RELOAD_OFFERED_AFTER) countStuck(-1);
+      failures = 0;
+    } else if (++failures === RELOAD_OFFERED_AFTER) countStuck(1);
     if (on === failing) return;
     failing = on;
     countFailing(on ? 1 : -1);

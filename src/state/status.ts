@@ -16,6 +16,8 @@ interface PageStatus {
   readonly storageBlocked: 'no' | 'say' | 'said';
   /** How many lazily loaded parts failed to load and are being tried again (retry.ts). */
   readonly retrying: number;
+  /** How many of those have failed RELOAD_OFFERED_AFTER times in a row: a reload is offered. */
+  readonly stuck: number;
 }
 
 export const usePageStatus = create<PageStatus>()(() => ({
@@ -23,6 +25,7 @@ export const usePageStatus = create<PageStatus>()(() => ({
   contextLost: false,
   storageBlocked: 'no',
   retrying: 0,
+  stuck: 0,
 }));
 
 /** A remembered choice could not be stored: say so, unless it was said already. */

@@ -1,5 +1,10 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { loadRetrying, RETRY_FIRST_MS, RETRY_MAX_MS } from '../../src/state/retry';
+import {
+  loadRetrying,
+  RELOAD_OFFERED_AFTER,
+  RETRY_FIRST_MS,
+  RETRY_MAX_MS,
+} from '../../src/state/retry';
 import { usePageStatus } from '../../src/state/status';
 
 /** A load that fails `failures` times, then gives `value`. */
@@ -14,7 +19,7 @@ function flaky<T>(failures: number, value: T) {
 describe('loadRetrying', () => {
   beforeEach(() => {
     vi.useFakeTimers();
-    usePageStatus.setState({ retrying: 0 });
+    usePageStatus.setState({ retrying: 0, stuck: 0 });
   });
   afterEach(() => vi.useRealTimers());
 
@@ -74,5 +79,36 @@ describe('loadRetrying', () => {
     expect(usePageStatus.getState().retrying).toBe(0);
     await vi.advanceTimersByTimeAsync(RETRY_MAX_MS);
     expect(load).toHaveBeenCalledTimes(1);
+  });
+
+  it('offers a reload once a part has failed RELOAD_OFFERED_AFTER times in a row', async () => {
+    // Some browsers keep a failed dynamic import failed: importing it again never fetches it.
+    const load = flaky(Number.POSITIVE_INFINITY, 0);
+    const retrying = loadRetrying(load, undefined, new EventTarget());
+    let wait = RETRY_FIRST_MS;
+    await vi.advanceTimersByTimeAsync(0);
+    for (let failed = 1; failed < RELOAD_OFFERED_AFTER; failed++) {
+      expect(usePageStatus.getState().stuck).toBe(0);
+      await vi.advanceTimersByTimeAsync(wait);
+      wait *= 2;
+    }
+    expect(load).toHaveBeenCalledTimes(RELOAD_OFFERED_AFTER);
+    expect(usePageStatus.getState().stuck).toBe(1);
+    // Counted once, however long it goes on failing.
+    await vi.advanceTimersByTimeAsync(RETRY_MAX_MS * 3);
+    expect(usePageStatus.getState().stuck).toBe(1);
+    retrying.stop();
+    expect(usePageStatus.getState()).toMatchObject({ stuck: 0, retrying: 0 });
+  });
+
+  it('withdraws the offer when the part loads after all', async () => {
+    const { loaded } = loadRetrying(
+      flaky(RELOAD_OFFERED_AFTER, 'late'),
+      undefined,
+      new EventTarget(),
+    );
+    await vi.advanceTimersByTimeAsync(RETRY_FIRST_MS * 2 ** RELOAD_OFFERED_AFTER);
+    await expect(loaded).resolves.toBe('late');
+    expect(usePageStatus.getState()).toMatchObject({ stuck: 0, retrying: 0 });
   });
 });
