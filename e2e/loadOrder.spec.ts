@@ -13,6 +13,15 @@ test.use({ serviceWorkers: 'block' });
 /** three.js's chunk (its name is the bundler's), known by a message of its WebGL renderer. */
 const isThree = (body: string) => body.includes('THREE.WebGLRenderer');
 
+/** A promise to hold responses on, and the call that lets them go. */
+function gate(): { readonly released: Promise<void>; readonly release: () => void } {
+  let release = () => {};
+  const released = new Promise<void>((resolve) => {
+    release = resolve;
+  });
+  return { released, release };
+}
+
 /** Holds every response for which `hold(url, body)` says so until `released` resolves. */
 async function holdScripts(
   page: Page,
@@ -35,10 +44,7 @@ async function holdScripts(
 test('the chapter’s panel is drawn and works while three.js is still on its way', async ({
   page,
 }) => {
-  let release = () => {};
-  const released = new Promise<void>((resolve) => {
-    release = resolve;
-  });
+  const { released, release } = gate();
   const held = await holdScripts(page, (_url, body) => isThree(body), released);
   await page.goto('./?v=1&ch=left&lang=en&phi=40');
   await expect(chapterTitle(page)).toContainText('Left multiplication');
@@ -61,10 +67,7 @@ test('the chapter’s panel is drawn and works while three.js is still on its wa
 test('beside the entry, a chapter’s link fetches its panel, its texts and its 3D scene', async ({
   page,
 }) => {
-  let release = () => {};
-  const released = new Promise<void>((resolve) => {
-    release = resolve;
-  });
+  const { released, release } = gate();
   const asked: string[] = [];
   page.on('request', (request) => asked.push(request.url()));
   const threeAsked: string[] = [];
