@@ -28,6 +28,7 @@ import {
   type Reading,
   readAngle,
   readAxis,
+  readChoice,
   readFlag,
   readRange,
 } from './params';
@@ -133,18 +134,18 @@ const READERS: Readonly<Record<string, (raw: string) => Reading<Values>>> = {
     isOneOf(THEME_IDS, raw)
       ? ok({ theme: raw })
       : bad('url.unknownTheme', { list: THEME_IDS.join(', ') }),
-  order: (raw) =>
-    isOneOf(COMPONENT_ORDERS, raw)
-      ? ok({ order: raw })
-      : bad('url.notOneOf', { list: COMPONENT_ORDERS.join(', ') }),
-  product: (raw) =>
-    isOneOf(PRODUCT_CONVENTIONS, raw)
-      ? ok({ product: raw })
-      : bad('url.notOneOf', { list: PRODUCT_CONVENTIONS.join(', ') }),
-  sense: (raw) =>
-    isOneOf(ROTATION_SENSES, raw)
-      ? ok({ sense: raw })
-      : bad('url.notOneOf', { list: ROTATION_SENSES.join(', ') }),
+  order: set(
+    (raw) => readChoice(COMPONENT_ORDERS, raw),
+    (order) => ({ order }),
+  ),
+  product: set(
+    (raw) => readChoice(PRODUCT_CONVENTIONS, raw),
+    (product) => ({ product }),
+  ),
+  sense: set(
+    (raw) => readChoice(ROTATION_SENSES, raw),
+    (sense) => ({ sense }),
+  ),
   bg: (raw) => (raw === 'transparent' ? ok({ transparent: true }) : bad('url.unknownBg')),
   scale: set(
     (raw) => readRange(raw, MIN_SCALE, MAX_SCALE),
