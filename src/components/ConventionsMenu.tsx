@@ -99,7 +99,7 @@ export function ConventionsMenu({ inPanel = false }: { readonly inPanel?: boolea
         menu.current.querySelector('summary')?.focus();
       }}
     >
-      <summary title={summary}>
+      <summary className="menu-summary" title={summary}>
         {inPanel && <span aria-hidden="true">{summary}</span>}
         <span aria-hidden="true" className="mono conventions-glyph" hidden={inPanel}>
           {`${order} · ${convention === 'jpl' ? 'ij=−k' : 'ij=k'}`}

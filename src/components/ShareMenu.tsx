@@ -65,7 +65,7 @@ export function ShareMenu({ titleOf }: { readonly titleOf: (id: ChapterId) => Me
   return (
     <div className="share-menu">
       <details ref={menu}>
-        <summary>{t('share.menu')}</summary>
+        <summary className="menu-summary">{t('share.menu')}</summary>
         <div className="share-items">
           <button
             type="button"
