@@ -95,6 +95,24 @@ test('four bare numbers can be read either way: the switch changes the rotation 
   expectSameRotation(await readQuat(page.getByTestId('readout-rotation')), wLast);
 });
 
+test('“as read” says the order it takes four bare numbers in: the one chosen under Conventions', async ({
+  page,
+}) => {
+  for (const [lang, words, order, shown] of [
+    ['en', en, 'wxyz', 'w first'],
+    ['en', en, 'xyzw', 'w last'],
+    ['ru', ru, 'xyzw', 'w последним'],
+  ] as const) {
+    await gotoApp(page, `?v=1&ch=convert&lang=${lang}&order=${order}`);
+    await box(page, lang).fill('0.1 0.2 0.3 0.927');
+    await box(page, lang).press('Enter');
+    const group = page.getByRole('group', { name: words['convert.order.legend'] });
+    await expect(
+      group.getByText(words['convert.order.hint'].replace('{order}', shown)),
+    ).toBeVisible();
+  }
+});
+
 test('Euler angles in a named order agree with three.js’s Euler, and the table reads them back', async ({
   page,
 }) => {

@@ -75,6 +75,8 @@ export function refusalText(
 export function ConvertControls() {
   const t = useT();
   const lang = useStore((s) => s.lang);
+  // Four bare numbers "as read" follow the order chosen under Conventions.
+  const readerOrder = useStore((s) => s.order);
   const id = useId();
   const text = useConvert((s) => s.text);
   const order = useConvert((s) => s.order);
@@ -152,7 +154,9 @@ export function ConvertControls() {
           onChoose={setOrder}
           label={(choice) => t(ORDER_LABELS[choice])}
         >
-          <p className="hint">{t('convert.order.hint')}</p>
+          <p className="hint">
+            {t('convert.order.hint', { order: t(`conv.order.short.${readerOrder}`) })}
+          </p>
         </ChoiceButtons>
       )}
       <fieldset className="convert-examples">

@@ -14,7 +14,7 @@ export const texts = {
   'convert.order.wxyz': 'w first (w, x, y, z)',
   'convert.order.xyzw': 'w last (x, y, z, w)',
   'convert.order.hint':
-    'Nothing in four bare numbers says which is w. A constructor call or labels would say it.',
+    'Nothing in four bare numbers says which is w. A constructor call or labels would say it. “As read” takes them in the order chosen under Conventions: {order}.',
   'convert.examples': 'Try',
   'convert.readAs.library.three': 'Read as three.js: new Quaternion(x, y, z, w), w last.',
   'convert.readAs.library.threeOrUnity':

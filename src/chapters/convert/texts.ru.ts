@@ -15,7 +15,7 @@ export const texts: Translation<typeof en> = {
   'convert.order.wxyz': 'w первым (w, x, y, z)',
   'convert.order.xyzw': 'w последним (x, y, z, w)',
   'convert.order.hint':
-    'В четырёх числах без пояснений ничто не говорит, какое из них w. Это сказали бы вызов конструктора или подписи.',
+    'В четырёх числах без пояснений ничто не говорит, какое из них w. Это сказали бы вызов конструктора или подписи. «Как прочитано» берёт их в порядке, выбранном в «Соглашениях»: {order}.',
   'convert.examples': 'Попробуйте',
   'convert.readAs.library.three':
     'Прочитано как three.js: new Quaternion(x, y, z, w), w последним.',
