@@ -138,15 +138,31 @@ describe('the rotation chapter in the passive sense', () => {
         expect(planes.xy.end.value.re).toBeCloseTo(end.x, 12);
         expect(planes.xy.end.value.im).toBeCloseTo(end.y, 12);
         const phi = input.phi;
-        const same = (a: number | null, b: number) => {
-          if (a !== null) expect(Math.abs(wrapAngle(a - b))).toBeLessThan(1e-9);
+        // The angle of a short part is only as good as the products' rounding (about 1e-13
+        // beside a long part on the other plane) over its length, which the turns keep.
+        const same = (a: number | null, b: number, radius: number) => {
+          if (a !== null)
+            expect(Math.abs(wrapAngle(a - b))).toBeLessThan(Math.max(1e-9, 1e-13 / radius));
         };
-        same(planes.wz.one, -phi);
-        same(planes.wz.two, phi);
-        same(planes.xy.one, -phi);
-        same(planes.xy.two, -phi);
+        same(planes.wz.one, -phi, planes.wz.p.radius);
+        same(planes.wz.two, phi, planes.wz.p.radius);
+        same(planes.xy.one, -phi, planes.xy.p.radius);
+        same(planes.xy.two, -phi, planes.xy.p.radius);
       }),
-      PROPERTY_RUNS,
+      {
+        ...PROPERTY_RUNS,
+        // Found by a run: p's (x, y) part 5e-5 long, its angle 1e-9 off beside a unit (w, z).
+        examples: [
+          [
+            {
+              n: { x: -1.15369446959297e-16, y: 0.001, z: 0 },
+              phi: -0.5689075229800716,
+              m: { x: 0, y: 0, z: 0.001 },
+              theta: -0.00005235987755982989,
+            },
+          ],
+        ],
+      },
     );
     // At the generic state every part is there, so every turn is measured.
     const planes = sandwichPlanes(derive(GENERIC), 'passive');
