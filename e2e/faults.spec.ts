@@ -3,6 +3,7 @@ import { registry } from '../src/chapters/registry';
 import {
   chapterFigure,
   chapterNav,
+  chapterTitle,
   expect,
   expectFormulasTypeset,
   gotoApp,
@@ -230,6 +231,25 @@ test.describe('a chunk that fails to load', () => {
     await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
     await expect(page.getByRole('img', { name: /^Three arrows/ })).toBeVisible();
     await expect(page.getByRole('status').filter({ hasText: 'could not be loaded' })).toBeHidden();
+  });
+
+  test('a chapter’s 3D scene: its panel works meanwhile, and the scene comes by itself', async ({
+    page,
+  }) => {
+    let failing = true;
+    await failChunk(page, 'left-scene', () => failing);
+    await page.goto('./?v=1&ch=left&lang=en');
+    await expect(page.getByRole('status').filter({ hasText: 'could not be loaded' })).toHaveText(
+      'Part of the page could not be loaded; retrying.',
+    );
+    // The panel is the chapter's own, and says no failure of its own.
+    await expect(chapterTitle(page)).toContainText('Left multiplication');
+    await expect(page.getByRole('alert')).toHaveCount(0);
+    failing = false;
+    await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+    await expect(page.getByRole('img', { name: /^Three arrows/ })).toBeVisible();
+    await expect(page.getByRole('status').filter({ hasText: 'could not be loaded' })).toBeHidden();
+    await expect(page.getByRole('alert')).toHaveCount(0);
   });
 
   test('a part that keeps failing: a reload is offered, and it brings the same view back', async ({

@@ -45,13 +45,19 @@ export function useChapter(registry: Registry, id: ChapterId, withScene: boolean
       setState({ chapter: ready, scene: sceneNow(), error: null });
       return;
     }
-    // A failed load is said, and tried again until it comes or another chapter is chosen.
+    // A failed load is said, and tried again until it comes or another chapter is chosen. The
+    // scene's failure is the panel's to say only while the chapter shown before stays for it;
+    // beside the chapter's own panel the page's status says it.
     const failed = (error: Error) => live && setState((s) => ({ ...s, error }));
+    const switching = wantsScene && shown.current !== null;
     const panel = loadRetrying(() => registry.load(id), failed);
     const scene = wantsScene
-      ? loadRetrying(() => registry.loadScene(id).then((s) => s ?? null), failed)
+      ? loadRetrying(
+          () => registry.loadScene(id).then((s) => s ?? null),
+          switching ? failed : undefined,
+        )
       : null;
-    if (scene && shown.current !== null) {
+    if (scene && switching) {
       Promise.all([panel.loaded, scene.loaded]).then(
         ([chapter, loadedScene]) => live && setState({ chapter, scene: loadedScene, error: null }),
       );
